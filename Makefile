@@ -1,0 +1,86 @@
+# CableTract living paper. `make help` lists the targets.
+SHELL := /bin/bash
+PYTHON ?= python3
+VENV ?= .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+JB := $(BIN)/jupyter-book
+NOTEBOOKS := $(sort $(wildcard notebooks/[0-9]*.py))
+NB ?= $(NOTEBOOKS)
+HAVE_XELATEX := $(shell command -v xelatex >/dev/null 2>&1 && command -v latexmk >/dev/null 2>&1 && echo yes)
+PYTEST := $(BIN)/python -m pytest
+export PYDEVD_DISABLE_FILE_VALIDATION := 1
+
+.DEFAULT_GOAL := help
+.PHONY: help env book html pdf sys-deps test unit lint format nbval book-check studies baseline nb bench clean page
+
+help: ## list the targets
+	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/' | awk -F'\t' '{printf "  make %-10s %s\n", $$1, $$2}'
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install -q --upgrade pip
+	$(BIN)/python -m pip install -q -e ".[book,test]"
+	$(BIN)/python -m ipykernel install --sys-prefix --name python3 --display-name "Python 3 (ctlib)" >/dev/null
+	touch $@
+
+env: $(STAMP) ## create the virtual environment in .venv (once)
+
+book: env ## execute every notebook, build the HTML report (and the PDF if xelatex is present)
+	rm -rf _build/.jupyter_cache _build/jupyter_execute
+	$(JB) build . --builder html -W -n --keep-going
+	@echo "HTML report: _build/html/index.html"
+ifeq ($(HAVE_XELATEX),yes)
+	$(MAKE) --no-print-directory pdf
+else
+	@echo "xelatex not found: PDF skipped (run 'sudo make sys-deps' then 'make pdf')"
+endif
+
+pdf: env ## build the PDF report (needs the TeX set of 'make sys-deps'); reuses executed notebooks
+	$(JB) build . --builder pdflatex -W -n --keep-going
+	@echo "PDF report: _build/latex/cabletract.pdf"
+
+sys-deps: ## install the Debian TeX set for the PDF (as root; about 360 MB)
+	apt-get update -qq
+	DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
+	  texlive-latex-recommended texlive-latex-extra texlive-fonts-recommended \
+	  texlive-xetex latexmk fonts-freefont-otf make
+
+lint: env ## ruff check and ruff format --check
+	$(BIN)/ruff check .
+	$(BIN)/ruff format --check .
+
+format: env ## apply ruff's formatter and autofixes
+	$(BIN)/ruff check --fix .
+	$(BIN)/ruff format .
+
+unit: env ## unit tests only (quick everyday loop)
+	$(PYTEST) tests -q
+
+nbval: env ## notebook regression against the stored .ipynb baselines
+	$(PYTEST) -q -p no:randomly --nbval --nbval-current-env \
+	  --nbval-sanitize-with tests/nbval_sanitize.cfg $(patsubst %.py,%.ipynb,$(NOTEBOOKS))
+
+book-check: env ## clean book build with -W in HTML (and PDF where xelatex is present)
+	rm -rf _build
+	$(MAKE) --no-print-directory book
+
+test: lint unit book-check nbval ## everything CI runs: lint, unit tests, clean book build (-W), nbval
+
+studies: env ## papermill runs of the study matrices in studies/*.yaml -> _build/studies/
+	$(BIN)/python -m ctlib.studies studies/*.yaml --out _build/studies
+
+baseline: env ## re-execute notebooks (NB=...) and store their outputs as nbval baselines
+	$(BIN)/python -m ctlib.studies baseline $(NB)
+
+nb: env ## execute notebooks (NB=notebooks/02_physics.py) into _build/nb/ without building the book
+	$(BIN)/python -m ctlib.studies execute $(NB) --out _build/nb
+
+bench: env ## benchmarks (see benchmarks/README.md)
+	$(BIN)/python benchmarks/bench_evaluate.py
+
+clean: ## remove build outputs (keeps .venv)
+	rm -rf _build .pytest_cache .ruff_cache
+
+page: env ## build one chapter alone as HTML (NB=notebooks/02_physics.py) into _build/page/; cross-chapter refs warn
+	$(JB) build $(NB) --config _config.yml --path-output _build/page -n --keep-going

@@ -1,0 +1,65 @@
+# Jupyter Book 1 configuration of the CableTract living paper.
+title: "CableTract: an executable feasibility study"
+author: "The CableTract contributors"
+copyright: "2026"
+logo: ""
+only_build_toc_files: true
+exclude_patterns:
+  - "**/*.ipynb"
+  - ".venv/**"
+  - "_build/**"
+  - ".pytest_cache/**"
+  - ".git/**"
+  - "**/.ipynb_checkpoints/**"
+  - "README.md"
+  - "DEVELOPING.md"
+  - "ctlib/**"
+  - "data/**"
+  - "tests/**"
+  - "studies/**"
+  - "benchmarks/**"
+  - "scripts/**"
+
+execute:
+  # make book wipes the cache first, so every build re-executes every notebook against the
+  # current ctlib; the PDF build after it then reuses the executed notebooks.
+  execute_notebooks: cache
+  timeout: 600
+  allow_errors: false
+  stderr_output: remove-warn
+
+parse:
+  myst_enable_extensions:
+    - amsmath
+    - dollarmath
+    - colon_fence
+    - deflist
+    - substitution
+
+latex:
+  latex_engine: xelatex
+  use_jupyterbook_latex: true
+  latex_documents:
+    targetname: cabletract.tex
+
+bibtex_bibfiles:
+  - book/references.bib
+
+html:
+  use_repository_button: false
+  use_issues_button: false
+  home_page_in_navbar: true
+
+sphinx:
+  config:
+    nb_custom_formats:
+      .py:
+        - jupytext.reads
+        - fmt: py:percent
+    nb_execution_raise_on_error: true
+    nb_execution_show_tb: true
+    nb_merge_streams: true
+    bibtex_reference_style: author_year
+    suppress_warnings: ["mystnb.unknown_mime_type"]
+    latex_additional_files: ["book/_latex/bbm.sty"]
+    html_show_sourcelink: false

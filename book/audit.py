@@ -1,0 +1,71 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3 (ctlib)
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# (ch-audit)=
+# # Audit: the paper's claims, one by one
+#
+# The paper states its results by hand, and a few of them disagree with each other. This page
+# lists every quantitative claim the book checks, from the ledger `data/paper_claims.csv`, next
+# to the value our code computes, the tolerance it is held to and the outcome:
+#
+# - **reproduced**: our value is within the tolerance of the paper's (the test suite asserts it);
+# - **diverges**: it is not, and the note says why (usually a decision recorded in the
+#   specification, where the paper's own numbers conflict or cannot follow from its formulas);
+#   the tests assert the divergence, so it cannot silently appear or disappear;
+# - **not numeric**: an input, a literature band or a qualitative statement, with a note on how
+#   the book handles it.
+
+# %% tags=["hide-input"]
+import pandas as pd
+
+from ctlib import audit, report
+
+frame = audit.audit_frame()
+ledger = audit.ledger()
+counts = frame["status"].value_counts()
+report.glue_many(
+    {
+        "n_checked": len(frame),
+        "n_ledger": len(ledger),
+        "n_reproduced": int(counts.get("reproduced", 0)),
+        "n_diverges": int(counts.get("diverges", 0)),
+        "n_not_numeric": int(counts.get("not_numeric", 0)),
+    }
+)
+
+# %% [markdown]
+# Of the {glue:text}`n_ledger` claims in the ledger, the chapters built so far check
+# {glue:text}`n_checked`: {glue:text}`n_reproduced` are reproduced, {glue:text}`n_diverges`
+# diverge for a documented reason and {glue:text}`n_not_numeric` are not numeric.
+
+# %% tags=["hide-input"]
+summary = frame.pivot_table(index="chapter", columns="status", values="claim_id",
+                            aggfunc="count", fill_value=0)
+summary
+
+# %% [markdown]
+# ## Every checked claim
+
+# %% tags=["hide-input"]
+def _num(v: float | None) -> str:
+    return "" if v is None or pd.isna(v) else f"{v:.4g}"
+
+
+table = frame.assign(
+    paper=[_num(v) for v in frame["paper"]],
+    ours=[_num(v) for v in frame["ours"]],
+    deviation_pct=[_num(v) for v in frame["deviation_pct"]],
+)[["claim_id", "quantity", "paper", "ours", "deviation_pct", "tolerance", "status", "note"]]
+with pd.option_context("display.max_rows", None, "display.max_colwidth", None):
+    display(table.set_index("claim_id"))  # noqa: F821 (IPython builtin)

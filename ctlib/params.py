@@ -1,0 +1,382 @@
+"""The co-designed reference parameter set (paper tab:codesigned-params and tab:econparams).
+
+One immutable object holds every scalar input of the screening and economic models. Values,
+units, allowed ranges, provenance tags and sources live in ``data/reference_params.csv``; this
+module loads them, validates them and lets a caller override any of them by keyword:
+
+>>> from ctlib import params
+>>> p = params.reference()
+>>> float(p.span_m)
+50.0
+>>> wide = p.replace(strip_width_m=2.0)       # a new object; ``p`` is unchanged
+>>> import numpy as np
+>>> sweep = params.reference(draft_n=np.linspace(1500, 4500, 7))   # arrays broadcast
+
+Every parameter may be a numpy array; the screening model broadcasts over all of them, so a
+Monte Carlo, a Sobol design or a sweep is a single call. Validation rejects unknown names,
+non-numeric values, NaN, out-of-range values and array shapes that do not broadcast, with a
+:class:`~ctlib.errors.ParameterError` naming the parameter, the value and the allowed range.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, fields
+from functools import cache
+from typing import Any
+
+import numpy as np
+import pandas as pd
+from numpy.typing import NDArray
+
+from ctlib.data import read_table
+from ctlib.errors import DataFileError, ParameterError
+from ctlib.validation import as_float_array, broadcast_shapes_named, check_in_range
+
+__all__ = ["ParamSpec", "ReferenceParams", "reference", "spec_table", "specs"]
+
+FloatLike = float | NDArray[np.float64]
+IntLike = int | NDArray[np.float64]
+
+PARAMS_FILE = "reference_params.csv"
+_COLUMNS = (
+    "name",
+    "value",
+    "unit",
+    "lower",
+    "upper",
+    "kind",
+    "group",
+    "tag",
+    "symbol",
+    "description",
+    "source",
+)
+
+
+@dataclass(frozen=True)
+class ParamSpec:
+    """Metadata of one reference parameter, as read from ``data/reference_params.csv``.
+
+    Attributes
+    ----------
+    name : str
+        Code name (units in the suffix, e.g. ``span_m``).
+    value : float
+        Reference value.
+    unit : str
+        Unit of the value.
+    lower, upper : float
+        Inclusive allowed range.
+    kind : {"float", "int"}
+        ``"int"`` parameters must take integral values (years, counts).
+    group : {"technical", "economic"}
+        Which table of the paper the parameter belongs to.
+    tag : {"paper", "orig", "chosen"}
+        Provenance: stated in the paper, taken from the original study's implementation, or
+        chosen here with a justification (see the spec's decisions).
+    symbol : str
+        Symbol used in the equations of the book.
+    description, source : str
+        Meaning of the parameter and where its value comes from.
+    """
+
+    name: str
+    value: float
+    unit: str
+    lower: float
+    upper: float
+    kind: str
+    group: str
+    tag: str
+    symbol: str
+    description: str
+    source: str
+
+    def validate(self, value: Any) -> FloatLike:
+        """Check ``value`` against this parameter's type and range; return it normalised.
+
+        Scalars come back as ``float``, arrays as ``float64`` arrays.
+        """
+        arr = as_float_array(self.name, value)
+        arr = check_in_range(self.name, arr, self.lower, self.upper, unit=self.unit)
+        if self.kind == "int" and not np.all(arr == np.round(arr)):
+            bad = float(arr[arr != np.round(arr)].flat[0]) if arr.ndim else float(arr)
+            raise ParameterError(
+                f"{self.name}: expected an integer number of {self.unit}, got {bad:g}"
+            )
+        if arr.ndim == 0:
+            return int(arr) if self.kind == "int" else float(arr)
+        return arr
+
+
+@cache
+def _load_specs() -> dict[str, ParamSpec]:
+    table = read_table(PARAMS_FILE, required_columns=_COLUMNS)
+    if table["name"].duplicated().any():
+        dup = table.loc[table["name"].duplicated(), "name"].tolist()
+        raise DataFileError(f"{PARAMS_FILE}: duplicated parameter name(s) {dup}")
+    out: dict[str, ParamSpec] = {}
+    for row in table.itertuples(index=False):
+        spec = ParamSpec(
+            name=str(row.name),
+            value=float(row.value),
+            unit=str(row.unit),
+            lower=float(row.lower),
+            upper=float(row.upper),
+            kind=str(row.kind),
+            group=str(row.group),
+            tag=str(row.tag),
+            symbol=str(row.symbol),
+            description=str(row.description),
+            source=str(row.source),
+        )
+        if spec.kind not in ("float", "int"):
+            raise DataFileError(
+                f"{PARAMS_FILE}: {spec.name}: kind must be float or int, got {spec.kind!r}"
+            )
+        if not spec.lower <= spec.value <= spec.upper:
+            raise DataFileError(
+                f"{PARAMS_FILE}: {spec.name}: reference value {spec.value:g} outside its own range "
+                f"[{spec.lower:g}, {spec.upper:g}]"
+            )
+        out[spec.name] = spec
+    return out
+
+
+def specs() -> dict[str, ParamSpec]:
+    """All parameter specifications, keyed by name, in file order."""
+    return dict(_load_specs())
+
+
+@dataclass(frozen=True, eq=False)
+class ReferenceParams:
+    """Immutable parameter set of the screening and economic models.
+
+    Build it with :func:`reference` (values from ``data/``) rather than directly. Every field
+    is a float or a float array; arrays broadcast against each other. Use :meth:`replace` to
+    derive a modified set, :meth:`to_frame` for a table with units and sources.
+    """
+
+    span_m: FloatLike
+    """Anchor-to-Main-Unit cable span. [m]"""
+    strip_width_m: FloatLike
+    """Width of one worked strip (one round). [m]"""
+    shape_efficiency: FloatLike
+    """Field-shape efficiency applied by the screening model (corpus median reported separately). [-]"""
+    draft_n: FloatLike
+    """Implement draft on the loaded leg (representative P50 of the medium-load calendar). [N]"""
+    transport_load_n: FloatLike
+    """Carriage tool plus cable drag charged over the full span. [N]"""
+    reposition_force_n: FloatLike
+    """Rolling-resistance force to step Main Unit and Anchor along the headland. [N]"""
+    lateral_travel_m: FloatLike
+    """Headland travel per round (strip step plus alignment) so that F_s W = 4.4 kJ. [m]"""
+    eta_effective: FloatLike
+    """Drivetrain efficiency used by the energy budget (one-way 0.50 plus about 3.5 % four-quadrant credit). [-]"""
+    eta_one_way: FloatLike
+    """One-way drivetrain efficiency (motor sizing and the no-regen variant). [-]"""
+    regen_credit_factor: FloatLike
+    """Multiplier from the one-way chain product to the effective efficiency (0.518/0.50). [-]"""
+    pv_specific_w_m2: FloatLike
+    """Flat effective PV specific power of the screening model. [W/m2]"""
+    pv_area_m2: FloatLike
+    """Deployable mono-Si PV area on the Main Unit. [m2]"""
+    solar_hours_h: FloatLike
+    """Daily hours of flat PV harvest in the screening model. [h/day]"""
+    wind_power_w: FloatLike
+    """Flat harvested wind power of the screening model. [W]"""
+    wind_hours_h: FloatLike
+    """Daily hours of flat wind harvest in the screening model. [h/day]"""
+    setup_time_s: FloatLike
+    """Setup time per round (anchor placement + cable spool + carriage hookup). [s]"""
+    op_time_ratio: FloatLike
+    """Share of usable time spent pulling under load. [-]"""
+    battery_wh: FloatLike
+    """Li-ion battery capacity. [Wh]"""
+    op_window_h: FloatLike
+    """Daily total work window. [h/day]"""
+    op_days_per_year: FloatLike
+    """Operating days per year. [d/yr]"""
+    speed_ref_kmh: FloatLike
+    """Nominal loaded carriage speed (time-limited area and motor sizing). [km/h]"""
+    speed_max_kmh: FloatLike
+    """Upper end of the cable-robot speed window (time-feasibility flag). [km/h]"""
+    motor_continuous_w: FloatLike
+    """Selected PMSM continuous rating. [W]"""
+    motor_peak_w: FloatLike
+    """Selected PMSM peak rating (power-limited area). [W]"""
+    carriage_mass_kg: FloatLike
+    """Structural mass of the carriage. [kg]"""
+    diesel_l_per_decare: FloatLike
+    """Diesel use of the reference tractor (12 L/ha). [L/dec]"""
+    diesel_price_eur_l: FloatLike
+    """EU 2024 agricultural diesel price. [EUR/L]"""
+    capex_eur: FloatLike
+    """CableTract capital cost (sum of the itemised bill below). [EUR]"""
+    sales_margin_pct: FloatLike
+    """Sales margin on capex used by the simple payback. [%]"""
+    main_unit_eur: FloatLike
+    """Main Unit (2 kW PMSM + drum + frame; includes the 300 EUR four-quadrant drive). [EUR]"""
+    anchor_eur: FloatLike
+    """Anchor (helical-pile drive + sensors). [EUR]"""
+    battery_eur_per_kwh: FloatLike
+    """Li-ion pack price. [EUR/kWh]"""
+    pv_eur_per_m2: FloatLike
+    """Mono-Si PV with balance of system. [EUR/m2]"""
+    wind_turbine_eur: FloatLike
+    """600 W small wind turbine. [EUR]"""
+    install_eur: FloatLike
+    """Crating + transport + commissioning. [EUR]"""
+    regen_drive_eur: FloatLike
+    """Four-quadrant drive premium removed by the unidirectional variant. [EUR]"""
+    diesel_tractor_eur: FloatLike
+    """Used 80 hp 4WD diesel reference tractor. [EUR]"""
+    electric_tractor_eur: FloatLike
+    """Monarch/Solectrac-class electric tractor (not used in any NPV). [EUR]"""
+    cabletract_maintenance_frac: FloatLike
+    """CableTract maintenance as a share of capex per year. [1/yr]"""
+    diesel_maintenance_frac: FloatLike
+    """Diesel-tractor maintenance as a share of its price per year. [1/yr]"""
+    ev_maintenance_frac: FloatLike
+    """Electric-tractor maintenance share (unused in the NPV). [1/yr]"""
+    grid_price_eur_kwh: FloatLike
+    """EU 2024 farm electricity contract. [EUR/kWh]"""
+    battery_replacement_year: IntLike
+    """Year of the single battery-pack replacement. [yr]"""
+    cable_replacement_eur_per_yr: FloatLike
+    """Optional cable-replacement line (180 Dyneema or 60 steel; 0 = not in the reference NPV). [EUR/yr]"""
+    farm_area_ha_per_yr: FloatLike
+    """Annual worked area of the reference farm. [ha/yr]"""
+    horizon_yr: IntLike
+    """Project horizon. [yr]"""
+    discount_rate: FloatLike
+    """Real discount rate (EU farm equipment loan rate). [1/yr]"""
+
+    def __post_init__(self) -> None:
+        table = _load_specs()
+        names = {f.name for f in fields(self)}
+        if names != set(table):
+            raise DataFileError(
+                f"{PARAMS_FILE} and ReferenceParams disagree: only in file "
+                f"{sorted(set(table) - names)}, only in code {sorted(names - set(table))}"
+            )
+        arrays = {}
+        for name in names:
+            value = table[name].validate(getattr(self, name))
+            object.__setattr__(self, name, value)
+            if isinstance(value, np.ndarray):
+                value.setflags(write=False)  # keep the set immutable even through its arrays
+                arrays[name] = value
+        object.__setattr__(self, "_shape", broadcast_shapes_named(arrays) if arrays else ())
+
+    @property
+    def shape(self) -> tuple[int, ...]:
+        """Broadcast shape of all array-valued parameters (``()`` when all are scalars)."""
+        return self._shape  # type: ignore[attr-defined]
+
+    def replace(self, **overrides: Any) -> ReferenceParams:
+        """Return a copy with some parameters changed (validated like the originals)."""
+        _check_names(overrides)
+        return dataclasses.replace(self, **overrides)
+
+    def to_dict(self) -> dict[str, FloatLike]:
+        """Parameter values keyed by name."""
+        return {f.name: getattr(self, f.name) for f in fields(self)}
+
+    def is_reference(self) -> bool:
+        """True when every value equals the bundled reference value (scalars only)."""
+        table = _load_specs()
+        return all(
+            not isinstance(v, np.ndarray) and v == table[k].value for k, v in self.to_dict().items()
+        )
+
+    def overrides(self) -> dict[str, FloatLike]:
+        """The parameters whose value differs from the bundled reference."""
+        table = _load_specs()
+        return {
+            k: v
+            for k, v in self.to_dict().items()
+            if isinstance(v, np.ndarray) or v != table[k].value
+        }
+
+    def to_frame(self, group: str | None = None) -> pd.DataFrame:
+        """Table of the parameters with unit, range, provenance tag and source.
+
+        Parameters
+        ----------
+        group : {"technical", "economic"}, optional
+            Restrict to one group.
+        """
+        rows = []
+        for name, spec in _load_specs().items():
+            if group is not None and spec.group != group:
+                continue
+            value = getattr(self, name)
+            rows.append(
+                {
+                    "name": name,
+                    "symbol": spec.symbol,
+                    "value": value,
+                    "unit": spec.unit,
+                    "range": f"[{spec.lower:g}, {spec.upper:g}]",
+                    "tag": spec.tag,
+                    "description": spec.description,
+                    "source": spec.source,
+                }
+            )
+        return pd.DataFrame(rows).set_index("name")
+
+    def __repr__(self) -> str:
+        changed = self.overrides()
+        if not changed:
+            return "ReferenceParams(<reference>)"
+        inner = ", ".join(
+            f"{k}=array{np.shape(v)}" if isinstance(v, np.ndarray) else f"{k}={v:g}"
+            for k, v in changed.items()
+        )
+        return f"ReferenceParams(<reference> with {inner})"
+
+
+def _check_names(overrides: dict[str, Any]) -> None:
+    table = _load_specs()
+    unknown = [k for k in overrides if k not in table]
+    if unknown:
+        import difflib
+
+        hints = []
+        for k in unknown:
+            close = difflib.get_close_matches(k, table, n=1)
+            hints.append(f"{k!r}" + (f" (did you mean {close[0]!r}?)" if close else ""))
+        raise ParameterError(
+            f"unknown parameter(s) {', '.join(hints)}; known parameters are listed in "
+            f"data/{PARAMS_FILE}"
+        )
+
+
+def reference(**overrides: Any) -> ReferenceParams:
+    """The co-designed reference parameter set, optionally with keyword overrides.
+
+    Parameters
+    ----------
+    **overrides
+        Any parameter by name; scalars or numpy arrays (arrays must broadcast together).
+
+    Returns
+    -------
+    ReferenceParams
+
+    Raises
+    ------
+    ParameterError
+        Unknown name, non-numeric value, NaN, out-of-range value or incompatible shapes.
+    """
+    _check_names(overrides)
+    values: dict[str, Any] = {k: s.value for k, s in _load_specs().items()}
+    values.update(overrides)
+    return ReferenceParams(**values)
+
+
+def spec_table(group: str | None = None) -> pd.DataFrame:
+    """Reference parameter table (values at the reference) for the book."""
+    return reference().to_frame(group=group)

@@ -1,0 +1,57 @@
+"""Helpers for chapter notebooks: glue many numbers at once, format tables for the book.
+
+Tables are returned as pandas DataFrames of formatted strings, so that their text output is
+stable (the nbval baselines compare it exactly) and the book shows the precision we chose.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+__all__ = ["format_table", "glue_many", "headline"]
+
+
+def glue_many(values: Mapping[str, Any]) -> None:
+    """Glue each ``name -> value`` pair for use as ``{glue:text}`name:fmt` `` in the prose.
+
+    Numpy scalars are converted to Python numbers first so formats such as ``:,.0f`` work.
+    """
+    from myst_nb import glue  # imported lazily: only the notebooks need myst-nb
+
+    for name, value in values.items():
+        if isinstance(value, np.generic | np.ndarray) and np.ndim(value) == 0:
+            value = value.item()
+        glue(name, value, display=False)
+
+
+def format_table(
+    frame: pd.DataFrame, formats: Mapping[str, str | Callable[[Any], str]], default: str = "{}"
+) -> pd.DataFrame:
+    """Copy of ``frame`` with each column rendered to text by its format.
+
+    Parameters
+    ----------
+    frame : DataFrame
+        Table of numbers.
+    formats : mapping
+        Column -> format string (``"{:,.0f}"``) or callable.
+    default : str
+        Format of columns not in ``formats``.
+    """
+    out = frame.copy()
+    for col in out.columns:
+        fmt = formats.get(col, default)
+        func = fmt if callable(fmt) else fmt.format
+        out[col] = [func(v) for v in out[col]]
+    return out
+
+
+def headline(values: Mapping[str, float], digits: int = 4) -> pd.DataFrame:
+    """One-column table of a chapter's headline numbers, rounded to ``digits`` significant
+    figures: the notebook's last output, which the nbval baseline pins."""
+    rows = {k: float(f"{float(v):.{digits}g}") for k, v in values.items()}
+    return pd.DataFrame({"value": rows.values()}, index=pd.Index(list(rows), name="quantity"))

@@ -1,0 +1,149 @@
+"""Boundary checks shared by every sub-model.
+
+All public model functions validate their physical inputs with these helpers, so that a bad
+value raises :class:`ctlib.errors.ParameterError` naming the argument, the offending value and
+the allowed range, instead of propagating a silent NaN or a wrong answer.
+"""
+
+from __future__ import annotations
+
+import numbers
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from ctlib.errors import ParameterError
+
+__all__ = [
+    "as_float_array",
+    "broadcast_shapes_named",
+    "check_finite",
+    "check_in_range",
+    "check_nonnegative",
+    "check_positive",
+    "check_unit_interval",
+]
+
+
+def _describe(values: NDArray[np.float64]) -> str:
+    """Short text for an offending value or array (first bad entry)."""
+    if values.ndim == 0:
+        return repr(float(values))
+    return f"array of shape {values.shape}"
+
+
+def as_float_array(name: str, value: ArrayLike) -> NDArray[np.float64]:
+    """Convert ``value`` to a float array, rejecting non-numeric input and NaN.
+
+    Parameters
+    ----------
+    name : str
+        Argument name used in the error message.
+    value : array_like
+        Scalar or array of numbers. Booleans and strings are rejected.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``float64`` array (0-d for a scalar).
+    """
+    if isinstance(value, (str, bytes, bool, np.bool_)):
+        raise ParameterError(f"{name}: expected a number or an array of numbers, got {value!r}")
+    if not isinstance(value, (numbers.Number, np.ndarray, list, tuple)):
+        raise ParameterError(
+            f"{name}: expected a number or an array of numbers, got {type(value).__name__}"
+        )
+    arr = np.asarray(value)
+    if arr.dtype == object or arr.dtype.kind not in "iuf":
+        raise ParameterError(f"{name}: expected numeric values, got dtype {arr.dtype}")
+    arr = arr.astype(np.float64, copy=False)
+    if np.isnan(arr).any():
+        bad = "NaN" if arr.ndim == 0 else f"NaN at index {np.argwhere(np.isnan(arr))[0].tolist()}"
+        raise ParameterError(f"{name}: got {bad}; a finite number is required")
+    return arr
+
+
+def check_finite(name: str, value: ArrayLike) -> NDArray[np.float64]:
+    """Return ``value`` as a float array after checking it is finite (no NaN, no inf)."""
+    arr = as_float_array(name, value)
+    if not np.isfinite(arr).all():
+        raise ParameterError(f"{name}: got {_describe(arr)} with infinite entries; must be finite")
+    return arr
+
+
+def check_in_range(
+    name: str,
+    value: ArrayLike,
+    lower: float | None = None,
+    upper: float | None = None,
+    *,
+    lower_inclusive: bool = True,
+    upper_inclusive: bool = True,
+    unit: str = "",
+) -> NDArray[np.float64]:
+    """Check every entry of ``value`` lies in the interval and return it as a float array.
+
+    Parameters
+    ----------
+    name : str
+        Argument name for the message.
+    value : array_like
+        Values to check.
+    lower, upper : float, optional
+        Interval bounds; ``None`` means unbounded on that side.
+    lower_inclusive, upper_inclusive : bool
+        Whether the bounds themselves are allowed.
+    unit : str
+        Unit printed in the message.
+
+    Raises
+    ------
+    ParameterError
+        Naming the argument, the first offending value and the allowed interval.
+    """
+    arr = check_finite(name, value)
+    ok = np.ones(arr.shape, dtype=bool)
+    if lower is not None:
+        ok &= arr >= lower if lower_inclusive else arr > lower
+    if upper is not None:
+        ok &= arr <= upper if upper_inclusive else arr < upper
+    if not ok.all():
+        bad = float(arr[~ok].flat[0]) if arr.ndim else float(arr)
+        left = "[" if lower_inclusive else "("
+        right = "]" if upper_inclusive else ")"
+        lo = "-inf" if lower is None else f"{lower:g}"
+        hi = "inf" if upper is None else f"{upper:g}"
+        u = f" {unit}" if unit and unit != "-" else ""
+        where = "" if arr.ndim == 0 else " (in an array)"
+        raise ParameterError(
+            f"{name}: value {bad:g}{u}{where} is outside the allowed range {left}{lo}, {hi}{right}{u}"
+        )
+    return arr
+
+
+def check_positive(name: str, value: ArrayLike, unit: str = "") -> NDArray[np.float64]:
+    """Check ``value > 0`` everywhere."""
+    return check_in_range(name, value, 0.0, None, lower_inclusive=False, unit=unit)
+
+
+def check_nonnegative(name: str, value: ArrayLike, unit: str = "") -> NDArray[np.float64]:
+    """Check ``value >= 0`` everywhere."""
+    return check_in_range(name, value, 0.0, None, unit=unit)
+
+
+def check_unit_interval(name: str, value: ArrayLike) -> NDArray[np.float64]:
+    """Check an efficiency-like quantity lies in (0, 1]."""
+    return check_in_range(name, value, 0.0, 1.0, lower_inclusive=False)
+
+
+def broadcast_shapes_named(arrays: dict[str, NDArray[np.float64]]) -> tuple[int, ...]:
+    """Common broadcast shape of named arrays, or a clear error naming the incompatible ones."""
+    shapes = {k: np.shape(v) for k, v in arrays.items()}
+    try:
+        return np.broadcast_shapes(*shapes.values())
+    except ValueError:
+        non_scalar = {k: s for k, s in shapes.items() if s != ()}
+        listing = ", ".join(f"{k} {s}" for k, s in non_scalar.items())
+        raise ParameterError(
+            f"array parameters have incompatible shapes that do not broadcast: {listing}"
+        ) from None
