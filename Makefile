@@ -58,7 +58,7 @@ unit: env ## unit tests only (quick everyday loop)
 	$(PYTEST) tests -q
 
 nbval: env ## notebook regression against the stored .ipynb baselines
-	$(PYTEST) -q -p no:randomly --nbval --nbval-current-env \
+	PYTHONPATH=tests $(PYTEST) -q -p nbval_history --nbval --nbval-current-env \
 	  --nbval-sanitize-with tests/nbval_sanitize.cfg $(patsubst %.py,%.ipynb,$(NOTEBOOKS))
 
 book-check: env ## clean book build with -W in HTML (and PDF where xelatex is present)

@@ -107,7 +107,7 @@ class ParamSpec:
             )
         if arr.ndim == 0:
             return int(arr) if self.kind == "int" else float(arr)
-        return arr
+        return np.array(arr, dtype=np.float64)  # own copy: the caller's array stays writable
 
 
 @cache
