@@ -51,7 +51,10 @@ html:
   home_page_in_navbar: true
 
 sphinx:
+  local_extensions:
+    offline_mathjax: book/_ext
   config:
+    mathjax_path: mathjax/tex-chtml.js
     nb_custom_formats:
       .py:
         - jupytext.reads

@@ -47,7 +47,13 @@ def _read(path: Path) -> Any:
 
     if not path.exists():
         raise DataFileError(f"notebook {path} does not exist")
-    return jupytext.read(path)
+    nb = jupytext.read(path)
+    # A bare py:percent file has no kernel metadata; papermill needs a kernel and a language.
+    nb.metadata.setdefault(
+        "kernelspec", {"name": KERNEL, "display_name": "Python 3 (ctlib)", "language": "python"}
+    )
+    nb.metadata.setdefault("language_info", {"name": "python"})
+    return nb
 
 
 def execute(
