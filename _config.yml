@@ -51,6 +51,9 @@ html:
   home_page_in_navbar: true
 
 sphinx:
+  extra_extensions:
+    - sphinx.ext.autodoc
+    - sphinx.ext.napoleon
   local_extensions:
     offline_mathjax: book/_ext
   config:
@@ -66,3 +69,15 @@ sphinx:
     suppress_warnings: ["mystnb.unknown_mime_type"]
     latex_additional_files: ["book/_latex/bbm.sty"]
     html_show_sourcelink: false
+    autodoc_member_order: bysource
+    # numpydoc type phrases ("float or array", "{'a', 'b'}") are not cross-reference targets
+    # and third-party targets cannot resolve offline (no intersphinx)
+    nitpick_ignore_regex:
+      - ["py:class", ".*"]
+      - ["py:obj", ".*"]
+      - ["py:data", ".*"]
+      - ["py:(func|meth|mod|attr|exc)", "(matplotlib|numpy|scipy|pandas|shapely|pvlib|SALib|pyproj|papermill|nbformat)\\..*"]
+    autodoc_typehints: none
+    napoleon_numpy_docstring: true
+    napoleon_google_docstring: false
+    napoleon_use_rtype: false

@@ -9,3 +9,4 @@ parts:
     chapters:
       - file: book/audit
       - file: book/reproducibility
+      - file: book/api

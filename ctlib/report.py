@@ -16,7 +16,7 @@ __all__ = ["format_table", "glue_many", "headline"]
 
 
 def glue_many(values: Mapping[str, Any]) -> None:
-    """Glue each ``name -> value`` pair for use as ``{glue:text}`name:fmt` `` in the prose.
+    """Glue each ``name -> value`` pair for use in the prose with the ``glue:text`` role.
 
     Numpy scalars are converted to Python numbers first so formats such as ``:,.0f`` work.
     """

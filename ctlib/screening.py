@@ -51,13 +51,13 @@ class ScreeningResult:
     rounds_per_decare: Array
     """Rounds (one loaded pull over the span) needed per decare. [1/dec]"""
     work_draft_j: Array
-    """Draft work of one round, F_d L (eq:pass). [J]"""
+    """Draft work of one round, F_d L (paper eq. pass). [J]"""
     work_transport_j: Array
-    """Transport work of one round, F_i L (eq:pass). [J]"""
+    """Transport work of one round, F_i L (paper eq. pass). [J]"""
     work_reposition_j: Array
-    """Headland repositioning work of one round, F_s W (eq:pass). [J]"""
+    """Headland repositioning work of one round, F_s W (paper eq. pass). [J]"""
     work_round_j: Array
-    """Total mechanical work of one round (eq:pass). [J]"""
+    """Total mechanical work of one round (paper eq. pass). [J]"""
     energy_wh_per_round: Array
     """Electrical energy drawn per round, work / eta_effective. [Wh]"""
     energy_wh_per_decare: Array
@@ -71,11 +71,11 @@ class ScreeningResult:
     rounds_per_day: Array
     """Rounds per day at the energy-limited area. [1/day]"""
     usable_time_s: Array
-    """Work window less setup time of all rounds (eq:time), floored at 1 s. [s]"""
+    """Work window less setup time of all rounds (paper eq. time), floored at 1 s. [s]"""
     operating_time_s: Array
-    """Loaded-pull share r_o of the usable time (eq:time). [s]"""
+    """Loaded-pull share r_o of the usable time (paper eq. time). [s]"""
     travel_time_s: Array
-    """Unloaded travel share 1 - r_o of the usable time (eq:time). [s]"""
+    """Unloaded travel share 1 - r_o of the usable time (paper eq. time). [s]"""
     loaded_speed_kmh: Array
     """Loaded speed implied by pulling the energy-limited rounds in the operating time. [km/h]"""
     travel_speed_kmh: Array
@@ -95,9 +95,9 @@ class ScreeningResult:
     decares_per_day_offgrid: Array
     """Off-grid daily area: energy-limited area less the grid shortfall. [dec/day]"""
     decares_per_day_time: Array
-    """Time-limited daily area of eq:time at the nominal speed speed_ref_kmh. [dec/day]"""
+    """Time-limited daily area of paper eq. time at the nominal speed speed_ref_kmh. [dec/day]"""
     decares_per_day_power: Array
-    """Area of eq:time at the fastest speed the motor peak power allows. [dec/day]"""
+    """Area of paper eq. time at the fastest speed the motor peak power allows. [dec/day]"""
     decares_per_day: Array
     """Throughput in the chosen mode (default: the off-grid area). [dec/day]"""
     binding_constraint: NDArray[np.str_]

@@ -95,7 +95,7 @@ class ClaimCheck:
 
     @property
     def deviation(self) -> float | None:
-        """Relative deviation (ours - paper) / |paper|, or the absolute one if paper is 0."""
+        """Relative deviation (ours - paper) / abs(paper), or the absolute one if paper is 0."""
         if self.ours is None or self.paper is None:
             return None
         if self.paper == 0:
