@@ -1,0 +1,101 @@
+"""``ctlib layout FARM.geojson``: plan a farm's fields and print their time budget.
+
+Reads field outlines (projected metres, or WGS84 longitude/latitude projected to a local
+metric frame), repairs or rejects invalid polygons, finds each field's best sweep orientation
+and prints a per-field table (area, best orientation, shape efficiency η, Anchor placements,
+rounds) and the season time budget in the paper's and in the per-round accounting.
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import sys
+from collections.abc import Sequence
+
+import numpy as np
+import pandas as pd
+
+from ctlib import fields_io, layout, params
+from ctlib.errors import DataFileError, ParameterError
+
+
+def _legs(text: str | None) -> list[float] | None:
+    if text is None:
+        return None
+    try:
+        return [float(v) for v in text.split(",")]
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"--legs: expected comma-separated metres, got {text!r}"
+        ) from None
+
+
+def main(argv: Sequence[str]) -> int:
+    """Entry point of ``python -m ctlib layout``; returns the exit status."""
+    parser = argparse.ArgumentParser(
+        prog="ctlib layout",
+        description="Coverage planner and time budget of the fields of a GeoJSON file.",
+    )
+    parser.add_argument("farm", help="GeoJSON FeatureCollection of field polygons")
+    parser.add_argument(
+        "--crs",
+        default=None,
+        help="coordinate system of the file (EPSG code, or LOCAL_METRES); "
+        "default: the file's crs member, else WGS84 longitude/latitude",
+    )
+    parser.add_argument("--span", type=float, default=None, help="cable span L [m] (default 50)")
+    parser.add_argument(
+        "--strip-width", type=float, default=None, help="strip width w [m] (default 1.5)"
+    )
+    parser.add_argument(
+        "--legs",
+        type=_legs,
+        default=None,
+        help="closed-tour road legs in metres, depot first and back to the depot "
+        "(n+1 values); default: the file's road_legs_m, else nearest-neighbour between fields",
+    )
+    parser.add_argument(
+        "--strict", action="store_true", help="reject invalid polygons instead of repairing them"
+    )
+    parser.add_argument("--csv", default=None, help="also write the per-field table to this CSV")
+    args = parser.parse_args(list(argv))
+    logging.basicConfig(level=logging.WARNING, format="warning: %(message)s", stream=sys.stderr)
+    try:
+        fields = fields_io.read_fields(
+            args.farm, crs=args.crs, repair="error" if args.strict else "auto"
+        )
+        per_field, budget = layout.farm_summary(
+            fields,
+            span_m=args.span,
+            strip_width_m=args.strip_width,
+            legs_m=args.legs,
+            params=params.reference(),
+        )
+    except (DataFileError, ParameterError) as exc:
+        print(f"ctlib layout: error: {exc}", file=sys.stderr)
+        return 1
+    shown = per_field.copy()
+    shown["area_ha"] = shown["area_ha"].map("{:.3f}".format)
+    shown["best_angle_deg"] = shown["best_angle_deg"].map("{:.0f}".format)
+    for col in ("eta", "eta_theta0"):
+        shown[col] = shown[col].map("{:.3f}".format)
+    with pd.option_context("display.width", 120, "display.max_columns", 20):
+        print(f"frame: {fields.attrs['frame']}")
+        print(shown.to_string())
+        print()
+        print(
+            f"total {per_field['area_ha'].sum():.2f} ha in {len(per_field)} fields; "
+            f"area-weighted eta {np.average(per_field['eta'], weights=per_field['area_ha']):.3f}; "
+            f"closed tour {budget.attrs['tour_m']:.0f} m"
+        )
+        table = budget[["operating_h", "setup_h", "travel_h", "total_h", "setup_share"]].copy()
+        table["setup_share"] = 100 * table["setup_share"]
+        print(
+            table.rename(columns={"setup_share": "setup_share_pct"}).to_string(
+                float_format="{:.2f}".format
+            )
+        )
+    if args.csv:
+        per_field.to_csv(args.csv)
+    return 0
