@@ -1,0 +1,51 @@
+"""Energy sub-model: site library, hourly weather, PV, wind, battery and analyses.
+
+Paper sec:energy (sec:sites, sec:synth, sec:pvwindbat, sec:phase3-findings) and eq:harvest;
+spec models §8–§10. The modules:
+
+* :mod:`~ctlib.energy.sites` — the climate sites of ``data/sites.csv``;
+* :mod:`~ctlib.energy.weather` — the deterministic hourly synthesiser;
+* :mod:`~ctlib.energy.tmy` — the same :class:`Weather` from a real typical-year file;
+* :mod:`~ctlib.energy.pv`, :mod:`~ctlib.energy.wind` — harvest;
+* :mod:`~ctlib.energy.battery` — duty load and the vectorised dispatch;
+* :mod:`~ctlib.energy.analysis` — fig:f6–f8, tab:phase3-pcts and the harvest fit α.
+
+``harvest_alpha()`` is the entry point of the envelope chapter.
+"""
+
+from ctlib.energy.analysis import (
+    HarvestAlpha,
+    brightest_window,
+    daily_decares,
+    grid_hours_sweep,
+    harvest_alpha,
+    simulate_window,
+    simulate_year,
+)
+from ctlib.energy.battery import DispatchResult, dispatch, duty_load_w
+from ctlib.energy.pv import pv_power_w
+from ctlib.energy.sites import Site, load_site, site_ids, site_table
+from ctlib.energy.weather import Weather, site_weather, synthesise
+from ctlib.energy.wind import wind_power_w
+
+__all__ = [
+    "DispatchResult",
+    "HarvestAlpha",
+    "Site",
+    "Weather",
+    "brightest_window",
+    "daily_decares",
+    "dispatch",
+    "duty_load_w",
+    "grid_hours_sweep",
+    "harvest_alpha",
+    "load_site",
+    "pv_power_w",
+    "simulate_window",
+    "simulate_year",
+    "site_ids",
+    "site_table",
+    "site_weather",
+    "synthesise",
+    "wind_power_w",
+]

@@ -1,0 +1,220 @@
+"""Duty-cycle load and hourly battery dispatch (paper sec:pvwindbat; spec models §9).
+
+The dispatch is vectorised across scenarios: the hourly net power may carry any number of
+trailing scenario axes (sites, PV areas, battery sizes, ...) and the battery capacity
+broadcasts against them, so a whole PV-area × battery sweep is one pass over the 8 760 hours.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from ctlib.errors import ParameterError
+from ctlib.validation import (
+    broadcast_shapes_named,
+    check_finite,
+    check_in_range,
+    check_nonnegative,
+    check_unit_interval,
+)
+
+__all__ = [
+    "GRID_HOUR_THRESHOLD_WH",
+    "DispatchResult",
+    "dispatch",
+    "duty_load_w",
+]
+
+#: An hour counts as a grid hour if its import exceeds this [Wh] (decision D-51).
+GRID_HOUR_THRESHOLD_WH = 1e-9
+
+
+def duty_load_w(
+    hour: ArrayLike,
+    day_of_year: ArrayLike | None = None,
+    *,
+    active_w: float = 2000.0,
+    idle_w: float = 50.0,
+    start_hour: int = 9,
+    end_hour: int = 15,
+    active_days: ArrayLike | None = None,
+) -> NDArray[np.float64]:
+    """Hourly electrical load of the duty cycle [W] (paper sec:pvwindbat).
+
+    ``active_w`` in the clock hours ``start_hour ≤ h < end_hour`` (09:00–15:00 by default),
+    ``idle_w`` otherwise: 2 kW × 6 h + 50 W × 18 h = 12.9 kWh/day.
+
+    Parameters
+    ----------
+    hour : array_like of int
+        Clock hour 0…23 of each row.
+    day_of_year : array_like of int, optional
+        Day 1…365 of each row; needed only with ``active_days``.
+    active_days : array_like of bool, optional
+        365 flags: days on which the operating draw runs (default every day, decision D-16;
+        pass a seasonal mask for the "operating season" alternative).
+    """
+    h = check_in_range("hour", hour, 0, 23)
+    check_nonnegative("active_w", active_w, "W")
+    check_nonnegative("idle_w", idle_w, "W")
+    if not 0 <= start_hour <= end_hour <= 24:
+        raise ParameterError(
+            f"start_hour, end_hour: got {start_hour}, {end_hour}; need 0 <= start <= end <= 24"
+        )
+    working = (h >= start_hour) & (h < end_hour)
+    if active_days is not None:
+        days = np.asarray(active_days, dtype=bool)
+        if days.shape != (365,):
+            raise ParameterError(f"active_days: expected 365 flags, got shape {days.shape}")
+        if day_of_year is None:
+            raise ParameterError("day_of_year: required when active_days is given")
+        n = check_in_range("day_of_year", day_of_year, 1, 365).astype(int)
+        working &= days[n - 1]
+    return np.where(working, float(active_w), float(idle_w))
+
+
+@dataclass(frozen=True)
+class DispatchResult:
+    """Outcome of :func:`dispatch`; per-cell totals, and hourly series if recorded.
+
+    Attributes
+    ----------
+    grid_hours : ndarray of int
+        Hours with grid import > 1e-9 Wh, per scenario cell.
+    grid_wh, curtailed_wh : ndarray
+        Total grid import and curtailed surplus [Wh] per cell.
+    soc_low_wh, soc_high_wh : ndarray
+        Lowest and highest state of charge reached [Wh] per cell.
+    soc_wh, grid_import_wh, charge_wh, discharge_wh, curtail_wh : ndarray or None
+        Hourly series, shape ``(hours, *cells)``: SoC at the end of each hour, grid import,
+        energy taken from the bus into the battery, energy the battery delivers to the bus,
+        curtailed surplus [Wh]. ``None`` unless ``record=True``.
+    """
+
+    grid_hours: NDArray[np.int64]
+    grid_wh: NDArray[np.float64]
+    curtailed_wh: NDArray[np.float64]
+    soc_low_wh: NDArray[np.float64]
+    soc_high_wh: NDArray[np.float64]
+    soc_wh: NDArray[np.float64] | None = None
+    grid_import_wh: NDArray[np.float64] | None = None
+    charge_wh: NDArray[np.float64] | None = None
+    discharge_wh: NDArray[np.float64] | None = None
+    curtail_wh: NDArray[np.float64] | None = None
+
+
+def dispatch(
+    net_w: ArrayLike,
+    capacity_wh: ArrayLike,
+    *,
+    soc_start_frac: float = 0.5,
+    soc_min_frac: float = 0.10,
+    soc_max_frac: float = 0.95,
+    eta_charge: float = 0.96,
+    eta_discharge: float = 0.96,
+    max_charge_w: float = 5000.0,
+    max_discharge_w: float = 5000.0,
+    record: bool = False,
+) -> DispatchResult:
+    """Hourly battery dispatch with an SoC band, efficiencies and power limits (dt = 1 h).
+
+    Surplus hours charge the battery (at most ``max_charge_w`` from the bus, stored with
+    ``eta_charge``) and curtail what does not fit; deficit hours discharge it (at most
+    ``max_discharge_w`` to the bus, drawing ``1/eta_discharge`` from storage) and import the
+    rest from the grid. The original study's rule (spec models §9): a surplus that would
+    overfill the battery fills it exactly to ``soc_max``; a deficit that would empty it below
+    ``soc_min`` takes it exactly to ``soc_min``.
+
+    Parameters
+    ----------
+    net_w : array_like, shape (hours, *scenarios)
+        Harvest minus load [W] in each hour; hours on the first axis.
+    capacity_wh : array_like
+        Battery capacity [Wh]; broadcasts against ``net_w.shape[1:]``.
+    soc_start_frac, soc_min_frac, soc_max_frac : float
+        Initial state of charge and the allowed band, as fractions of capacity [-].
+    eta_charge, eta_discharge : float
+        Charge and discharge efficiencies [-].
+    max_charge_w, max_discharge_w : float
+        Power limits at the bus [W].
+    record : bool
+        Keep the hourly series (memory ``hours × cells`` per series).
+
+    Returns
+    -------
+    DispatchResult
+    """
+    net = check_finite("net_w", net_w)
+    if net.ndim < 1 or net.shape[0] < 1:
+        raise ParameterError(f"net_w: expected hours on the first axis, got shape {net.shape}")
+    cap = check_nonnegative("capacity_wh", capacity_wh, "Wh")
+    check_unit_interval("eta_charge", eta_charge)
+    check_unit_interval("eta_discharge", eta_discharge)
+    check_nonnegative("max_charge_w", max_charge_w, "W")
+    check_nonnegative("max_discharge_w", max_discharge_w, "W")
+    check_in_range("soc_min_frac", soc_min_frac, 0.0, 1.0)
+    check_in_range("soc_max_frac", soc_max_frac, soc_min_frac, 1.0)
+    check_in_range("soc_start_frac", soc_start_frac, soc_min_frac, soc_max_frac)
+    cells = broadcast_shapes_named({"net_w[hour]": net[0], "capacity_wh": cap})
+
+    s_min = np.broadcast_to(soc_min_frac * cap, cells)
+    s_max = np.broadcast_to(soc_max_frac * cap, cells)
+    soc = np.broadcast_to(soc_start_frac * cap, cells).astype(float)
+    grid_hours = np.zeros(cells, dtype=np.int64)
+    grid_total = np.zeros(cells)
+    curtail_total = np.zeros(cells)
+    low = soc.copy()
+    high = soc.copy()
+    hours = net.shape[0]
+    series = (
+        {k: np.empty((hours, *cells)) for k in ("soc", "grid", "charge", "discharge", "curtail")}
+        if record
+        else None
+    )
+    for t in range(hours):  # the state carries over hour to hour; scenarios are vectorised
+        n = np.broadcast_to(net[t], cells)
+        surplus = n >= 0.0
+        # surplus branch
+        req = np.minimum(n, max_charge_w)
+        room = s_max - soc
+        full = surplus & (req * eta_charge > room)
+        charge = np.where(full, room / eta_charge, np.where(surplus, req, 0.0))
+        curtail = np.where(surplus, n - charge, 0.0)
+        # deficit branch
+        need = np.where(surplus, 0.0, -n)
+        req_d = np.minimum(need, max_discharge_w)
+        avail = soc - s_min
+        empty = ~surplus & (req_d / eta_discharge > avail)
+        delivered = np.where(empty, avail * eta_discharge, req_d)
+        grid = need - delivered
+        soc = np.where(
+            surplus,
+            np.where(full, s_max, soc + req * eta_charge),
+            np.where(empty, s_min, soc - req_d / eta_discharge),
+        )
+        grid_hours += grid > GRID_HOUR_THRESHOLD_WH
+        grid_total += grid
+        curtail_total += curtail
+        np.minimum(low, soc, out=low)
+        np.maximum(high, soc, out=high)
+        if series is not None:
+            series["soc"][t] = soc
+            series["grid"][t] = grid
+            series["charge"][t] = charge
+            series["discharge"][t] = delivered
+            series["curtail"][t] = curtail
+    extra = (
+        {}
+        if series is None
+        else {
+            "soc_wh": series["soc"],
+            "grid_import_wh": series["grid"],
+            "charge_wh": series["charge"],
+            "discharge_wh": series["discharge"],
+            "curtail_wh": series["curtail"],
+        }
+    )
+    return DispatchResult(grid_hours, grid_total, curtail_total, low, high, **extra)

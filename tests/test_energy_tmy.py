@@ -1,0 +1,216 @@
+"""Reading real typical-year files (EPW, PVGIS TMY JSON and CSV) into the hourly model.
+
+The suite writes its own small files in each format from a synthetic year, so reading them
+back must return the same hours.
+"""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from ctlib.energy import analysis, tmy, weather
+from ctlib.errors import DataFileError
+
+W = weather.site_weather("Konya_TR")
+
+
+def write_epw(
+    path,
+    w: weather.Weather,
+    tz: float = 2.0,
+    drop_row: int | None = None,
+    missing_ghi_row: int | None = None,
+) -> None:
+    """A minimal EPW file: 8 header lines and 8 760 data lines of 35 fields."""
+    header = [
+        f"LOCATION,Test,-,TR,synthetic,000000,37.87,32.49,{tz},1016.0",
+        "DESIGN CONDITIONS,0",
+        "TYPICAL/EXTREME PERIODS,0",
+        "GROUND TEMPERATURES,0",
+        "HOLIDAYS/DAYLIGHT SAVINGS,No,0,0,0",
+        "COMMENTS 1,written by the test suite",
+        "COMMENTS 2,",
+        "DATA PERIODS,1,1,Data,Sunday, 1/ 1,12/31",
+    ]
+    months = np.repeat(np.arange(1, 13), np.array(weather.DAYS_PER_MONTH))
+    dom = np.concatenate([np.arange(1, n + 1) for n in weather.DAYS_PER_MONTH])
+    lines = []
+    for i in range(8760):
+        if i == drop_row:
+            continue
+        d = i // 24
+        ghi = 9999 if i == missing_ghi_row else w.ghi_w_m2[i]
+        fields = [
+            2005,
+            months[d],
+            dom[d],
+            i % 24 + 1,
+            60,
+            "?9?9?9?9E0?9?9?9*9*9?9*9*9?9*9*9?9*9*9",
+            f"{w.temp_air_c[i]:.6f}",
+            0.0,
+            50,
+            101325,
+            0,
+            0,
+            0,
+            f"{ghi:.6f}",
+            f"{w.dni_w_m2[i]:.6f}",
+            f"{w.dhi_w_m2[i]:.6f}",
+            0,
+            0,
+            0,
+            0,
+            180,
+            f"{w.wind_m_s[i]:.6f}",
+            0,
+            0,
+            10,
+            77777,
+            9,
+            999999999,
+            0,
+            0.1,
+            0,
+            88,
+            0.2,
+            0,
+            0,
+        ]
+        lines.append(",".join(str(f) for f in fields))
+    path.write_text("\n".join(header + lines) + "\n")
+
+
+def pvgis_records(w: weather.Weather, lon: float) -> list[dict]:
+    """PVGIS rows in UTC: local solar hour h is UTC hour h - round(lon / 15)."""
+    shift = round(lon / 15)
+    rows = []
+    months = np.repeat(np.arange(1, 13), np.array(weather.DAYS_PER_MONTH))
+    dom = np.concatenate([np.arange(1, n + 1) for n in weather.DAYS_PER_MONTH])
+    for j in range(8760):  # j indexes the UTC hour of the year
+        i = (j + shift) % 8760  # the local hour that UTC hour j is
+        d = j // 24
+        rows.append(
+            {
+                "time(UTC)": f"2010{months[d]:02d}{dom[d]:02d}:{j % 24:02d}00",
+                "T2m": round(float(w.temp_air_c[i]), 6),
+                "RH": 50.0,
+                "G(h)": round(float(w.ghi_w_m2[i]), 6),
+                "Gb(n)": round(float(w.dni_w_m2[i]), 6),
+                "Gd(h)": round(float(w.dhi_w_m2[i]), 6),
+                "IR(h)": 300.0,
+                "WS10m": round(float(w.wind_m_s[i]), 6),
+                "WD10m": 180.0,
+                "SP": 90000.0,
+            }
+        )
+    return rows
+
+
+def write_pvgis_json(path, w: weather.Weather, lon: float = 32.49, rows=None) -> None:
+    rows = pvgis_records(w, lon) if rows is None else rows
+    doc = {
+        "inputs": {"location": {"latitude": 37.87, "longitude": lon, "elevation": 1016.0}},
+        "outputs": {
+            "months_selected": [{"month": m, "year": 2010} for m in range(1, 13)],
+            "tmy_hourly": rows,
+        },
+        "meta": {"inputs": {}, "outputs": {}},
+    }
+    path.write_text(json.dumps(doc))
+
+
+def write_pvgis_csv(path, w: weather.Weather, lon: float = 32.49) -> None:
+    rows = pvgis_records(w, lon)
+    out = [
+        "Latitude (decimal degrees): 37.870",
+        f"Longitude (decimal degrees): {lon:.3f}",
+        "Elevation (m): 1016.0",
+        "month,year",
+        *[f"{m},2010" for m in range(1, 13)],
+        "time(UTC),T2m,RH,G(h),Gb(n),Gd(h),IR(h),WS10m,WD10m,SP",
+    ]
+    cols = ("time(UTC)", "T2m", "RH", "G(h)", "Gb(n)", "Gd(h)", "IR(h)", "WS10m", "WD10m", "SP")
+    out += [",".join(str(r[c]) for c in cols) for r in rows]
+    out += ["T2m: 2-m air temperature (degree Celsius)", "G(h): Global irradiance (W/m2)"]
+    path.write_bytes(("\r\n".join(out) + "\r\n").encode())
+
+
+def assert_same_hours(got: weather.Weather, ref: weather.Weather) -> None:
+    np.testing.assert_allclose(got.ghi_w_m2, ref.ghi_w_m2, atol=1e-5)
+    np.testing.assert_allclose(got.temp_air_c, ref.temp_air_c, atol=1e-5)
+    np.testing.assert_allclose(got.wind_m_s, ref.wind_m_s, atol=1e-5)
+    np.testing.assert_array_equal(got.hour, ref.hour)
+
+
+def test_epw_round_trip(tmp_path):
+    path = tmp_path / "konya.epw"
+    write_epw(path, W)
+    got = tmy.read_typical_year(path)
+    assert got.site_id == "konya" and got.source == str(path)
+    assert_same_hours(got, W)
+    # the hourly model runs unchanged on it
+    assert analysis.daily_decares(got) == pytest.approx(analysis.daily_decares(W), rel=1e-6)
+
+
+def test_pvgis_json_round_trip_with_utc_shift(tmp_path):
+    path = tmp_path / "konya.json"
+    write_pvgis_json(path, W)
+    assert_same_hours(tmy.read_typical_year(path, site_id="Konya real"), W)
+
+
+def test_pvgis_csv_round_trip(tmp_path):
+    path = tmp_path / "konya_tmy.csv"
+    write_pvgis_csv(path, W)
+    got = tmy.read_typical_year(path)
+    assert_same_hours(got, W)
+    r = analysis.simulate_year(got)
+    assert int(r.grid_hours) == int(analysis.simulate_year(W).grid_hours)
+
+
+def test_missing_hour_is_reported(tmp_path):
+    path = tmp_path / "gappy.epw"
+    write_epw(path, W, drop_row=1000)
+    with pytest.raises(DataFileError, match=r"8760 rows.*8759"):
+        tmy.read_typical_year(path)
+
+
+def test_missing_value_is_reported(tmp_path):
+    path = tmp_path / "missing.epw"
+    write_epw(path, W, missing_ghi_row=24 * 10 + 12)
+    with pytest.raises(DataFileError, match=r"column ghi has 1 missing.*day 11, hour 12"):
+        tmy.read_typical_year(path)
+
+
+def test_repeated_hour_is_reported(tmp_path):
+    rows = pvgis_records(W, 0.0)
+    rows[5] = dict(rows[4])  # hour 4 twice, hour 5 missing
+    path = tmp_path / "dup.json"
+    write_pvgis_json(path, W, lon=0.0, rows=rows)
+    with pytest.raises(DataFileError, match=r"missing or repeated.*day 1, hour 5"):
+        tmy.read_typical_year(path)
+
+
+def test_unphysical_value_is_reported(tmp_path):
+    rows = pvgis_records(W, 0.0)
+    rows[100]["WS10m"] = -4.0
+    path = tmp_path / "neg.json"
+    write_pvgis_json(path, W, lon=0.0, rows=rows)
+    with pytest.raises(DataFileError, match=r"wind_speed value -4.*outside"):
+        tmy.read_typical_year(path)
+
+
+def test_unreadable_and_unknown_files(tmp_path):
+    with pytest.raises(DataFileError, match="does not exist"):
+        tmy.read_typical_year(tmp_path / "nothing.epw")
+    junk = tmp_path / "junk.json"
+    junk.write_text("{not json")
+    with pytest.raises(DataFileError, match="not a readable pvgis_json"):
+        tmy.read_typical_year(junk)
+    odd = tmp_path / "weather.txt"
+    odd.write_text("x")
+    with pytest.raises(DataFileError, match="fmt="):
+        tmy.read_typical_year(odd)
