@@ -23,7 +23,7 @@
 # the Sobol study and the envelope call later on, with arrays instead of scalars.
 
 # %% tags=["parameters"]
-# papermill overrides these; the paper's values are checked only when nothing is overridden.
+# Study knobs (papermill): parameter overrides; paper checks run only without them.
 overrides = {}
 check_reference = True
 
@@ -35,6 +35,7 @@ from ctlib import params, plotting, report, screening
 from ctlib.audit import reference as audit_reference
 
 plotting.apply_style()
+pd.set_option("display.max_colwidth", None)
 p = params.reference(**overrides)
 check_reference = check_reference and not p.overrides()
 result = screening.evaluate(p)
@@ -102,10 +103,32 @@ report.glue_many(
 # (`chosen`, with the reason in the source column). Any entry can be overridden by keyword,
 # `params.reference(span_m=75)`, and any entry may be a numpy array.
 
+
 # %% tags=["hide-input"]
-table = p.to_frame()[["symbol", "value", "unit", "range", "tag", "description"]].copy()
-table["value"] = [f"{v:g}" if np.ndim(v) == 0 else "array" for v in table["value"]]
-table
+def parameter_table(group: str) -> pd.DataFrame:
+    frame = p.to_frame(group)
+    return pd.DataFrame(
+        {
+            "value": [
+                f"{v:g} {u}" if np.ndim(v) == 0 else f"array {np.shape(v)}"
+                for v, u in zip(frame["value"], frame["unit"], strict=True)
+            ],
+            "allowed": frame["range"],
+            "tag": frame["tag"],
+            "meaning": frame["description"],
+        },
+        index=frame.index,
+    )
+
+
+parameter_table("technical")
+
+# %% [markdown]
+# The economic entries (the paper's tab:econparams) sit in the same set; the capex of
+# {glue:text}`capex_eur:,.0f` EUR is the sum of the itemised bill below.
+
+# %% tags=["hide-input"]
+parameter_table("economic")
 
 # %% [markdown]
 # ## One round of work
@@ -144,7 +167,7 @@ parts = {
     "repositioning $F_sW$": (float(split["reposition_j"]), plotting.COLORS["reposition"]),
     "drivetrain losses": (energy_j - work_total_j, plotting.COLORS["losses"]),
 }
-fig, ax = plotting.figure("wide")
+fig, ax = plotting.figure("wide", figsize=(9.0, 2.6))
 left = 0.0
 for name, (value_j, color) in parts.items():
     ax.barh(0, value_j / 1e3, left=left, color=color, edgecolor="white", label=name)
@@ -229,8 +252,7 @@ ax.plot(
 plotting.mark_reference(ax, p.draft_n, r["decares_per_day_offgrid"], "reference")
 ax.set_ylim(0, 40)
 plotting.label(ax, "Implement draft $F_d$ [N]", "Daily area [decares/day]")
-ax.legend(loc="upper right");
-
+_ = ax.legend(loc="upper right")
 # %% [markdown]
 # ## The reference and the unidirectional rows
 #
