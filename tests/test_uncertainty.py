@@ -321,3 +321,17 @@ def test_bad_problem_file_raises(tmp_path, monkeypatch):
     finally:
         monkeypatch.delenv("CTLIB_DATA")
         uncertainty._problem_table.cache_clear()
+
+
+def test_problem_b_bounds_follow_the_drivetrain_presets():
+    """Spec §16.2: upper = premium preset, lower = baseline x 0.942 (to two decimals)."""
+    from ctlib.data import read_table
+
+    presets = read_table("drivetrain_presets.csv").pivot(
+        index="component_id", columns="preset", values="efficiency"
+    )
+    comp = uncertainty.problem("B").table.set_index("name")
+    for cid, row in presets.iterrows():
+        name = f"eta_{cid}"
+        assert comp.loc[name, "upper"] == pytest.approx(row["premium"])
+        assert comp.loc[name, "lower"] == pytest.approx(row["baseline"] * 0.942, abs=0.005)
