@@ -1,0 +1,336 @@
+"""The operating envelope: energy balance and economics over climate × farm size (sec:envelope).
+
+A 60 × 60 grid of annual global horizontal irradiation (GHI, 800–2300 kWh/m²/yr, linear) and
+annual worked area (1–1000 ha/yr, logarithmic); in every cell (spec models.md §18):
+
+* harvest from the linear PV fit of eq:harvest, ``E_harv = α A_PV GHI`` (α = 0.169, PV only,
+  decisions D-33 and D-44; the energy chapter's fit :func:`ctlib.energy.harvest_alpha` gives
+  0.1695, and the tests assert the two agree within 0.005);
+* demand ``E_dem = e_ha A + E_idle``: the screening model's energy per hectare (one
+  :func:`ctlib.screening.evaluate` call, 8.89 kWh/ha) times the area, plus an idle load of
+  50 W all year (438 kWh/yr, D-33);
+* annual surplus ``E_harv − E_dem``, grid import ``max(0, E_dem − E_harv)`` and its share of
+  the demand;
+* replacement- and additive-frame NPV and the replacement-frame discounted payback from
+  :mod:`ctlib.economics`, with the farm size and the grid import as arrays (one call each).
+
+>>> from ctlib import envelope
+>>> s = envelope.sweep().summary()
+>>> round(s["npv_positive_replacement_pct"]), round(s["payback_max_yr"], 2)
+(100, 3.06)
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Literal
+
+import numpy as np
+import pandas as pd
+from numpy.typing import ArrayLike, NDArray
+
+from ctlib import economics, params, screening
+from ctlib.errors import ParameterError
+from ctlib.params import ReferenceParams
+from ctlib.validation import check_in_range, check_nonnegative, check_positive
+
+__all__ = [
+    "ALPHA",
+    "AREA_RANGE_HA_PER_YR",
+    "GHI_RANGE_KWH_M2",
+    "GRID_SIZE",
+    "HOURS_PER_YEAR",
+    "IDLE_POWER_W",
+    "INVESTOR_THRESHOLD_YR",
+    "SITE_AREA_HA_PER_YR",
+    "EnvelopeResult",
+    "annual_demand_kwh",
+    "annual_harvest_kwh",
+    "area_axis",
+    "energy_kwh_per_ha",
+    "ghi_axis",
+    "single_unit_capacity_ha_per_yr",
+    "site_points",
+    "sweep",
+]
+
+Array = NDArray[np.float64]
+
+#: Linear PV harvest coefficient of eq:harvest used by the envelope (paper 0.169, D-44). [-]
+ALPHA = 0.169
+#: Annual GHI range of the sweep (linear spacing). [kWh/m²/yr]
+GHI_RANGE_KWH_M2 = (800.0, 2300.0)
+#: Annual worked-area range of the sweep (logarithmic spacing). [ha/yr]
+AREA_RANGE_HA_PER_YR = (1.0, 1000.0)
+#: Cells per axis of the paper's sweep.
+GRID_SIZE = 60
+#: Idle housekeeping load charged all year (D-33). [W]
+IDLE_POWER_W = 50.0
+HOURS_PER_YEAR = 8760.0
+#: Payback threshold of an investor, drawn as a contour in fig:f21. [yr]
+INVESTOR_THRESHOLD_YR = 2.0
+#: Annual area at which the six sites are placed in fig:f21. [ha/yr]
+SITE_AREA_HA_PER_YR = 25.0
+HA_PER_DECARE = 0.1
+WH_PER_KWH = 1000.0
+
+
+def ghi_axis(
+    n: int = GRID_SIZE, lower: float = GHI_RANGE_KWH_M2[0], upper: float = GHI_RANGE_KWH_M2[1]
+) -> Array:
+    """Linearly spaced annual GHI values of the sweep. [kWh/m²/yr]"""
+    _check_axis("ghi", n, lower, upper)
+    return np.linspace(lower, upper, n)
+
+
+def area_axis(
+    n: int = GRID_SIZE,
+    lower: float = AREA_RANGE_HA_PER_YR[0],
+    upper: float = AREA_RANGE_HA_PER_YR[1],
+) -> Array:
+    """Logarithmically spaced annual worked areas of the sweep. [ha/yr]"""
+    _check_axis("area", n, lower, upper)
+    return np.logspace(np.log10(lower), np.log10(upper), n)
+
+
+def _check_axis(name: str, n: Any, lower: float, upper: float) -> None:
+    if isinstance(n, bool) or not isinstance(n, int | np.integer) or n < 2:
+        raise ParameterError(f"{name} axis: n must be an integer >= 2, got {n!r}")
+    check_positive(f"{name} lower bound", lower)
+    if not upper > lower:
+        raise ParameterError(f"{name} axis: upper bound {upper:g} must exceed lower {lower:g}")
+
+
+def annual_harvest_kwh(
+    ghi_kwh_m2: ArrayLike, pv_area_m2: ArrayLike, alpha: ArrayLike = ALPHA
+) -> Array:
+    """Annual PV harvest of the linear fit, ``α A_PV GHI`` (implements eq:harvest). [kWh/yr]
+
+    Parameters
+    ----------
+    ghi_kwh_m2 : array_like
+        Annual global horizontal irradiation. [kWh/m²/yr]
+    pv_area_m2 : array_like
+        PV area. [m²]
+    alpha : array_like
+        Fitted harvest coefficient, in (0, 1]. [-]
+    """
+    ghi = check_nonnegative("ghi_kwh_m2", ghi_kwh_m2, unit="kWh/m2/yr")
+    area = check_nonnegative("pv_area_m2", pv_area_m2, unit="m2")
+    a = check_in_range("alpha", alpha, 0.0, 1.0, lower_inclusive=False)
+    return a * area * ghi
+
+
+def annual_demand_kwh(
+    area_ha_per_yr: ArrayLike,
+    energy_kwh_per_ha: ArrayLike,
+    idle_kwh_per_yr: ArrayLike = IDLE_POWER_W * HOURS_PER_YEAR / WH_PER_KWH,
+) -> Array:
+    """Annual electrical demand, ``e_ha A + E_idle``. [kWh/yr]"""
+    area = check_nonnegative("area_ha_per_yr", area_ha_per_yr, unit="ha/yr")
+    e_ha = check_nonnegative("energy_kwh_per_ha", energy_kwh_per_ha, unit="kWh/ha")
+    idle = check_nonnegative("idle_kwh_per_yr", idle_kwh_per_yr, unit="kWh/yr")
+    return e_ha * area + idle
+
+
+def energy_kwh_per_ha(
+    p: ReferenceParams | None = None, throughput_mode: Literal["energy", "min"] = "energy"
+) -> float:
+    """Delivered energy per hectare of a (scalar) design, from one screening call. [kWh/ha]"""
+    p = params.reference() if p is None else p
+    if p.shape != ():
+        raise ParameterError(
+            f"envelope: the parameter set has array fields of shape {p.shape}; the envelope "
+            "sweeps climate and farm size for one design"
+        )
+    r = screening.evaluate(p, throughput_mode=throughput_mode)
+    return float(r.energy_wh_per_decare) / HA_PER_DECARE / WH_PER_KWH
+
+
+def single_unit_capacity_ha_per_yr(p: ReferenceParams | None = None) -> float:
+    """Area one unit covers in a year at the off-grid throughput, dec/day × days / 10. [ha/yr]
+
+    ≈197 ha/yr at the reference (paper ≈200): beyond it the envelope's farm implies a fleet.
+    """
+    p = params.reference() if p is None else p
+    r = screening.evaluate(p)
+    return float(r.decares_per_day) * float(p.op_days_per_year) * HA_PER_DECARE
+
+
+@dataclass(frozen=True, eq=False)
+class EnvelopeResult:
+    """All cells of the envelope; 2-d fields have shape ``(n_ghi, n_area)`` (GHI on axis 0)."""
+
+    ghi_kwh_m2: Array
+    """GHI axis. [kWh/m²/yr]"""
+    area_ha_per_yr: Array
+    """Annual worked-area axis. [ha/yr]"""
+    alpha: float
+    energy_kwh_per_ha: float
+    idle_kwh_per_yr: float
+    harvest_kwh: Array
+    """Annual harvest per GHI row (PV, plus any wind), shape ``(n_ghi, 1)``. [kWh/yr]"""
+    demand_kwh: Array
+    """Annual demand per area column, shape ``(1, n_area)``. [kWh/yr]"""
+    surplus_kwh: Array
+    """Annual harvest minus demand. [kWh/yr]"""
+    grid_kwh: Array
+    """Annual grid import, max(0, demand − harvest). [kWh/yr]"""
+    grid_share: Array
+    """Grid import over demand. [-]"""
+    npv_replacement_eur: Array
+    """NPV of the replacement frame (870 EUR at risk at the reference). [EUR]"""
+    npv_additive_eur: Array
+    """NPV of the additive frame (the whole capex at risk). [EUR]"""
+    payback_yr: Array
+    """Replacement-frame discounted payback. [yr]"""
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        """(n_ghi, n_area)."""
+        return (self.ghi_kwh_m2.size, self.area_ha_per_yr.size)
+
+    def summary(self) -> dict[str, float]:
+        """The statistics the paper quotes for fig:f21 (percentages of the cells).
+
+        Keys: ``cells``, ``npv_positive_replacement_pct``, ``npv_positive_additive_pct``,
+        ``energy_positive_pct``, ``payback_max_yr``, ``payback_median_yr``,
+        ``payback_min_yr``, ``payback_within_threshold_pct`` (≤ 2 yr),
+        ``worst_npv_replacement_eur``, ``best_npv_replacement_eur``.
+        """
+        return {
+            "cells": float(self.surplus_kwh.size),
+            "npv_positive_replacement_pct": 100.0 * float(np.mean(self.npv_replacement_eur > 0)),
+            "npv_positive_additive_pct": 100.0 * float(np.mean(self.npv_additive_eur > 0)),
+            "energy_positive_pct": 100.0 * float(np.mean(self.surplus_kwh >= 0)),
+            "payback_max_yr": float(self.payback_yr.max()),
+            "payback_median_yr": float(np.median(self.payback_yr)),
+            "payback_min_yr": float(self.payback_yr.min()),
+            "payback_within_threshold_pct": 100.0
+            * float(np.mean(self.payback_yr <= INVESTOR_THRESHOLD_YR)),
+            "worst_npv_replacement_eur": float(self.npv_replacement_eur.min()),
+            "best_npv_replacement_eur": float(self.npv_replacement_eur.max()),
+        }
+
+    def frame(self) -> pd.DataFrame:
+        """One row per cell (GHI-major order) with every field."""
+        g, a = np.meshgrid(self.ghi_kwh_m2, self.area_ha_per_yr, indexing="ij")
+        shape = self.shape
+        cols = {
+            "ghi_kwh_m2": g,
+            "area_ha_per_yr": a,
+            "harvest_kwh": np.broadcast_to(self.harvest_kwh, shape),
+            "demand_kwh": np.broadcast_to(self.demand_kwh, shape),
+            "surplus_kwh": self.surplus_kwh,
+            "grid_kwh": self.grid_kwh,
+            "grid_share": self.grid_share,
+            "npv_replacement_eur": self.npv_replacement_eur,
+            "npv_additive_eur": self.npv_additive_eur,
+            "payback_yr": self.payback_yr,
+        }
+        return pd.DataFrame({k: np.ravel(v) for k, v in cols.items()})
+
+
+def sweep(
+    p: ReferenceParams | None = None,
+    *,
+    ghi_kwh_m2: ArrayLike | None = None,
+    area_ha_per_yr: ArrayLike | None = None,
+    alpha: float = ALPHA,
+    idle_kwh_per_yr: float = IDLE_POWER_W * HOURS_PER_YEAR / WH_PER_KWH,
+    wind_kwh_per_yr: float = 0.0,
+    throughput_mode: Literal["energy", "min"] = "energy",
+) -> EnvelopeResult:
+    """Evaluate the envelope over the GHI × farm-size grid (fig:f21).
+
+    Parameters
+    ----------
+    p : ReferenceParams, optional
+        The design (scalar fields; default the reference). Its farm size is replaced by the
+        area axis; the PV area, prices, rate and horizon are its own.
+    ghi_kwh_m2, area_ha_per_yr : array_like, optional
+        The axes (default: 60 linear GHI values 800–2300, 60 log areas 1–1000).
+    alpha : float
+        Harvest coefficient of eq:harvest (default 0.169).
+    idle_kwh_per_yr : float
+        Idle load over the year (default 50 W × 8760 h = 438 kWh; 234 kWh is the
+        off-season-only alternative of D-33). [kWh/yr]
+    wind_kwh_per_yr : float
+        Annual wind harvest added to every cell (default 0: eq:harvest is PV only; 876 kWh
+        is D-33's alternative). [kWh/yr]
+    throughput_mode : {"energy", "min"}
+        Passed to the screening call (energy per decare does not depend on it).
+    """
+    p = params.reference() if p is None else p
+    e_ha = energy_kwh_per_ha(p, throughput_mode)
+    ghi = ghi_axis() if ghi_kwh_m2 is None else check_positive("ghi_kwh_m2", ghi_kwh_m2)
+    area = (
+        area_axis()
+        if area_ha_per_yr is None
+        else check_positive("area_ha_per_yr", area_ha_per_yr, unit="ha/yr")
+    )
+    if ghi.ndim != 1 or area.ndim != 1:
+        raise ParameterError("ghi_kwh_m2 and area_ha_per_yr must be 1-d axes")
+    wind = float(check_nonnegative("wind_kwh_per_yr", wind_kwh_per_yr, unit="kWh/yr"))
+    harvest = annual_harvest_kwh(ghi[:, None], p.pv_area_m2, alpha) + wind
+    demand = annual_demand_kwh(area[None, :], e_ha, idle_kwh_per_yr)
+    surplus = harvest - demand
+    grid = np.maximum(demand - harvest, 0.0)
+    # The economics broadcast over the farm-size axis and the grid import of every cell.
+    cells = p.replace(farm_area_ha_per_yr=area[None, :])
+    npv_rep = economics.npv_replacement_eur(cells, grid_kwh_per_yr=grid)
+    npv_add = economics.npv_additive_eur(cells, grid_kwh_per_yr=grid)
+    payback = economics.discounted_payback_yr(cells, frame="replacement", grid_kwh_per_yr=grid)
+    shape = (ghi.size, area.size)
+    return EnvelopeResult(
+        ghi_kwh_m2=ghi,
+        area_ha_per_yr=area,
+        alpha=float(alpha),
+        energy_kwh_per_ha=e_ha,
+        idle_kwh_per_yr=float(idle_kwh_per_yr),
+        harvest_kwh=harvest,
+        demand_kwh=demand,
+        surplus_kwh=surplus,
+        grid_kwh=grid,
+        grid_share=grid / np.broadcast_to(demand, shape),
+        npv_replacement_eur=np.broadcast_to(npv_rep, shape),
+        npv_additive_eur=np.broadcast_to(npv_add, shape),
+        payback_yr=np.broadcast_to(payback, shape),
+    )
+
+
+def site_points(
+    p: ReferenceParams | None = None,
+    *,
+    area_ha_per_yr: float = SITE_AREA_HA_PER_YR,
+    alpha: float = ALPHA,
+    idle_kwh_per_yr: float = IDLE_POWER_W * HOURS_PER_YEAR / WH_PER_KWH,
+) -> pd.DataFrame:
+    """The bundled climate sites placed in the envelope at their published annual GHI.
+
+    Returns
+    -------
+    DataFrame
+        Index ``site_id``; columns ``name``, ``ghi_kwh_m2``, ``area_ha_per_yr``,
+        ``harvest_kwh``, ``demand_kwh``, ``surplus_kwh``, ``energy_positive``.
+    """
+    from ctlib.energy import site_table
+
+    p = params.reference() if p is None else p
+    sites = site_table().set_index("site_id")
+    ghi = sites["published_ghi_kwh_m2"].to_numpy(float)
+    harvest = annual_harvest_kwh(ghi, p.pv_area_m2, alpha)
+    demand = annual_demand_kwh(area_ha_per_yr, energy_kwh_per_ha(p), idle_kwh_per_yr)
+    surplus = harvest - demand
+    return pd.DataFrame(
+        {
+            "name": sites["name"],
+            "ghi_kwh_m2": ghi,
+            "area_ha_per_yr": float(area_ha_per_yr),
+            "harvest_kwh": harvest,
+            "demand_kwh": float(demand),
+            "surplus_kwh": surplus,
+            "energy_positive": surplus >= 0,
+        },
+        index=sites.index,
+    )
