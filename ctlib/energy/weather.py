@@ -204,3 +204,19 @@ def check_weather(weather: Weather) -> Weather:
     check_in_range("weather.wind_m_s", weather.wind_m_s, 0.0, 80.0)
     check_in_range("weather.temp_air_c", weather.temp_air_c, -80.0, 70.0)
     return weather
+
+
+def clear_sky_clipping_share(site: Site, seed: int | np.random.Generator | None = None) -> float:
+    """Share of the clearness-scaled irradiance that the Haurwitz cap removes [-].
+
+    ``1 − Σ GHI / Σ Kt·G_ET·cloud`` for the same draws as :func:`synthesise`: the cap cuts the
+    upper tail of the cloud factor, most where the clearness index is high, which is why the
+    synthesised year falls below ``Σ Kt·G_ET`` at clear sites.
+    """
+    rng = _generator(site.seed if seed is None else seed)
+    day, hour, month = calendar()
+    cz = cos_zenith(site.lat_deg, day, hour)
+    cloud = 2.0 * rng.beta(4.0, 4.0, size=HOURS_PER_YEAR)
+    raw = np.asarray(site.kt)[month - 1] * extraterrestrial_horizontal_w_m2(day, cz) * cloud
+    capped = np.minimum(raw, haurwitz_ghi_w_m2(cz))
+    return float(1.0 - capped.sum() / raw.sum())
