@@ -40,7 +40,9 @@ from ctlib.validation import check_in_range, check_nonnegative, check_positive
 
 __all__ = [
     "ANGLES_DEG",
+    "CLASS_COLORS",
     "PAPER_BUDGET",
+    "PLAN_COLORS",
     "SHAPE_CLASSES",
     "BestPlan",
     "StripGrid",
@@ -70,6 +72,17 @@ PAPER_BUDGET: dict[str, float] = {
     "setup_h_per_field": 0.5,  # bringing both modules to a field [h]
     "setup_h_per_piece": 0.05,  # one Anchor placement [h]
     "transit_speed_m_per_h": 6000.0,  # road speed between fields [m/h]
+}
+
+#: Colours of the strip-plan drawings (fig:f10): field green, cable lay red.
+PLAN_COLORS: dict[str, str] = {"outline": "#009E73", "piece": "#009E73", "cable_lay": "#D62728"}
+#: One colour per corpus class (fig:f9), colour-blind-safe.
+CLASS_COLORS: dict[str, str] = {
+    "rectangle": "#0072B2",
+    "L_shape": "#56B4E9",
+    "irregular_convex": "#E69F00",
+    "irregular_concave": "#D55E00",
+    "real_shape": "#CC79A7",
 }
 
 Geoms = NDArray[np.object_]
@@ -263,7 +276,8 @@ class StripPlan:
     rounds: NDArray[np.int64]
     """Rounds per piece, ceil(x-extent / w). [-]"""
     cable_lay: MultiLineString
-    """Band mid-line across each piece, in the field's frame (the lines of fig:f10)."""
+    """Mid-line across each piece along the band (length = x-extent), in the field's frame
+    (the lines of fig:f10; the carriage mid-line path of fig:f12)."""
 
     @property
     def n_pieces(self) -> int:
@@ -307,9 +321,11 @@ def plan(
     rot = _rotate(geoms, np.array([angle]))
     pcs = _decompose(rot, np.array([span]))
     pb = shapely.bounds(pcs.geoms)
+    # drawn along the middle of each piece's own y-range, so short pieces at a band's edge
+    # get their line on the piece rather than on the band's centre line
+    mid_y = 0.5 * (pb[:, 1] + pb[:, 3])
     lines = [
-        LineString([(x0, y), (x1, y)])
-        for x0, x1, y in zip(pb[:, 0], pb[:, 2], pcs.band_mid_y_m, strict=True)
+        LineString([(x0, y), (x1, y)]) for x0, x1, y in zip(pb[:, 0], pb[:, 2], mid_y, strict=True)
     ]
     # Rotate pieces and lines back about the same centroid (the field's).
     cx, cy = shapely.get_coordinates(shapely.centroid(geoms))[0]
