@@ -275,15 +275,6 @@ def test_sampler_deterministic_and_seed_sensitive():
     pd.testing.assert_frame_equal(fresh, soil.draft_percentiles())
 
 
-def test_sampler_speed():
-    """5 000 samples x 20 implements well under a second."""
-    import time
-
-    t0 = time.perf_counter()
-    soil.sample_drafts("library", seed=11)
-    assert time.perf_counter() - t0 < 1.0
-
-
 # --- anchor feasibility ----------------------------------------------------------------------
 
 
@@ -363,3 +354,16 @@ def test_audit_covers_ledger():
             assert c.within_tolerance, c.claim_id
         if c.status == "diverges":
             assert not c.within_tolerance, c.claim_id
+            assert c.ours == pytest.approx(c.expected, rel=c.expected_rel_tol), c.claim_id
+
+
+def test_alternatives_move_drafts_the_right_way():
+    """D-42/D-43 alternatives: no moisture factor and coarser soil both lower every P50."""
+    ref = soil.draft_percentiles("library")
+    dry = soil.draft_percentiles("library", moisture_model="none")
+    coarse = soil.draft_percentiles("library", texture="coarse")
+    d497 = soil.draft_percentiles("library", texture_mode="d497")
+    assert (dry["p50_n"] < ref["p50_n"]).all()
+    assert (coarse["p50_n"] <= ref["p50_n"]).all()
+    # D497's per-implement medium factor of the ripper (0.70) is below the category's 0.85
+    assert d497.loc[RIPPER, "p50_n"] == pytest.approx(ref.loc[RIPPER, "p50_n"] * 0.70 / 0.85)

@@ -3,8 +3,8 @@
 >>> from ctlib import soil
 >>> round(float(soil.draft_n("narrow_ripper_1shank", 2.0)))      # T* = 15 cm, θ = 0.20
 2973
->>> soil.draft_percentiles("violin").loc["narrow_sweep_1p5m", "p90_n"].round()
-7307.0
+>>> round(float(soil.draft_percentiles("violin").loc["narrow_sweep_1p5m", "p90_n"]))
+7307
 
 Modules: :mod:`~ctlib.soil.library` (bundled tables, pairing, texture factors),
 :mod:`~ctlib.soil.draft` (eq:d497 and the moisture factor), :mod:`~ctlib.soil.sampler`
