@@ -78,6 +78,7 @@ __all__ = [
     "FARM_SIZES_HA_PER_YR",
     "FRAMES",
     "RATES",
+    "RATE_COLORS",
     "CashFlow",
     "annual_cash_flow",
     "annuity_factor",
@@ -89,6 +90,7 @@ __all__ = [
     "capex_from_items_eur",
     "capital_recovery_factor",
     "cash_flow_by_year_eur",
+    "cumulative_discounted_position_eur",
     "diesel_lcoe_eur_per_ha",
     "discounted_payback_yr",
     "farm_size_table",
@@ -112,6 +114,10 @@ FRAMES: tuple[str, ...] = ("replacement", "additive")
 FARM_SIZES_HA_PER_YR: tuple[float, ...] = (1.0, 5.0, 10.0, 25.0, 50.0, 100.0)
 #: Discount rates of tab:npv-farmsize. [1/yr]
 RATES: tuple[float, ...] = (0.05, 0.08, 0.12)
+
+#: Line colours of the three discount rates in the farm-size figures (Okabe-Ito; the reference
+#: rate takes the CableTract green of ``plotting.COLORS``).
+RATE_COLORS: dict[float, str] = {0.05: "#56B4E9", 0.08: "#009E73", 0.12: "#D55E00"}
 
 HA_PER_DECARE = 0.1
 WH_PER_KWH = 1000.0
@@ -420,8 +426,11 @@ def annual_cash_flow(
     maint_ct = -p.cabletract_maintenance_frac * p.capex_eur
     grid_eur = 0.0 - p.grid_price_eur_kwh * grid  # 0.0 - x avoids a printed "-0"
     cable = 0.0 - np.asarray(p.cable_replacement_eur_per_yr, dtype=float)
-    fuel, maint_d, maint_ct, grid_eur, cable = np.broadcast_arrays(
-        *(np.asarray(x, dtype=float) for x in (fuel, maint_d, maint_ct, grid_eur, cable))
+    # Every line takes the full broadcast shape of the parameters (and the grid import).
+    shape = np.broadcast_shapes(p.shape, grid.shape)
+    fuel, maint_d, maint_ct, grid_eur, cable = (
+        np.broadcast_to(np.asarray(x, dtype=float), shape)
+        for x in (fuel, maint_d, maint_ct, grid_eur, cable)
     )
     net = fuel + maint_d + maint_ct + grid_eur + cable
     return CashFlow(
@@ -581,7 +590,7 @@ def lcoe_eur_per_ha(params: ReferenceParams, *, grid_kwh_per_yr: ArrayLike = 0.0
         + p.grid_price_eur_kwh * grid
         + p.cable_replacement_eur_per_yr
     )
-    return annual / p.farm_area_ha_per_yr
+    return np.broadcast_to(annual / p.farm_area_ha_per_yr, np.broadcast_shapes(p.shape, grid.shape))
 
 
 def diesel_lcoe_eur_per_ha(params: ReferenceParams) -> Array:
@@ -591,7 +600,7 @@ def diesel_lcoe_eur_per_ha(params: ReferenceParams) -> Array:
     crf = capital_recovery_factor(p.discount_rate, p.horizon_yr)
     fuel = p.diesel_l_per_decare / HA_PER_DECARE * p.farm_area_ha_per_yr * p.diesel_price_eur_l
     annual = p.diesel_tractor_eur * crf + p.diesel_maintenance_frac * p.diesel_tractor_eur + fuel
-    return annual / p.farm_area_ha_per_yr
+    return np.broadcast_to(annual / p.farm_area_ha_per_yr, p.shape)
 
 
 def cash_flow_by_year_eur(
@@ -621,6 +630,27 @@ def cash_flow_by_year_eur(
     years = np.arange(int(h) + 1, dtype=float)
     flows = np.where(years >= 1, s[..., None], -delta[..., None])
     return flows - np.where(years == year_b[..., None], pack[..., None], 0.0)
+
+
+def cumulative_discounted_position_eur(
+    params: ReferenceParams,
+    *,
+    frame: Frame = "replacement",
+    grid_kwh_per_yr: ArrayLike = 0.0,
+    additive_keeps_diesel_maintenance: bool = True,
+) -> Array:
+    """Cumulative discounted cash position at the end of each year 0..H (last axis):
+    ``Σ_{t<=n} F_t (1 + r)^-t`` of :func:`cash_flow_by_year_eur`, battery replacement included.
+    The last entry is the NPV. [EUR]"""
+    flows = cash_flow_by_year_eur(
+        params,
+        frame=frame,
+        grid_kwh_per_yr=grid_kwh_per_yr,
+        additive_keeps_diesel_maintenance=additive_keeps_diesel_maintenance,
+    )
+    years = np.arange(flows.shape[-1], dtype=float)
+    r = _rate(params.discount_rate, "discount_rate")
+    return np.cumsum(flows * (1.0 + r[..., None]) ** (-years), axis=-1)
 
 
 def farm_size_table(

@@ -370,3 +370,34 @@ def test_data_files_have_sources():
     assert set(tor["tag"]) <= {"paper", "chosen", "orig"}
     assert eco.cable_replacement_lines() == {"steel": 60.0, "dyneema": 180.0}
     assert isinstance(eco.farm_size_table(), pd.DataFrame)
+
+
+def test_cumulative_position_runs_from_minus_delta_to_npv():
+    pos = eco.cumulative_discounted_position_eur(REF)
+    assert pos.shape == (16,)
+    assert pos[0] == pytest.approx(-870.0)
+    assert pos[-1] == pytest.approx(float(eco.npv_replacement_eur(REF)))
+    assert pos[1] < 0 < pos[2]  # payback 1.30 yr lies in year 2
+    assert pos[8] < pos[7]  # the battery replacement
+
+
+@pytest.mark.parametrize(
+    "func",
+    [
+        eco.npv_replacement_eur,
+        eco.npv_additive_eur,
+        eco.discounted_payback_yr,
+        eco.breakeven_farm_area_ha_per_yr,
+        eco.lcoe_eur_per_ha,
+        lambda q: eco.annual_cash_flow(q).net_saving_eur_per_yr,
+    ],
+)
+def test_model_functions_broadcast_and_stay_finite(func):
+    q = REF.replace(
+        farm_area_ha_per_yr=np.array([1.0, 25.0, 100.0])[:, None, None],
+        discount_rate=np.array([0.05, 0.12])[None, :, None],
+        diesel_price_eur_l=np.array([0.8, 1.4, 1.8, 2.2])[None, None, :],
+    )
+    out = func(q)
+    assert np.shape(out) == (3, 2, 4)
+    assert np.isfinite(out).all()
