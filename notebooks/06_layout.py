@@ -32,6 +32,7 @@ overrides = {}
 check_reference = True
 
 # %% tags=["hide-input"]
+import json
 import logging
 
 import numpy as np
@@ -39,12 +40,14 @@ import pandas as pd
 
 from ctlib import fields_io, layout, params, plotting, report, screening
 from ctlib.audit import layout as audit_layout
+from ctlib.data import data_path
 
 # the five corpus repairs are tabulated below rather than printed as log lines
 logging.getLogger("ctlib.fields_io").addHandler(logging.NullHandler())
 logging.getLogger("ctlib.fields_io").propagate = False
 
 plotting.apply_style()
+pd.set_option("display.max_colwidth", None)
 p = params.reference(**overrides)
 check_reference = check_reference and not p.overrides()
 span_m = float(p.span_m)
@@ -80,7 +83,10 @@ report.glue_many(
         "valid_ha": fields["area_ha"].sum(),
         "mean_ha": fields["nominal_area_ha"].mean(),
         "n_repaired": len(repairs),
-        "n_holes_drawn": 15,
+        "n_holes_drawn": sum(
+            len(f["geometry"]["coordinates"]) - 1
+            for f in json.loads(data_path(fields_io.CORPUS_FILE).read_text())["features"]
+        ),
         "n_holes_kept": int(sum(len(getattr(g, "interiors", [])) for g in fields["geometry"])),
         "span_m": span_m,
         "n_angles": len(layout.ANGLES_DEG),
@@ -420,9 +426,9 @@ _ = ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=3)
 # {glue:text}`setup_h:.2f` h of setup and {glue:text}`travel_h:.2f` h on the road. Setup is
 # {glue:text}`setup_share_pct:.1f` % of the total; operation exceeds setup
 # {glue:text}`op_to_setup:.1f` times and travel {glue:text}`op_to_travel:.0f` times. So the
-# paper's conclusion holds on its own terms: a system with zero setup time would finish the
-# farm only {glue:text}`zero_setup_gain_pct:.1f` % sooner, while anything that speeds up the
-# pulling pays back almost one for one.
+# paper's conclusion holds on its own terms: a system with zero setup time would gain only
+# {glue:text}`zero_setup_gain_pct:.1f` % more area in the same hours, while anything that
+# speeds up the pulling pays back almost one for one.
 #
 # Charged round by round, the picture shifts. The {glue:text}`farm_rounds` rounds need
 # {glue:text}`round_op_h:.0f` h of operation and {glue:text}`round_setup_h:.0f` h of setup,

@@ -91,6 +91,11 @@ report.glue_many(
         "carr_max_ex": ex["carriage_pct"].max(),
         "red_min_corpus": season["area_reduction_pct"].min(),
         "red_median_corpus": season["area_reduction_pct"].median(),
+        "red_min_field": season["area_reduction_pct"].idxmin(),
+        "red_min_class": fields.loc[season["area_reduction_pct"].idxmin(), "shape_class"].replace(
+            "_", " "
+        ),
+        "red_min_ha": season.loc[season["area_reduction_pct"].idxmin(), "area_m2"] / 1e4,
         "strip_carriage_pct": per_strip["carriage_pct"].iloc[0],
         "strip_red_pct": per_strip["area_reduction_pct"].iloc[0],
         "strip_width_m": p.strip_width_m,
@@ -165,8 +170,9 @@ report.format_table(
 # {glue:text}`carr_min_ex:.2f` – {glue:text}`carr_max_ex:.2f` % of the soil against the
 # tractor's 50 %: a reduction of compacted area of **{glue:text}`red_min_ex:.1f` –
 # {glue:text}`red_max_ex:.1f` %**. Over the whole corpus the smallest reduction is
-# {glue:text}`red_min_corpus:.1f` %, on the small irregular fields where the path is long for
-# the area. The contact-energy index falls from {glue:text}`tractor_index:,.0f` to
+# {glue:text}`red_min_corpus:.1f` %, on {glue:text}`red_min_field`, a
+# {glue:text}`red_min_ha:.2f` ha {glue:text}`red_min_class` field: on small irregular fields
+# the bands overhang the outline and the carriage path is long for the area. The contact-energy index falls from {glue:text}`tractor_index:,.0f` to
 # {glue:text}`carriage_index:,.1f` kPa² m², **{glue:text}`index_ratio:.1f` times less** on
 # every field: the {glue:text}`pressure_ratio:.2f` times lower mean pressure, squared
 # ({glue:text}`pressure_ratio_sq:.1f`), times the {glue:text}`area_ratio:.1f` times smaller
@@ -196,7 +202,7 @@ report.format_table(
     },
 )
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Where each vehicle runs on the three example fields: the tractor's passes at its 1.8 m gauge (red) against the carriage's path along the middle of each planner band (green). The titles give the season's compacted fraction of each.", "name": "fig-compaction-maps"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Where each vehicle runs on the three example fields: the tractor's passes at its 1.8 m gauge (red) against the carriage's path along each piece of the 50 m planner bands at θ = 0 (green). The titles give the season's compacted fraction of each.", "name": "fig-compaction-maps"}}
 fig, axes = plotting.figure("row", 1, 3)
 for ax, fid in zip(axes, examples, strict=True):
     geom = fields.loc[fid, "geometry"]
