@@ -35,23 +35,23 @@ farm-size x discount-rate grid, a Monte Carlo sample or an envelope grid is one 
 >>> economics.npv_replacement_eur(grid).round(0).tolist()
 [[261.0, 124.0, 10.0], [17525.0, 14360.0, 11338.0]]
 
-Public interface (used by the uncertainty, envelope and variant chapters)
--------------------------------------------------------------------------
+**Public interface** (used by the uncertainty, envelope, variant and competitor chapters).
+Every model function returns arrays of the broadcast shape of the parameters and
+``grid_kwh_per_yr``:
+
 ``capex_from_items_eur(params)``
-    Itemised capex [EUR].
-``annual_cash_flow(params, *, grid_kwh_per_yr=0.0, frame="replacement",
-additive_keeps_diesel_maintenance=True)``
-    :class:`CashFlow` of the annual lines and ``net_saving_eur_per_yr`` [EUR/yr].
-``npv_replacement_eur(params, *, grid_kwh_per_yr=0.0)``,
+    Itemised capex. [EUR]
+``annual_cash_flow(params, *, grid_kwh_per_yr=0.0, frame="replacement", additive_keeps_diesel_maintenance=True)``
+    :class:`CashFlow` of the annual lines and ``net_saving_eur_per_yr``. [EUR/yr]
+``npv_replacement_eur(params, *, grid_kwh_per_yr=0.0)``
+    Replacement-frame NPV (calls :func:`npv_eur`). [EUR]
 ``npv_additive_eur(params, *, grid_kwh_per_yr=0.0, keeps_diesel_maintenance=True)``
-    NPV of the two purchase frames [EUR] (both call :func:`npv_eur`).
-``discounted_payback_yr(params, *, frame="replacement", grid_kwh_per_yr=0.0,
-additive_keeps_diesel_maintenance=True)``
-    Discounted payback [yr].
-``breakeven_farm_area_ha_per_yr(params, *, frame="additive", grid_kwh_per_yr=0.0,
-additive_keeps_diesel_maintenance=True)``
-    Annual area at which the NPV is zero [ha/yr].
-``tornado(params=None, drivers=None)``
+    Additive-frame NPV (calls :func:`npv_eur`). [EUR]
+``discounted_payback_yr(params, *, frame="replacement", grid_kwh_per_yr=0.0, additive_keeps_diesel_maintenance=True)``
+    Discounted payback of the capital at risk. [yr]
+``breakeven_farm_area_ha_per_yr(params, *, frame="additive", grid_kwh_per_yr=0.0, additive_keeps_diesel_maintenance=True)``
+    Annual area at which the NPV is zero. [ha/yr]
+``tornado(params=None, drivers=None, *, grid_kwh_per_yr=0.0)``
     One-at-a-time NPV sensitivity over the drivers of ``data/tornado_drivers.csv``.
 
 The residual grid energy ``grid_kwh_per_yr`` is an argument rather than a parameter because it

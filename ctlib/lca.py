@@ -18,14 +18,13 @@ parameter set; the CableTract battery and PV quantities follow the parameters ``
 >>> {k: round(float(v.total_kg_per_ha_yr), 1) for k, v in r.items()}
 {'cabletract': 14.6, 'diesel_tractor': 32.5, 'electric_tractor': 22.9}
 
-Public interface
-----------------
+**Public interface**:
+
 ``inventory()``, ``factors()``
     The bundled bill of materials and factors.
 ``embodied_kg_co2e(vehicle, params=None, *, quantities=None)``
     Embodied emissions of one vehicle [kg CO₂e].
-``life_cycle_co2(params, *, ev_grid_kwh_per_ha=None, cabletract_grid_kwh_per_ha=None,
-quantities=None, include_replacement_pack=False)``
+``life_cycle_co2(params, *, ev_grid_kwh_per_ha=None, cabletract_grid_kwh_per_ha=None, quantities=None, include_replacement_pack=False)``
     :class:`VehicleCO2` per vehicle (embodied, operational and total per hectare-year).
 ``life_cycle_table(params, **kwargs)``
     The same as a DataFrame (tab:lca).
