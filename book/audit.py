@@ -50,12 +50,14 @@ report.glue_many(
 # diverge for a documented reason and {glue:text}`n_not_numeric` are not numeric.
 
 # %% tags=["hide-input"]
-summary = frame.pivot_table(index="chapter", columns="status", values="claim_id",
-                            aggfunc="count", fill_value=0)
+summary = frame.pivot_table(
+    index="chapter", columns="status", values="claim_id", aggfunc="count", fill_value=0
+)
 summary
 
 # %% [markdown]
 # ## Every checked claim
+
 
 # %% tags=["hide-input"]
 def _num(v: float | None) -> str:
