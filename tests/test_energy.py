@@ -397,3 +397,15 @@ def test_weather_check_rejects_short_series():
     )
     with pytest.raises(ParameterError, match="8760"):
         analysis.daily_decares(bad)
+
+
+def test_ludhiana_shortfall_explained():
+    """Ludhiana's −10 %: its monthly Kt imply less than published, the cap removes more."""
+    s = sites.load_site("Ludhiana_IN")
+    implied = weather.clearness_scaled_annual_kwh_m2(s)
+    share = weather.clear_sky_clipping_share(s)
+    assert implied < s.published_ghi_kwh_m2
+    synth = weather.site_weather("Ludhiana_IN").annual_ghi_kwh_m2
+    # the cloud factor has mean 1, so synthesised ≈ implied × (1 − clipped share)
+    assert synth == pytest.approx(implied * (1 - share), rel=0.01)
+    assert share > weather.clear_sky_clipping_share(sites.load_site("Beauce_FR"))

@@ -220,3 +220,12 @@ def clear_sky_clipping_share(site: Site, seed: int | np.random.Generator | None 
     raw = np.asarray(site.kt)[month - 1] * extraterrestrial_horizontal_w_m2(day, cz) * cloud
     capped = np.minimum(raw, haurwitz_ghi_w_m2(cz))
     return float(1.0 - capped.sum() / raw.sum())
+
+
+def clearness_scaled_annual_kwh_m2(site: Site) -> float:
+    """Annual ``Σ K_t · G_ET`` [kWh/m²/yr]: the year the monthly clearness indices imply before
+    the cloud factor and the clear-sky cap (the cloud factor has mean 1)."""
+    day, hour, month = calendar()
+    cz = cos_zenith(site.lat_deg, day, hour)
+    g_et = extraterrestrial_horizontal_w_m2(day, cz)
+    return float((np.asarray(site.kt)[month - 1] * g_et).sum() / 1e3)
