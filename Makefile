@@ -12,7 +12,7 @@ PYTEST := $(BIN)/python -m pytest
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
 .DEFAULT_GOAL := help
-.PHONY: help env book html pdf sys-deps test unit lint format nbval book-check studies baseline nb bench clean page
+.PHONY: help env book html pdf sys-deps test unit lint format nbval book-check studies atlas baseline nb bench clean page
 
 help: ## list the targets
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/' | awk -F'\t' '{printf "  make %-10s %s\n", $$1, $$2}'
@@ -26,7 +26,7 @@ $(STAMP): pyproject.toml
 
 env: $(STAMP) ## create the virtual environment in .venv (once)
 
-book: env ## execute every notebook, build the HTML report (and the PDF if xelatex is present)
+book: env atlas ## execute every notebook, build the HTML report (and the PDF if xelatex is present)
 	rm -rf _build/.jupyter_cache _build/jupyter_execute
 	$(JB) build . --builder html -W -n --keep-going
 	@echo "HTML report: _build/html/index.html"
@@ -69,6 +69,9 @@ test: lint unit book-check nbval ## everything CI runs: lint, unit tests, clean 
 
 studies: env ## papermill runs of the study matrices in studies/*.yaml -> _build/studies/
 	$(BIN)/python -m ctlib.studies studies/*.yaml --out _build/studies
+
+atlas: env ## execute the site atlas (studies/site_atlas.yaml) into book/atlas/generated/ for the book
+	$(BIN)/python -m ctlib.energy.atlas studies/site_atlas.yaml --out book/atlas/generated
 
 baseline: env ## re-execute notebooks (NB=...) and store their outputs as nbval baselines
 	$(BIN)/python -m ctlib.studies baseline $(NB)

@@ -5,7 +5,7 @@ copyright: "2026"
 logo: ""
 only_build_toc_files: true
 exclude_patterns:
-  - "**/*.ipynb"
+  - "notebooks/*.ipynb"
   - ".venv/**"
   - "_build/**"
   - ".pytest_cache/**"
@@ -24,6 +24,9 @@ execute:
   # make book wipes the cache first, so every build re-executes every notebook against the
   # current ctlib; the PDF build after it then reuses the executed notebooks.
   execute_notebooks: cache
+  # the site-atlas pages are notebooks executed by `make atlas` (papermill); render them as they are
+  exclude_patterns:
+    - "book/atlas/generated/*.ipynb"
   timeout: 600
   allow_errors: false
   stderr_output: remove-warn

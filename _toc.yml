@@ -5,6 +5,10 @@ parts:
   - caption: Model chapters
     chapters:
       - glob: notebooks/*
+  - caption: Site atlas
+    chapters:
+      - file: book/atlas/index
+      - glob: book/atlas/generated/*
   - caption: Audit and reproducibility
     chapters:
       - file: book/audit
