@@ -76,7 +76,17 @@ DRAFT_BIN_EDGES_N = np.linspace(1500.0, 4500.0, 11)
 
 #: Bundled problem tables by key.
 PROBLEM_FILES = {"A": "uncertainty_problem_a.csv", "B": "uncertainty_problem_b.csv"}
-_COLUMNS = ("name", "lower", "upper", "unit", "kind", "paper_named", "description", "source")
+_COLUMNS = (
+    "name",
+    "label",
+    "lower",
+    "upper",
+    "unit",
+    "kind",
+    "paper_named",
+    "description",
+    "source",
+)
 _KINDS = ("parameter", "drivetrain_component")
 
 
@@ -139,7 +149,7 @@ class UncertainProblem:
     """Independent uniform parameters of an uncertainty study (SALib's problem, plus units).
 
     Build it with :func:`problem` rather than directly. ``table`` holds one row per parameter
-    in sampling order with columns ``name, lower, upper, unit, kind, paper_named,
+    in sampling order with columns ``name, label, lower, upper, unit, kind, paper_named,
     description, source``. Parameters of kind ``drivetrain_component`` are not fields of the
     reference set; :meth:`to_params` multiplies them into ``eta_effective``.
     """
@@ -151,6 +161,11 @@ class UncertainProblem:
     def names(self) -> list[str]:
         """Parameter names in sampling order."""
         return list(self.table["name"])
+
+    @property
+    def labels(self) -> dict[str, str]:
+        """Short readable label of each parameter (for figures), keyed by name."""
+        return dict(zip(self.table["name"], self.table["label"], strict=True))
 
     @property
     def num_vars(self) -> int:
