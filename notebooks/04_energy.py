@@ -93,6 +93,8 @@ report.glue_many(
         "dev_max_five": max(abs(dev_pct[s]) for s in ids if s != "Ludhiana_IN"),
         "dev_ludhiana": dev_pct["Ludhiana_IN"],
         "clip_ludhiana": clip_pct["Ludhiana_IN"],
+        "kt_year_ludhiana": weather.clearness_scaled_annual_kwh_m2(site["Ludhiana_IN"]),
+        "published_ludhiana": site["Ludhiana_IN"].published_ghi_kwh_m2,
         "clip_konya": clip_pct["Konya_TR"],
         "clip_beauce": clip_pct["Beauce_FR"],
         "p50_low": min(p50.values()),
@@ -149,8 +151,9 @@ report.glue_many(
 # synthetic year described below. Five sites come within {glue:text}`dev_max_five:.1f` %;
 # Ludhiana comes out {glue:text}`dev_ludhiana:.1f` %, as in the paper. The paper puts this down
 # to latitude, but São Paulo lies closer to the equator and matches. Two things add up instead:
-# the bundled monthly clearness indices of Ludhiana (with its monsoon months) already imply
-# less than the published total, and the clear-sky cap of the synthesiser removes
+# the bundled monthly clearness indices of Ludhiana (with its monsoon months) imply only
+# {glue:text}`kt_year_ludhiana:,.0f` kWh/m² before any clipping, short of the published
+# {glue:text}`published_ludhiana:,.0f`, and the clear-sky cap of the synthesiser removes
 # {glue:text}`clip_ludhiana:.1f` % of the clearness-scaled irradiance there, as it does at the
 # other clear-sky site, Konya ({glue:text}`clip_konya:.1f` %), against
 # {glue:text}`clip_beauce:.1f` % in cloudy Beauce.
