@@ -137,7 +137,7 @@ parameter_table("economic")
 # {glue:text}`strip_width_m:.1f` m strip, so a decare needs {glue:text}`rounds_per_decare:.2f`
 # rounds. The mechanical work of a round has three parts (eq:pass of the paper):
 #
-# $$E_\text{mech,round} = F_d L + F_i L + F_s W .$$
+# $$E_\text{round} = (F_d + F_i)\,L + F_s\,W .$$
 #
 # The draft term pays for cutting the soil, {glue:text}`work_draft_kj:.1f` kJ
 # ({glue:text}`share_draft_pct:.1f` %); the transport term charges the carriage and cable drag
