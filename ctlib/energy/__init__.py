@@ -3,12 +3,12 @@
 Paper sec:energy (sec:sites, sec:synth, sec:pvwindbat, sec:phase3-findings) and eq:harvest;
 spec models §8–§10. The modules:
 
-* :mod:`~ctlib.energy.sites` — the climate sites of ``data/sites.csv``;
-* :mod:`~ctlib.energy.weather` — the deterministic hourly synthesiser;
-* :mod:`~ctlib.energy.tmy` — the same :class:`Weather` from a real typical-year file;
-* :mod:`~ctlib.energy.pv`, :mod:`~ctlib.energy.wind` — harvest;
-* :mod:`~ctlib.energy.battery` — duty load and the vectorised dispatch;
-* :mod:`~ctlib.energy.analysis` — fig:f6–f8, tab:phase3-pcts and the harvest fit α.
+* ``ctlib.energy.sites`` — the climate sites of ``data/sites.csv``;
+* ``ctlib.energy.weather`` — the deterministic hourly synthesiser;
+* ``ctlib.energy.tmy`` — the same ``Weather`` from a real typical-year file;
+* ``ctlib.energy.pv``, ``ctlib.energy.wind`` — harvest;
+* ``ctlib.energy.battery`` — duty load and the vectorised dispatch;
+* ``ctlib.energy.analysis`` — fig:f6–f8, tab:phase3-pcts and the harvest fit α.
 
 ``harvest_alpha()`` is the entry point of the envelope chapter.
 """

@@ -1,10 +1,10 @@
 """Energy analyses of the hourly model (paper sec:phase3-findings, eq:harvest; spec models §10).
 
-* :func:`daily_decares` — decares a day the harvest alone would cover (fig:f6, tab:phase3-pcts);
-* :func:`brightest_window` and :func:`simulate_window` — each site's best week (fig:f7);
-* :func:`grid_hours_sweep` — annual grid hours over PV area × battery size for many sites in
+* ``daily_decares`` — decares a day the harvest alone would cover (fig:f6, tab:phase3-pcts);
+* ``brightest_window`` and ``simulate_window`` — each site's best week (fig:f7);
+* ``grid_hours_sweep`` — annual grid hours over PV area × battery size for many sites in
   one dispatch pass (fig:f8);
-* :func:`harvest_alpha` — the linear harvest coefficient α of the envelope (eq:harvest).
+* ``harvest_alpha`` — the linear harvest coefficient α of the envelope (eq:harvest).
 """
 
 from __future__ import annotations
@@ -73,7 +73,7 @@ def harvest_w(weather: Weather, pv_area_m2: ArrayLike = REFERENCE_PV_AREA_M2) ->
 def net_power_w(weather: Weather, pv_area_m2: ArrayLike = REFERENCE_PV_AREA_M2, **load) -> NDArray:
     """Hourly harvest minus duty load [W], shape ``(8760, *np.shape(pv_area_m2))``.
 
-    ``load`` is passed to :func:`ctlib.energy.battery.duty_load_w`.
+    ``load`` is passed to ``ctlib.energy.battery.duty_load_w``.
     """
     area = np.asarray(pv_area_m2, dtype=float)
     demand = duty_load_w(weather.hour, weather.day_of_year, **load)

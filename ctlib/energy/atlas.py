@@ -1,8 +1,8 @@
 """The site atlas: one executed site-report page per site, for the book.
 
 ``studies/site_atlas.yaml`` lists the sites (a ``data/sites.csv`` row or a typical-year
-file each); ``studies/site_report.py`` is the page template. :func:`build_atlas` runs the
-study matrix with papermill (through :mod:`ctlib.studies`) and writes each executed notebook,
+file each); ``studies/site_report.py`` is the page template. ``build_atlas`` runs the
+study matrix with papermill (through ``ctlib.studies``) and writes each executed notebook,
 titled with its site's name and labelled ``atlas-<site>``, into the book's atlas folder
 (git-ignored, rebuilt by ``make atlas`` before every ``make book``). The book renders these
 notebooks without executing them again.

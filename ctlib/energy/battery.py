@@ -78,7 +78,7 @@ def duty_load_w(
 
 @dataclass(frozen=True)
 class DispatchResult:
-    """Outcome of :func:`dispatch`; per-cell totals, and hourly series if recorded.
+    """Outcome of ``dispatch``; per-cell totals, and hourly series if recorded.
 
     Attributes
     ----------
@@ -130,7 +130,7 @@ def dispatch(
 
     Parameters
     ----------
-    net_w : array_like, shape (hours, *scenarios)
+    net_w : array_like, shape (hours, ...)
         Harvest minus load [W] in each hour; hours on the first axis.
     capacity_wh : array_like
         Battery capacity [Wh]; broadcasts against ``net_w.shape[1:]``.

@@ -1,6 +1,6 @@
 """Panels of the energy figures (fig:f6–f8), shared by the chapter and the site atlas.
 
-Each function draws one panel on a given axes in the book's style (:mod:`ctlib.plotting`);
+Each function draws one panel on a given axes in the book's style (``ctlib.plotting``);
 the notebooks arrange the panels and write the captions.
 """
 
@@ -90,7 +90,7 @@ def week_panel(
 
 
 def week_legend_handles(ax: Axes, right: Axes) -> tuple[list, list]:
-    """Handles and labels of a :func:`week_panel` (both axes), for one figure legend."""
+    """Handles and labels of a ``week_panel`` (both axes), for one figure legend."""
     handles, labels = ax.get_legend_handles_labels()
     h2, l2 = right.get_legend_handles_labels()
     return handles + h2, labels + l2

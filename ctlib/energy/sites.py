@@ -3,7 +3,7 @@
 Each site is one row of ``data/sites.csv``: location, climate label, the published annual
 global horizontal irradiation with its source, and twelve monthly values each of the
 clearness index, the mean wind speed and the mean air temperature. A user adds a site by
-adding a row; :func:`load_site` validates it.
+adding a row; ``load_site`` validates it.
 """
 
 from __future__ import annotations
@@ -156,13 +156,13 @@ def _row_to_site(row: pd.Series) -> Site:
 
 @cache
 def load_site(site_id: str) -> Site:
-    """The validated :class:`Site` of ``site_id`` from ``data/sites.csv``.
+    """The validated ``Site`` of ``site_id`` from ``data/sites.csv``.
 
     Raises
     ------
-    ParameterError
+    ctlib.errors.ParameterError
         If the id is not in the library (the message lists the known ids).
-    DataFileError
+    ctlib.errors.DataFileError
         If a value of the row is missing or out of range (named by column).
     """
     frame = _table()

@@ -1,9 +1,9 @@
 """Real typical-year weather files: EPW and PVGIS TMY (CSV or JSON) via ``pvlib.iotools``.
 
-The reader returns the same :class:`~ctlib.energy.weather.Weather` as the synthesiser, so the
+The reader returns the same ``ctlib.energy.weather.Weather`` as the synthesiser, so the
 PV, wind and battery models run unchanged on measured-climate years. Files are checked at the
 boundary: a file that is not a full hourly year, has gaps (missing hours or missing values)
-or holds unphysical values raises :class:`~ctlib.errors.DataFileError` naming the file, the
+or holds unphysical values raises ``ctlib.errors.DataFileError`` naming the file, the
 column and the first offending time.
 
 Conventions: the rows are ordered by (month, day, hour) on a non-leap calendar (a 29 February
@@ -77,7 +77,7 @@ def _read(path: Path, fmt: str) -> tuple[pd.DataFrame, dict, int]:
 def read_typical_year(
     path: str | Path, fmt: str | None = None, site_id: str | None = None
 ) -> Weather:
-    """Read a typical-year file into an hourly :class:`Weather` (8 760 rows).
+    """Read a typical-year file into an hourly ``Weather`` (8 760 rows).
 
     Parameters
     ----------
@@ -90,7 +90,7 @@ def read_typical_year(
 
     Raises
     ------
-    DataFileError
+    ctlib.errors.DataFileError
         If the file is missing, unreadable, not one full hourly year (8 760 or 8 784 rows,
         no repeated or missing hours), has missing values in GHI, air temperature or wind
         speed, or values outside the physical ranges.

@@ -6,7 +6,7 @@ monthly clearness index scales the extraterrestrial horizontal irradiance, a
 ``2·Beta(4, 4)`` cloud factor perturbs each hour and the Haurwitz clear-sky irradiance caps
 it; wind speed is Weibull (k = 2) with the monthly mean; air temperature is the monthly mean
 plus a 5 K sinusoid peaking at 14:00. Real typical-year files give the same
-:class:`Weather` object (see :mod:`ctlib.energy.tmy`).
+``Weather`` object (see ``ctlib.energy.tmy``).
 """
 
 from __future__ import annotations
@@ -131,7 +131,7 @@ def haurwitz_ghi_w_m2(cos_z: ArrayLike) -> NDArray[np.float64]:
     """Haurwitz (1945) clear-sky global horizontal irradiance [W/m²], 0 with the sun down.
 
     ``G_cs = 1098 cos z exp(−0.057 / cos z)``, the constant of the original study (spec
-    models §8); :func:`pvlib.clearsky.haurwitz` uses 0.059, which is 0.2 % lower with the
+    models §8); ``pvlib.clearsky.haurwitz`` uses 0.059, which is 0.2 % lower with the
     sun overhead (a test checks the two agree up to that factor).
     """
     cz = np.asarray(cos_z, dtype=float)
@@ -192,7 +192,7 @@ def site_weather(site_id: str) -> Weather:
 
 
 def check_weather(weather: Weather) -> Weather:
-    """Check a :class:`Weather` (length 8 760, finite, physical ranges); return it."""
+    """Check a ``Weather`` (length 8 760, finite, physical ranges); return it."""
     for name in ("ghi_w_m2", "wind_m_s", "temp_air_c"):
         values = getattr(weather, name)
         if np.shape(values) != (HOURS_PER_YEAR,):
@@ -209,7 +209,7 @@ def check_weather(weather: Weather) -> Weather:
 def clear_sky_clipping_share(site: Site, seed: int | np.random.Generator | None = None) -> float:
     """Share of the clearness-scaled irradiance that the Haurwitz cap removes [-].
 
-    ``1 − Σ GHI / Σ Kt·G_ET·cloud`` for the same draws as :func:`synthesise`: the cap cuts the
+    ``1 − Σ GHI / Σ Kt·G_ET·cloud`` for the same draws as ``synthesise``: the cap cuts the
     upper tail of the cloud factor, most where the clearness index is high, which is why the
     synthesised year falls below ``Σ Kt·G_ET`` at clear sites.
     """
