@@ -93,6 +93,7 @@ __all__ = [
     "cumulative_discounted_position_eur",
     "diesel_lcoe_eur_per_ha",
     "discounted_payback_yr",
+    "farm_area_for_payback_ha_per_yr",
     "farm_size_table",
     "lcoe_eur_per_ha",
     "npv_additive_eur",
@@ -101,6 +102,7 @@ __all__ = [
     "npv_replacement_eur",
     "payback_yr",
     "present_value_eur",
+    "reference_with_itemised_capex",
     "tornado",
     "tornado_drivers",
 ]
@@ -340,6 +342,21 @@ def capex_from_items_eur(params: ReferenceParams) -> Array:
     )
 
 
+def reference_with_itemised_capex(**overrides: object) -> ReferenceParams:
+    """The reference parameter set with overrides, keeping ``capex_eur`` equal to the bill.
+
+    :func:`ctlib.params.reference` treats ``capex_eur`` as an input of its own (so a sample or a
+    variant can set it directly). When a capex item (Main Unit, Anchor, battery price or size,
+    PV price or area, wind turbine, install) is overridden and ``capex_eur`` is not, this sets
+    ``capex_eur`` to the new itemised sum, so that the NPV follows the changed item; the
+    economics notebook builds its parameter set this way.
+    """
+    p = reference(**overrides)
+    if "capex_eur" not in overrides and any(k in CAPEX_ITEMS for k in overrides):
+        p = p.replace(capex_eur=capex_from_items_eur(p))
+    return p
+
+
 def battery_pack_eur(params: ReferenceParams) -> Array:
     """Price of one battery pack, ``c_bat E_bat`` (3 420 EUR), charged again at replacement. [EUR]"""
     return np.asarray(params.battery_eur_per_kwh * params.battery_wh / WH_PER_KWH, dtype=float)
@@ -571,6 +588,72 @@ def breakeven_farm_area_ha_per_yr(
     with np.errstate(divide="ignore", invalid="ignore"):
         a_star = np.where(slope > 0, -npv_at_zero / np.where(slope > 0, slope, 1.0), np.inf)
     a_star = np.where((slope <= 0) & (npv_at_zero >= 0), 0.0, a_star)
+    return np.maximum(a_star, 0.0)
+
+
+def farm_area_for_payback_ha_per_yr(
+    params: ReferenceParams,
+    payback_yr: ArrayLike,
+    *,
+    frame: Frame = "replacement",
+    grid_kwh_per_yr: ArrayLike = 0.0,
+    additive_keeps_diesel_maintenance: bool = True,
+) -> Array:
+    """Annual area at which the discounted payback equals ``payback_yr`` (≈37.2 ha/yr for one
+    year at the reference; decision D-34).
+
+    Inverts :func:`payback_yr` in closed form: with ``n - 1 = floor(T)`` and ``f = T - (n - 1)``
+    the payback is T when ``S = Δ / (AF(r, n - 1) + f (1 + r)^-n)``, and S is linear in the area
+    at ``L_ha p_d`` per hectare. The payback falls as the area grows, so any larger farm pays
+    back sooner.
+
+    Parameters
+    ----------
+    params : ReferenceParams
+        Parameter set (its ``farm_area_ha_per_yr`` is not used).
+    payback_yr : array_like
+        Target payback, in (0, horizon]. [yr]
+
+    Returns
+    -------
+    numpy.ndarray
+        Area [ha/yr]; 0 if even the smallest farm pays back within ``payback_yr`` (or nothing
+        is at risk), ``inf`` if no area does (no diesel saving per hectare).
+    """
+    p = params
+    target = check_in_range("payback_yr", payback_yr, 0.0, None, lower_inclusive=False, unit="yr")
+    horizon = np.asarray(p.horizon_yr, dtype=float)
+    if np.any(target > horizon):
+        raise ParameterError(
+            f"payback_yr: value {float(np.max(target)):g} yr is beyond the horizon "
+            f"({float(np.min(horizon)):g} yr); the payback is only defined within it"
+        )
+    r = _rate(p.discount_rate, "discount_rate")
+    whole = np.floor(target)
+    frac = target - whole
+    small = np.abs(r) < _SMALL_RATE
+    r_safe = np.where(small, 1.0, r)
+    af_whole = np.where(small, whole, (1.0 - (1.0 + r_safe) ** (-whole)) / r_safe)
+    saving_needed = capex_at_risk_eur(p, frame) / (af_whole + frac * (1.0 + r) ** (-(whole + 1.0)))
+    cf = annual_cash_flow(
+        p,
+        grid_kwh_per_yr=grid_kwh_per_yr,
+        frame=frame,
+        additive_keeps_diesel_maintenance=additive_keeps_diesel_maintenance,
+    )
+    per_ha = p.diesel_l_per_decare / HA_PER_DECARE * p.diesel_price_eur_l
+    per_ha, saving_needed, net, area = np.broadcast_arrays(
+        np.asarray(per_ha, dtype=float),
+        saving_needed,
+        cf.net_saving_eur_per_yr,
+        np.asarray(p.farm_area_ha_per_yr, dtype=float),
+    )
+    saving_at_zero = net - per_ha * area
+    with np.errstate(divide="ignore", invalid="ignore"):
+        a_star = np.where(
+            per_ha > 0, (saving_needed - saving_at_zero) / np.where(per_ha > 0, per_ha, 1.0), np.inf
+        )
+    a_star = np.where((per_ha <= 0) & (saving_at_zero >= saving_needed), 0.0, a_star)
     return np.maximum(a_star, 0.0)
 
 

@@ -36,7 +36,7 @@ from ctlib import audit, economics, lca, params, plotting, report, screening
 from ctlib.audit import economics as audit_economics
 
 plotting.apply_style()
-p = params.reference(**overrides)
+p = economics.reference_with_itemised_capex(**overrides)
 check_reference = check_reference and not p.overrides()
 
 cf = economics.annual_cash_flow(p)
@@ -74,9 +74,7 @@ tor = economics.tornado(p)
 flips = tor.index[tor["crosses_zero"]].tolist()
 
 # Farm size from which the discounted payback drops below one year (decision D-34).
-fine_areas = np.round(np.arange(1.0, 200.0, 0.1), 1)
-fine_payback = economics.discounted_payback_yr(p.replace(farm_area_ha_per_yr=fine_areas))
-area_payback_1yr = float(fine_areas[fine_payback < 1.0].min())
+area_payback_1yr = float(economics.farm_area_for_payback_ha_per_yr(p, 1.0))
 
 inv = lca.inventory()
 inv_ct = inv[inv["vehicle"] == "cabletract"].set_index("item")

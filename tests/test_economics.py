@@ -401,3 +401,34 @@ def test_model_functions_broadcast_and_stay_finite(func):
     out = func(q)
     assert np.shape(out) == (3, 2, 4)
     assert np.isfinite(out).all()
+
+
+def test_reference_with_itemised_capex_follows_the_items():
+    assert eco.reference_with_itemised_capex().capex_eur == 35870
+    q = eco.reference_with_itemised_capex(main_unit_eur=21360)
+    assert q.capex_eur == 35870 + 3560
+    assert eco.npv_replacement_eur(q) == pytest.approx(-1203.7, abs=0.05)
+    # an explicit capex wins; parameters outside the bill leave it alone
+    assert (
+        eco.reference_with_itemised_capex(main_unit_eur=21360, capex_eur=30000).capex_eur == 30000
+    )
+    assert eco.reference_with_itemised_capex(farm_area_ha_per_yr=50).capex_eur == 35870
+
+
+def test_farm_area_for_payback_inverts_the_payback():
+    """D-34: payback below one year from about 37 ha/yr; exact inverse at any target."""
+    a1 = float(eco.farm_area_for_payback_ha_per_yr(REF, 1.0))
+    assert a1 == pytest.approx((870 * 1.08 - 315.2) / 16.8, rel=1e-12)
+    targets = np.array([0.5, 1.0, 1.3, 2.02, 3.06])
+    areas = eco.farm_area_for_payback_ha_per_yr(REF, targets)
+    back = eco.discounted_payback_yr(REF.replace(farm_area_ha_per_yr=areas))
+    np.testing.assert_allclose(back, targets, rtol=1e-9)
+    assert np.all(np.diff(areas) < 0)
+    assert eco.farm_area_for_payback_ha_per_yr(REF.replace(diesel_tractor_eur=45000), 1.0) == 0.0
+    assert eco.farm_area_for_payback_ha_per_yr(REF.replace(discount_rate=0.0), 2.0) == (
+        pytest.approx((870 / 2 - 315.2) / 16.8)
+    )
+    with pytest.raises(ParameterError, match="payback_yr"):
+        eco.farm_area_for_payback_ha_per_yr(REF, 20.0)
+    with pytest.raises(ParameterError, match="payback_yr"):
+        eco.farm_area_for_payback_ha_per_yr(REF, 0.0)
