@@ -61,3 +61,27 @@ def test_title_page_rejects_other_notebooks(tmp_path):
     src = _fake_report(tmp_path / "in.ipynb", "x", "y", glue=False)
     with pytest.raises(DataFileError, match="not a site report"):
         atlas.title_page(src, tmp_path / "out.ipynb")
+
+
+@pytest.mark.slow
+def test_site_report_runs_on_a_typical_year_file(tmp_path):
+    """A user's own site: the template executed on an EPW file the test writes."""
+    from test_energy_tmy import write_epw
+
+    from ctlib.energy import weather
+
+    epw = tmp_path / "my_farm.epw"
+    write_epw(epw, weather.site_weather("Beauce_FR"))
+    out = studies.execute(
+        ROOT / "studies/site_report.py",
+        tmp_path,
+        {"site": "My farm", "tmy_file": str(epw), "check_reference": False},
+        name="my_farm",
+    )
+    values = studies.glued_values(out)
+    assert values["site_name"] == "My farm"
+    assert "my_farm.epw" in values["source"]
+    # same hours as the synthetic Beauce year, so the same grid hours
+    assert values["grid_hours"] == 1650 and values["min_grid_hours"] == 889
+    page = atlas.title_page(out, tmp_path / "page.ipynb")
+    assert nbformat.read(page, as_version=4).cells[0].source.startswith("(atlas-my-farm)=")
