@@ -49,6 +49,7 @@ ids = sites.site_ids()
 site = {s: sites.load_site(s) for s in ids}
 wx = {s: weather.site_weather(s) for s in ids}
 names = {s: site[s].name for s in ids}
+rows = pd.Index([names[s].split(",")[0] for s in ids], name="site")  # table rows: place names
 
 ghi = {s: wx[s].annual_ghi_kwh_m2 for s in ids}
 dev_pct = {s: 100 * (ghi[s] / site[s].published_ghi_kwh_m2 - 1) for s in ids}
@@ -168,7 +169,7 @@ tab_sites = pd.DataFrame(
         "synthesised GHI [kWh/m²/yr]": [ghi[s] for s in ids],
         "deviation [%]": [dev_pct[s] for s in ids],
     },
-    index=pd.Index([names[s] for s in ids], name="site"),
+    index=rows,
 )
 report.format_table(
     tab_sites,
@@ -263,7 +264,7 @@ tab_pcts = pd.DataFrame(
             "{:.1f} / {:.1f} / {:.1f}".format(*audit_energy.PAPER_PCTS[s]) for s in ids
         ],
     },
-    index=pd.Index([names[s] for s in ids], name="site [decares/day]"),
+    index=rows.rename("site [decares/day]"),
 )
 report.format_table(tab_pcts, {"P10": "{:.1f}", "P50": "{:.1f}", "P90": "{:.1f}"})
 
@@ -331,7 +332,7 @@ tab_grid = pd.DataFrame(
         "grid hours at 15 m², 9 kWh": [star[s] for s in ids],
         "minimum over the sweep [h]": [min_grid[s] for s in ids],
     },
-    index=pd.Index([names[s] for s in ids], name="site"),
+    index=rows,
 )
 report.format_table(
     tab_grid,
@@ -355,7 +356,7 @@ report.format_table(
 # %% tags=["hide-input"]
 tab_alpha = pd.DataFrame(
     {"α [-]": [fit.per_site[s] for s in ids]},
-    index=pd.Index([names[s] for s in ids], name="site"),
+    index=rows,
 )
 report.format_table(tab_alpha, {"α [-]": "{:.4f}"})
 
