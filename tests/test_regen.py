@@ -72,3 +72,24 @@ def test_bad_inputs(kwargs, match):
     args = {"slope_rad": 0.1, "distance_m": 50.0} | kwargs
     with pytest.raises(ParameterError, match=match):
         regen.regen_energy_j(**args)
+
+
+@given(grade=st.floats(6.5, 60.0), d=st.floats(1.0, 500.0))
+def test_slope_for_regen_inverts_eq_regen(grade, d):
+    theta = regen.grade_to_slope_rad(grade)
+    e = regen.regen_energy_j(theta, d)
+    assert regen.slope_for_regen_rad(e, d) == pytest.approx(theta, rel=1e-9)
+
+
+def test_slope_for_regen_limits():
+    # zero energy maps to the threshold slope atan(mu_r)
+    assert regen.slope_for_regen_rad(0.0, 50.0) == pytest.approx(np.arctan(0.06))
+    with pytest.raises(ParameterError, match="energy_j"):
+        regen.slope_for_regen_rad(1e9, 50.0)
+
+
+def test_credit_energy_of_the_reference_round():
+    # 124.4 kJ of work per round: 0.50 -> 0.518 saves 8.6 kJ of battery energy
+    e = regen.credit_energy_j(124.4e3, 0.50, 0.518)
+    assert e == pytest.approx(124.4e3 * (2 - 1 / 0.518))
+    assert regen.credit_energy_j(1e3, 0.5, 0.5) == 0.0

@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ctlib.errors import ParameterError
 from ctlib.physics.cables import GRAVITY_M_S2
 from ctlib.physics.motor import KMH_PER_MS
 from ctlib.validation import check_in_range, check_nonnegative, check_positive, check_unit_interval
@@ -19,11 +20,13 @@ __all__ = [
     "CARRIAGE_MASS_KG",
     "REGEN_EFFICIENCY",
     "ROLLING_RESISTANCE",
+    "credit_energy_j",
     "grade_to_slope_rad",
     "kinetic_energy_j",
     "regen_energy_j",
     "regen_threshold_grade_pct",
     "return_leg_balance",
+    "slope_for_regen_rad",
 ]
 
 #: Conversion efficiency of the four-quadrant drive when regenerating (eq:regen). [-]
@@ -160,4 +163,77 @@ def kinetic_energy_j(mass_kg: ArrayLike, speed_kmh: ArrayLike) -> NDArray[np.flo
     m = check_positive("mass_kg", mass_kg, unit="kg")
     v = check_nonnegative("speed_kmh", speed_kmh, unit="km/h") / KMH_PER_MS
     out = 0.5 * m * v**2
+    return float(out) if np.ndim(out) == 0 else out
+
+
+def slope_for_regen_rad(
+    energy_j: ArrayLike,
+    distance_m: ArrayLike,
+    mass_kg: ArrayLike = CARRIAGE_MASS_KG,
+    regen_efficiency: ArrayLike = REGEN_EFFICIENCY,
+    rolling_resistance: ArrayLike = ROLLING_RESISTANCE,
+) -> NDArray[np.float64] | float:
+    """Downhill slope at which eq:regen returns a given energy (its inverse for E > 0).
+
+    With r = E / (eta_r m g d), sin theta - mu_r cos theta = r has the solution
+    theta = atan(mu_r) + asin(r / sqrt(1 + mu_r**2)).
+
+    Parameters
+    ----------
+    energy_j : array_like
+        Energy to recover on the leg, >= 0. [J]
+    distance_m : array_like
+        Return-leg length, > 0. [m]
+    mass_kg, regen_efficiency, rolling_resistance : array_like
+        As in :func:`return_leg_balance`.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        theta. [rad]
+
+    Raises
+    ------
+    ParameterError
+        If the energy exceeds what even a vertical drop could return.
+    """
+    e = check_nonnegative("energy_j", energy_j, unit="J")
+    d = check_positive("distance_m", distance_m, unit="m")
+    m = check_positive("mass_kg", mass_kg, unit="kg")
+    eta = check_unit_interval("regen_efficiency", regen_efficiency)
+    mu = check_nonnegative("rolling_resistance", rolling_resistance)
+    r = e / (eta * m * GRAVITY_M_S2 * d) / np.sqrt(1 + mu**2)
+    if np.any(r > 1):
+        raise ParameterError(
+            f"energy_j: {float(np.max(e)):g} J cannot be recovered over {float(np.min(d)):g} m; "
+            "the allowed range is [0, eta_r m g d sqrt(1 + mu_r^2)]"
+        )
+    out = np.arctan(mu) + np.arcsin(r)
+    return float(out) if np.ndim(out) == 0 else out
+
+
+def credit_energy_j(
+    work_j: ArrayLike, eta_one_way: ArrayLike, eta_effective: ArrayLike
+) -> NDArray[np.float64] | float:
+    """Battery energy the effective-efficiency credit saves on a given mechanical work.
+
+    W / eta_one_way - W / eta_effective: what the four-quadrant credit of the energy budget
+    (decision D-03) is worth per round, to compare with what eq:regen can deliver.
+
+    Parameters
+    ----------
+    work_j : array_like
+        Mechanical work, >= 0. [J]
+    eta_one_way, eta_effective : array_like
+        One-way and effective drivetrain efficiencies, in (0, 1]. [-]
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Energy saved. [J]
+    """
+    w = check_nonnegative("work_j", work_j, unit="J")
+    eta = check_unit_interval("eta_one_way", eta_one_way)
+    eff = check_unit_interval("eta_effective", eta_effective)
+    out = w / eta - w / eff
     return float(out) if np.ndim(out) == 0 else out
