@@ -83,5 +83,7 @@ def test_site_report_runs_on_a_typical_year_file(tmp_path):
     assert "my_farm.epw" in values["source"]
     # same hours as the synthetic Beauce year, so the same grid hours
     assert values["grid_hours"] == 1650 and values["min_grid_hours"] == 889
-    page = atlas.title_page(out, tmp_path / "page.ipynb")
-    assert nbformat.read(page, as_version=4).cells[0].source.startswith("(atlas-my-farm)=")
+    page = nbformat.read(atlas.title_page(out, tmp_path / "page.ipynb"), as_version=4)
+    assert page.cells[0].source.startswith("(atlas-my-farm)=")
+    hidden = [c for c in page.cells if "remove-cell" in c.metadata.get("tags", [])]
+    assert {"parameters", "injected-parameters"} <= {t for c in hidden for t in c.metadata.tags}

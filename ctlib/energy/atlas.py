@@ -34,7 +34,8 @@ def _label(site: str) -> str:
 
 
 def title_page(executed: str | Path, out: str | Path) -> Path:
-    """Copy an executed site report to ``out``, its title replaced by the site's name.
+    """Copy an executed site report to ``out``, its title replaced by the site's name and its
+    parameter cells hidden.
 
     The site id and name are read from the notebook's glued ``site_id`` and ``site_name``.
     """
@@ -52,6 +53,10 @@ def title_page(executed: str | Path, out: str | Path) -> Path:
     first.source = _TITLE.sub(
         f"({_label(str(values['site_id']))})=\n# {values['site_name']}", first.source, count=1
     )
+    for cell in nb.cells:  # the page shows results, not the papermill parameters
+        tags = cell.metadata.get("tags", [])
+        if {"parameters", "injected-parameters"} & set(tags) and "remove-cell" not in tags:
+            cell.metadata["tags"] = [*tags, "remove-cell"]
     out = Path(out)
     nbformat.write(nb, out)
     return out
