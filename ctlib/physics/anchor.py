@@ -87,7 +87,7 @@ def _capacity_table() -> pd.DataFrame:
     if bad.any():
         row = table.loc[bad.idxmax()]
         raise DataFileError(
-            f"{CAPACITY_FILE}: {row['id']}: capacity_n = {row['capacity_n']!r}; "
+            f"{CAPACITY_FILE}: {row['id']}: capacity_n = {row['capacity_n']}; "
             "a positive number of newtons is required"
         )
     table["capacity_n"] = values.astype(float)

@@ -107,7 +107,7 @@ def _table() -> pd.DataFrame:
         if bad.any():
             row = table.loc[bad.idxmax()]
             raise DataFileError(
-                f"{CABLE_FILE}: {row['id']}: {col} = {row[col]!r}; a positive number is required"
+                f"{CABLE_FILE}: {row['id']}: {col} = {row[col]}; a positive number is required"
             )
         table[col] = values.astype(float)
     if DESIGN_CABLE not in set(table["id"]):

@@ -39,9 +39,10 @@ FIG_F1_CLEARANCE_M = 0.3
 #: Sag limit of fig:f1, support height minus clearance. [m]
 FIG_F1_SAG_LIMIT_M = FIG_F1_SUPPORT_HEIGHT_M - FIG_F1_CLEARANCE_M
 
-# Number of bisection halvings of the inverse solver: the bracket shrinks by 2**-200, far
-# below double precision, so the loop always ends at the root to machine accuracy.
-_BISECTIONS = 200
+# Bisection halvings of the inverse solver. The bracket [0, 4 s/L] is at most a factor
+# ~2 s/L / ln(s/L) wider than the root, so 2**-80 leaves it at machine accuracy for any sag
+# below 1e4 spans (far beyond any cable that clears the ground).
+_BISECTIONS = 80
 
 
 def _inputs(
@@ -83,14 +84,20 @@ def load_parameter(
     return _out(w * span / (2 * t))
 
 
-def _sag_over_half_span(u: NDArray[np.float64]) -> NDArray[np.float64]:
-    # (cosh u - 1) / u written as 2 sinh^2(u/2) / u; below u = 1e-3 its series
-    # u/2 (1 + u^2/12) is exact to double precision and keeps tiny weights from underflowing.
-    # The removable singularity at u = 0 (weightless cable) is its limit 0.
+def _sag_ratio(u: NDArray[np.float64]) -> NDArray[np.float64]:
+    # Exact over parabolic sag, 2 (cosh u - 1) / u^2 = 4 sinh^2(u/2) / u^2 (>= 1). Below
+    # u = 1e-3 its series 1 + u^2/12 is exact to double precision, which also covers the
+    # removable singularity at u = 0 (weightless cable) and tiny weights that would underflow.
     small = u < 1e-3
-    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
-        g = 2 * np.sinh(u / 2) ** 2 / np.where(small, 1.0, u)
-    return np.where(small, 0.5 * u * (1 + u**2 / 12), g)
+    safe = np.where(small, 1.0, u)
+    with np.errstate(over="ignore"):
+        ratio = (2 * np.sinh(safe / 2) / safe) ** 2
+    return np.where(small, 1 + u**2 / 12, ratio)
+
+
+def _sag_over_half_span(u: NDArray[np.float64]) -> NDArray[np.float64]:
+    # s / (L/2) = (cosh u - 1) / u as a function of u = L / (2a): the inverse solver's map
+    return 0.5 * u * _sag_ratio(u)
 
 
 def sag_exact_m(
@@ -98,9 +105,10 @@ def sag_exact_m(
 ) -> NDArray[np.float64] | float:
     """Exact midspan sag of the catenary.
 
-    Implements eq:sag-exact, s = a (cosh(L / 2a) - 1) with a = T_h / w, evaluated as
-    (L/2) (cosh u - 1) / u so that ``w = 0`` gives exactly 0. A sag too large for double
-    precision comes back as ``inf`` (a cable that slack touches the ground anyway).
+    Implements eq:sag-exact, s = a (cosh(L / 2a) - 1) with a = T_h / w, evaluated as the
+    parabolic sag w L**2 / (8 T_h) times the ratio 2 (cosh u - 1) / u**2, so that ``w = 0``
+    gives exactly 0. A sag too large for double precision comes back as ``inf`` (a cable
+    that slack lies on the ground anyway).
 
     Parameters
     ----------
@@ -118,7 +126,9 @@ def sag_exact_m(
     """
     t, w, span = _inputs(tension_h_n, weight_n_per_m, span_m)
     u = w * span / (2 * t)
-    return _out(span / 2 * _sag_over_half_span(u))
+    # parabolic sag times the exact/parabolic ratio: never below the parabola, 0 for w = 0
+    with np.errstate(invalid="ignore"):
+        return _out(w * span**2 / (8 * t) * _sag_ratio(u))
 
 
 def sag_parabolic_m(
@@ -167,9 +177,9 @@ def catenary_height_m(
     x = np.abs(check_finite("x_m", x_m))
     t = check_positive("tension_h_n", tension_h_n, unit="N")
     w = check_nonnegative("weight_n_per_m", weight_n_per_m, unit="N/m")
-    # y = x * g(u') with u' = w x / T_h and g the same stable (cosh - 1)/u as the sag
+    # y = (w x^2 / 2 T_h) times the same exact/parabolic ratio, with u' = w x / T_h
     u = w * x / t
-    return _out(x * _sag_over_half_span(u))
+    return _out(w * x**2 / (2 * t) * _sag_ratio(u))
 
 
 def arc_length_m(

@@ -51,7 +51,7 @@ def _table() -> pd.DataFrame:
         row = table.loc[bad.idxmax()]
         raise DataFileError(
             f"{DRIVETRAIN_FILE}: {row['preset']}/{row['component_id']}: efficiency "
-            f"{row['efficiency']!r} outside the allowed range (0, 1]"
+            f"{row['efficiency']} outside the allowed range (0, 1]"
         )
     table["efficiency"] = eff.astype(float)
     for preset in PRESETS:

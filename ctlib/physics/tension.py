@@ -199,7 +199,10 @@ def tension_balance(
     f_d, w_eff, span, budget, h_p = np.broadcast_arrays(f_d, w_eff, span, budget, h_p)
     t_d = np.maximum(f_d, _MIN_TENSION_N)
     sag_bound = np.asarray(sag_exact_m(t_d, w_eff, span)) > budget
-    t_sag = np.asarray(tension_for_sag_n(budget, w_eff, span))
+    # the inverse catenary is solved only where the sag, not the draft, sets the tension
+    t_sag = np.array(t_d, dtype=float)
+    if sag_bound.any():
+        t_sag[sag_bound] = tension_for_sag_n(budget[sag_bound], w_eff[sag_bound], span[sag_bound])
     t_h_anchor = np.where(sag_bound, t_sag, t_d)
     t_h_winch = np.where(sag_bound, t_sag + f_d, t_d)
     vertical = 0.5 * w_eff * span
