@@ -55,6 +55,7 @@ fit = energy.harvest_alpha()
 capacity = envelope.single_unit_capacity_ha_per_yr(p)
 alt_idle = envelope.sweep(p, alpha=alpha, idle_kwh_per_yr=234.0).summary()
 alt_wind = envelope.sweep(p, alpha=alpha, idle_kwh_per_yr=234.0, wind_kwh_per_yr=876.0).summary()
+alt_sites = envelope.site_points(p, alpha=alpha, idle_kwh_per_yr=234.0)
 cash = economics.annual_cash_flow(p)
 delta = float(economics.capex_at_risk_eur(p))
 maint_saving = float(
@@ -108,6 +109,8 @@ report.glue_many(
         "n_sites_positive": int(sites["energy_positive"].sum()),
         "alt_idle_energy_pos": alt_idle["energy_positive_pct"],
         "alt_wind_energy_pos": alt_wind["energy_positive_pct"],
+        "alt_beauce_surplus": alt_sites.loc["Beauce_FR", "surplus_kwh"],
+        "alt_ludhiana_surplus": alt_sites.loc["Ludhiana_IN", "surplus_kwh"],
         "horizon": p.horizon_yr,
         "rate_pct": 100 * p.discount_rate,
         "diesel_price": p.diesel_price_eur_l,
@@ -284,7 +287,9 @@ report.format_table(
 # charged all year; counting it only outside the working season (234 kWh) raises the
 # energy-positive share to {glue:text}`alt_idle_energy_pos:.2f` %, and adding the wind
 # turbine's flat yield (876 kWh a year) on top raises it to
-# {glue:text}`alt_wind_energy_pos:.1f` %. Both are available as parameters of this chapter
+# {glue:text}`alt_wind_energy_pos:.1f` %; with the smaller idle load the site surpluses at 25 ha
+# become {glue:text}`alt_beauce_surplus:+,.0f` kWh (Beauce) to {glue:text}`alt_ludhiana_surplus:+,.0f`
+# kWh (Ludhiana). Both are available as parameters of this chapter
 # (`idle_kwh_per_yr`, `wind_kwh_per_yr`). None of them changes the money side, which is
 # insensitive to small amounts of grid energy.
 #
