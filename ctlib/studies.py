@@ -107,8 +107,9 @@ def baseline(path: str | Path) -> Path:
     NotebookClient(
         nb, timeout=900, kernel_name=KERNEL, resources={"metadata": {"path": str(path.parent)}}
     ).execute()
-    for cell in nb.cells:
+    for index, cell in enumerate(nb.cells):
         cell.metadata.pop("execution", None)
+        cell.id = f"cell-{index:03d}"  # stable ids: the baseline changes only with its outputs
     nb.metadata.setdefault("jupytext", {})["formats"] = "ipynb,py:percent"
     nb.metadata.pop("widgets", None)
     out = path.with_suffix(".ipynb")
