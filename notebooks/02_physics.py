@@ -355,7 +355,7 @@ ax.annotate(
     color=plotting.COLORS["limit"],
     fontsize=9,
 )
-plotting.mark_reference(ax, t50 / 1e3, sag_limit_m, f"{t50:.0f} N at 50 m")
+plotting.mark_reference(ax, t50 / 1e3, sag_limit_m, f"{t50:.0f} N at {p.span_m:.0f} m")
 plotting.mark_reference(ax, t100 / 1e3, sag_limit_m, f"{t100:.0f} N at 100 m")
 ax.set_xscale("log")
 ax.set_yscale("log")

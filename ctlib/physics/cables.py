@@ -138,7 +138,7 @@ def cable(cable_id: str = DESIGN_CABLE) -> Cable:
 
     Raises
     ------
-    ParameterError
+    ctlib.errors.ParameterError
         Unknown id (the message lists the known ones).
     """
     table = _table()

@@ -155,7 +155,7 @@ def effective_efficiency(
 
     Raises
     ------
-    ParameterError
+    ctlib.errors.ParameterError
         If the credited efficiency would exceed 1.
     """
     eta = check_unit_interval("eta_one_way", eta_one_way)

@@ -194,7 +194,7 @@ def slope_for_regen_rad(
 
     Raises
     ------
-    ParameterError
+    ctlib.errors.ParameterError
         If the energy exceeds what even a vertical drop could return.
     """
     e = check_nonnegative("energy_j", energy_j, unit="J")
