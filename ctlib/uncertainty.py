@@ -19,7 +19,7 @@ Sobol design costs a few milliseconds.
 
 >>> from ctlib import uncertainty
 >>> mc = uncertainty.monte_carlo()                 # n = 1000, seed 20260407, problem A
->>> [round(v, 2) for v in mc.percentiles("throughput")]
+>>> mc.percentiles("throughput").round(2).tolist()
 [5.09, 10.18, 20.66]
 """
 

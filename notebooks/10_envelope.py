@@ -262,7 +262,9 @@ _ = ax_a.grid(False)
 # can be sold as an off-grid machine at all, not that it never needs a plug.
 
 # %% tags=["hide-input"]
-site_table = sites[["name", "ghi_kwh_m2", "harvest_kwh", "demand_kwh", "surplus_kwh"]]
+site_table = sites[["name", "ghi_kwh_m2", "harvest_kwh", "demand_kwh", "surplus_kwh"]].sort_values(
+    "surplus_kwh", ascending=False
+)
 report.format_table(
     site_table.set_index("name"),
     {
