@@ -377,7 +377,8 @@ _ = ax.legend(ncol=3, fontsize=7.5, loc="lower left")
 # {glue:text}`carried_n:.0f` N of the carriage's weight, smeared along the span (spec
 # decision D-24). The extra weight moves the regime boundary to
 # **{glue:text}`thr_f2_n:.0f` N of draft**, so {glue:text}`sag_bound_tools` operate
-# sag-bound there, while with the bare rope and the 0.5 m budget of the sag figure only drafts
+# sag-bound there, while with the bare rope and the {glue:text}`sag_limit_m:.1f` m budget of the
+# sag figure only drafts
 # below {glue:text}`thr_f1_n:.0f` N would (decision D-25 keeps both readings). At the reference
 # P50 of {glue:text}`draft_ref_n:.0f` N the Anchor sees {glue:text}`t_anchor_p50_n:.1f` N,
 # the cable leaves it {glue:text}`angle_p50_deg:.1f`° below horizontal, and
