@@ -214,7 +214,7 @@ _ = ax.legend(loc="upper right")
 # side, {glue:text}`bin1_p50:.2f` and {glue:text}`bin2_p50:.2f`), while the reference design
 # itself gives {glue:text}`ref_tp:.2f`, about {glue:text}`ref_below_p50_pct:.0f` % lower. The
 # paper explains this with "pessimistic-leaning defaults"; the table above shows the concrete
-# reason: the reference sits at the bottom of several bands that raise throughput — the strip
+# reason: the reference sits in the lower part of several bands that raise throughput — the strip
 # width at {glue:text}`pos_width_pct:.0f` % of its band, the PV area at
 # {glue:text}`pos_pv_area_pct:.0f` %, the irradiance intensity at
 # {glue:text}`pos_irradiance_pct:.0f` % — so a random design with the same draft is on average
@@ -238,7 +238,7 @@ _ = ax.legend(loc="upper right")
 # its own; the total-order index $S_T$ adds every interaction it takes part in, so
 # $S_T \geq S_1$ and $1 - \sum S_1$ measures how much of the variance comes from interactions.
 # They are estimated with SALib from a scrambled Sobol design of base size
-# {glue:text}`n_base` with second-order terms on, {glue:text}`n_base` × (2 × 20 + 2) =
+# {glue:text}`n_base` with second-order terms on, {glue:text}`n_base` × (2 × {glue:text}`n_params` + 2) =
 # {glue:text}`n_sobol` evaluations (seed {glue:text}`sobol_seed`), again one screening call.
 # The whiskers are bootstrap 95 % confidence intervals (100 resamples). Four outputs are
 # analysed: off-grid throughput, energy per decare, simple payback and surplus power.
@@ -350,13 +350,13 @@ rows = [
 pd.DataFrame(rows, columns=["quantity", "paper", "ours"]).set_index("quantity")
 
 # %% [markdown]
-# Every number the paper gives is reproduced within its stated band. Two remarks. The paper
+# Every number the paper gives is reproduced within its stated band. Three remarks. The paper
 # prints the reference point as 11.5 decares a day here and 11.6 elsewhere; the model has one
 # value, {glue:text}`ref_tp:.2f` (decision D-21). The "top five explain ≈80 %" is read here as
 # the first-order indices of the top five over the sum of all first-order indices
 # ({glue:text}`top5_share_pct:.0f` %); measured against the whole variance instead, the five
-# alone explain {glue:text}`top5_s1_total_pct:.0f` % and the rest is interaction, so the
-# paper's figure holds in the first reading only. The
+# alone explain {glue:text}`top5_s1_total_pct:.0f` %, the other inputs and the interactions
+# sharing the rest, so the paper's figure holds in the first reading only. The
 # paper's own implementation computed first-order indices only, unseeded; this book runs the
 # full second-order design with a fixed seed, which is what 10 752 evaluations imply. Every
 # claim is checked in the {ref}`audit <ch-audit>`.
