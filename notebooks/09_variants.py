@@ -49,11 +49,9 @@ table_all = variants.compare(modelled, p=p)
 front = variants.non_dominated(table)
 base, plus, uni = (table.loc[k] for k in variants.COMPARED)
 p_plus = variants.cabletract_plus(p)
-p_uni = variants.unidirectional(p)
 npv_base = float(economics.npv_replacement_eur(p))
 npv_plus = float(economics.npv_replacement_eur(p_plus))
 payback_base = float(economics.discounted_payback_yr(p))
-payback_plus = float(economics.discounted_payback_yr(p_plus))
 
 report.glue_many(
     {
@@ -151,18 +149,8 @@ report.glue_many(
 # discounting or maintenance — a harsher test than the economics chapter's discounted payback,
 # applied to all rows alike.
 
+
 # %% tags=["hide-input"]
-show = table[
-    [
-        "throughput_dec_per_day",
-        "energy_wh_per_decare",
-        "capex_eur",
-        "simple_payback_months",
-        "surplus_w",
-    ]
-].copy()
-
-
 def _with_ratio(column: str, fmt: str) -> list[str]:
     return [
         fmt.format(v) if k == "baseline" else f"{fmt.format(v)} ({r:.2f}×)"

@@ -15,7 +15,7 @@
 # (ch-envelope)=
 # # The operating envelope
 #
-# The economics chapter answers for one farm of 25 ha a year, the energy chapter for six
+# The economics chapter answers for one reference farm, the energy chapter for six
 # climates. A farmer elsewhere wants to know whether the answer carries over to a 2 ha market
 # garden under a grey sky or a 600 ha arable estate in the sun. This chapter sweeps the two
 # inputs that vary most between farms — the annual solar resource and the area worked per year
@@ -109,6 +109,8 @@ report.glue_many(
         "n_sites_positive": int(sites["energy_positive"].sum()),
         "alt_idle_energy_pos": alt_idle["energy_positive_pct"],
         "alt_wind_energy_pos": alt_wind["energy_positive_pct"],
+        "alt_wind_npv_rep": alt_wind["npv_positive_replacement_pct"],
+        "alt_wind_npv_add": alt_wind["npv_positive_additive_pct"],
         "alt_beauce_surplus": alt_sites.loc["Beauce_FR", "surplus_kwh"],
         "alt_ludhiana_surplus": alt_sites.loc["Ludhiana_IN", "surplus_kwh"],
         "horizon": p.horizon_yr,
@@ -232,7 +234,7 @@ _ = ax_a.grid(False)
 # {glue:text}`npv_pos_rep:.0f` % of the cells. The payback ranges from
 # {glue:text}`payback_min:.2f` to {glue:text}`payback_max:.2f` years (median
 # {glue:text}`payback_median:.2f`), and {glue:text}`payback_2yr:.1f` % of the cells pay back
-# within two years; the others are all farms below {glue:text}`slow_area_max:.0f` ha a year.
+# within two years; the others are all farms of at most {glue:text}`slow_area_max:.0f` ha a year.
 # The worst cell, the smallest farm, still ends {glue:text}`worst_npv:+,.0f` EUR ahead. The
 # reason is the tiny capital at risk: a CableTract costs {glue:text}`delta_eur:,.0f` EUR more
 # than the tractor it replaces, and the lower maintenance alone ({glue:text}`maint_saving:,.0f`
@@ -292,8 +294,10 @@ report.format_table(
 # {glue:text}`alt_wind_energy_pos:.1f` %; with the smaller idle load the site surpluses at 25 ha
 # become {glue:text}`alt_beauce_surplus:+,.0f` kWh (Beauce) to {glue:text}`alt_ludhiana_surplus:+,.0f`
 # kWh (Ludhiana). Both are available as parameters of this chapter
-# (`idle_kwh_per_yr`, `wind_kwh_per_yr`). None of them changes the money side, which is
-# insensitive to small amounts of grid energy.
+# (`idle_kwh_per_yr`, `wind_kwh_per_yr`). The money side barely moves: with both changes the
+# replacement frame stays positive in {glue:text}`alt_wind_npv_rep:.0f` % of the cells and the
+# additive frame in {glue:text}`alt_wind_npv_add:.1f` %, because a few hundred kWh of grid
+# energy cost little next to the diesel they displace.
 #
 # ## Comparison with the paper
 
@@ -313,10 +317,10 @@ rows = [
 pd.DataFrame(rows, columns=["quantity", "paper", "ours"]).set_index("quantity")
 
 # %% [markdown]
-# All the paper's envelope statistics are reproduced. Two details of its figure caption are not
-# followed: it labels panel (a) as a PV and wind balance while eq:harvest, which the numbers
-# need, has no wind term; and it calls the payback panel "most cells within 2 years", which is
-# two cells in three here. Every claim is checked in the {ref}`audit <ch-audit>`.
+# All the paper's envelope statistics are reproduced. Two details of its figure caption deserve
+# a remark: it labels panel (a) as a PV and wind balance, while eq:harvest, which its numbers
+# need, has no wind term; and its "most cells within 2 years" is, precisely, two cells in
+# three. Every claim is checked in the {ref}`audit <ch-audit>`.
 
 # %% tags=["hide-input"]
 report.headline(
