@@ -370,6 +370,8 @@ class MonteCarloResult:
     result: ScreeningResult
     """Screening outputs, arrays of shape ``(n,)``."""
     seed: Seed
+    params: ReferenceParams
+    """The evaluated parameter set (sampled fields of shape ``(n,)``)."""
 
     @property
     def n(self) -> int:
@@ -398,8 +400,7 @@ class MonteCarloResult:
 
     def speed_exceeded_fraction(self) -> float:
         """Share of samples whose implied loaded speed exceeds ``speed_max_kmh`` (D-02)."""
-        p = self.problem.to_params(self.samples)
-        return float(np.mean(self.result.loaded_speed_kmh > p.speed_max_kmh))
+        return float(np.mean(self.result.loaded_speed_kmh > self.params.speed_max_kmh))
 
     def window_exhausted_fraction(self) -> float:
         """Share of samples whose setup time alone uses up the work window (D-02)."""
@@ -436,7 +437,8 @@ def monte_carlo(
     """
     pr = _as_problem(prob)
     x = pr.sample_uniform(n, seed)
-    return MonteCarloResult(pr, x, pr.evaluate(x, base, throughput_mode), seed)
+    p = pr.to_params(x, base)
+    return MonteCarloResult(pr, x, screening.evaluate(p, throughput_mode=throughput_mode), seed, p)
 
 
 def convergence(

@@ -335,3 +335,12 @@ def test_problem_b_bounds_follow_the_drivetrain_presets():
         name = f"eta_{cid}"
         assert comp.loc[name, "upper"] == pytest.approx(row["premium"])
         assert comp.loc[name, "lower"] == pytest.approx(row["baseline"] * 0.942, abs=0.005)
+
+
+def test_mc_base_sets_the_unsampled_parameters():
+    """The unsampled speed limit of the base design is the one the feasibility share uses."""
+    strict = uncertainty.monte_carlo(n=300, seed=5, base=params.reference(speed_max_kmh=1.0))
+    loose = uncertainty.monte_carlo(n=300, seed=5)
+    assert strict.params.speed_max_kmh == 1.0
+    assert strict.speed_exceeded_fraction() > loose.speed_exceeded_fraction()
+    assert np.array_equal(strict.target("throughput"), loose.target("throughput"))
