@@ -54,8 +54,8 @@ format: env ## apply ruff's formatter and autofixes
 	$(BIN)/ruff check --fix .
 	$(BIN)/ruff format .
 
-unit: env ## unit tests only (quick everyday loop)
-	$(PYTEST) tests -q
+unit: env ## unit tests and the docstring examples of ctlib (quick everyday loop)
+	$(PYTEST) -q --doctest-modules tests ctlib
 
 nbval: env ## notebook regression against the stored .ipynb baselines
 	PYTHONPATH=tests $(PYTEST) -q -p nbval_history --nbval --nbval-current-env \
@@ -79,8 +79,8 @@ baseline: env ## re-execute notebooks (NB=...) and store their outputs as nbval 
 nb: env ## execute notebooks (NB=notebooks/02_physics.py) into _build/nb/ without building the book
 	$(BIN)/python -m ctlib.studies execute $(NB) --out _build/nb
 
-bench: env ## benchmarks (see benchmarks/README.md)
-	$(BIN)/python benchmarks/bench_evaluate.py
+bench: env ## run every benchmark in benchmarks/ (see benchmarks/README.md)
+	@for b in benchmarks/bench_*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done
 
 clean: ## remove build outputs (keeps .venv)
 	rm -rf _build .pytest_cache .ruff_cache

@@ -26,7 +26,8 @@
 # - **not numeric**: an input, a literature band or a qualitative statement, with a note on how
 #   the book handles it.
 
-# %% tags=["hide-input"]
+# %% tags=["hide-input", "remove-stderr"]
+# (remove-stderr: the corpus loader logs its five known polygon repairs, see the layout chapter)
 import pandas as pd
 
 from ctlib import audit, report

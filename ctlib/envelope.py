@@ -4,7 +4,7 @@ A 60 × 60 grid of annual global horizontal irradiation (GHI, 800–2300 kWh/m²
 annual worked area (1–1000 ha/yr, logarithmic); in every cell (spec models.md §18):
 
 * harvest from the linear PV fit of eq:harvest, ``E_harv = α A_PV GHI`` (α = 0.169, PV only,
-  decisions D-33 and D-44; the energy chapter's fit :func:`ctlib.energy.harvest_alpha` gives
+  decisions D-33 and D-44; the energy chapter's fit :func:`ctlib.energy.analysis.harvest_alpha` gives
   0.1695, and the tests assert the two agree within 0.005);
 * demand ``E_dem = e_ha A + E_idle``: the screening model's energy per hectare (one
   :func:`ctlib.screening.evaluate` call, 8.89 kWh/ha) times the area, plus an idle load of

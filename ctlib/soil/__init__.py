@@ -6,9 +6,9 @@
 >>> round(float(soil.draft_percentiles("violin").loc["narrow_sweep_1p5m", "p90_n"]))
 7307
 
-Modules: :mod:`~ctlib.soil.library` (bundled tables, pairing, texture factors),
-:mod:`~ctlib.soil.draft` (eq:d497 and the moisture factor), :mod:`~ctlib.soil.sampler`
-(seeded Monte Carlo, tab:codesigned-library), :mod:`~ctlib.soil.anchor` (auger counts and the
+Modules: ``ctlib.soil.library`` (bundled tables, pairing, texture factors),
+``ctlib.soil.draft`` (eq:d497 and the moisture factor), ``ctlib.soil.sampler``
+(seeded Monte Carlo, tab:codesigned-library), ``ctlib.soil.anchor`` (auger counts and the
 fig:f4 zones).
 """
 

@@ -1,6 +1,6 @@
 """Which co-designed implements a 9-auger Anchor can hold (paper sec:anchor, fig:f4; D-09, D-10).
 
-Auger counts come from :func:`ctlib.physics.augers_required`, n = max(1, ceil(1.15 T / c)),
+Auger counts come from :func:`ctlib.physics.anchor.augers_required`, n = max(1, ceil(1.15 T / c)),
 with the implement's draft as the anchor load T, on the two capacity references of the paper:
 400 N per auger in loose sand (Khand et al. 2024, worst case) and 2000 N in medium-dense sand
 (Magnum Piering 2024, nominal).
