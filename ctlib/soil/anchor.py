@@ -14,8 +14,8 @@ import numpy as np
 import pandas as pd
 
 from ctlib.errors import ParameterError
-from ctlib.physics import AUGER_SAFETY_FACTOR, augers_required
-from ctlib.validation import check_positive
+from ctlib.physics import anchor as _anchor
+from ctlib.physics.anchor import AUGER_SAFETY_FACTOR, augers_required
 
 __all__ = [
     "ANCHOR_AUGERS",
@@ -25,12 +25,15 @@ __all__ = [
     "envelope_n",
 ]
 
-#: Augers of the Anchor module (3 x 3). [-]
-ANCHOR_AUGERS = 9
-#: Per-auger lateral capacity references. [N]
-CAPACITIES_N: dict[str, float] = {"khand": 400.0, "magnum": 2000.0}
-#: Zone labels of fig:f4 (decision D-10).
-ZONES = ("loose-sand feasible", "medium-dense only", "beyond the anchor")
+#: Augers of the Anchor module (3 x 3), as in the physics chapter. [-]
+ANCHOR_AUGERS = _anchor.ANCHOR_AUGERS
+#: Per-auger lateral capacity references, read from ``data/anchor_capacity.csv``. [N]
+CAPACITIES_N: dict[str, float] = {
+    "khand": _anchor.auger_capacity_n(_anchor.WORST_CASE),
+    "magnum": _anchor.auger_capacity_n(_anchor.NOMINAL),
+}
+#: Zone labels of fig:f4 (decision D-10), shared with :func:`ctlib.physics.anchor.anchor_zone`.
+ZONES = _anchor.ZONES
 
 
 def envelope_n(
@@ -43,11 +46,11 @@ def envelope_n(
     The nominal 9-auger lines of fig:f4 are 3.6 kN (Khand) and 18 kN (Magnum); with the
     1.15 working factor the allowable loads are 3.13 kN and 15.65 kN. [N]
     """
-    cap = float(check_positive("capacity_n", capacity_n, unit="N"))
     if isinstance(augers, bool) or not isinstance(augers, int | np.integer) or augers < 1:
         raise ParameterError(f"augers: expected a positive integer, got {augers!r}")
-    sf = 1.0 if safety_factor is None else float(check_positive("safety_factor", safety_factor))
-    return augers * cap / sf
+    if safety_factor is None:
+        return float(_anchor.nominal_capacity_n(augers, capacity_n))
+    return float(_anchor.allowable_load_n(augers, capacity_n, safety_factor))
 
 
 def anchor_feasibility(
@@ -62,7 +65,7 @@ def anchor_feasibility(
     Implements the zone rule of decision D-10: an implement is "loose-sand feasible" when the
     loose-sand (first) reference needs at most ``max_augers`` augers at its P50, "medium-dense
     only" when that fails but the medium-dense (second) reference needs at most
-    ``max_augers``, and "beyond the anchor" otherwise.
+    ``max_augers``, and "beyond the Anchor" otherwise.
 
     Parameters
     ----------
@@ -99,7 +102,11 @@ def anchor_feasibility(
     for ref in caps:
         out[f"p90_within_{ref}"] = out[f"augers_{ref}_p90"] <= max_augers
     loose, dense = list(caps)
-    ok_loose = out[f"augers_{loose}_p50"] <= max_augers
-    ok_dense = out[f"augers_{dense}_p50"] <= max_augers
-    out["zone"] = np.select([ok_loose, ok_dense], ZONES[:2], default=ZONES[2])
+    out["zone"] = _anchor.anchor_zone(
+        percentiles["p50_n"].to_numpy(),
+        installed_augers=max_augers,
+        worst_case_n=caps[loose],
+        nominal_n=caps[dense],
+        safety_factor=safety_factor,
+    )
     return out
