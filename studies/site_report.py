@@ -20,7 +20,6 @@
 
 # %% tags=["parameters"]
 # papermill sets these (studies/site_atlas.yaml)
-# ruff: noqa: E402  (a notebook: the imports follow the parameters cell)
 site = "Konya_TR"  # a site_id of data/sites.csv, or a free label when tmy_file is given
 tmy_file = ""  # optional EPW / PVGIS TMY file (absolute, or relative to the repository root)
 pv_area_m2 = 15.0
