@@ -68,9 +68,11 @@ sphinx:
     nb_execution_raise_on_error: true
     nb_execution_show_tb: true
     nb_merge_streams: true
+    nb_render_markdown_format: myst  # Markdown outputs (the PDF tables) may contain pipe tables
     bibtex_reference_style: author_year
     suppress_warnings: ["mystnb.unknown_mime_type"]
     latex_additional_files: ["book/_latex/bbm.sty"]
+    latex_use_xindy: false  # makeindex ships with TeX Live; xindy would be another package
     html_show_sourcelink: false
     autodoc_member_order: bysource
     # numpydoc type phrases ("float or array", "{'a', 'b'}") are not cross-reference targets
