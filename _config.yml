@@ -74,6 +74,8 @@ sphinx:
     latex_additional_files: ["book/_latex/bbm.sty"]
     latex_use_xindy: false  # makeindex ships with TeX Live; xindy would be another package
     html_show_sourcelink: false
+    html_static_path: ["book/_static"]
+    html_css_files: ["cabletract.css"]
     autodoc_member_order: bysource
     # numpydoc type phrases ("float or array", "{'a', 'b'}") are not cross-reference targets
     # and third-party targets cannot resolve offline (no intersphinx)

@@ -57,18 +57,45 @@ summary = frame.pivot_table(
 summary
 
 # %% [markdown]
-# ## Every checked claim
-
+# ## Where our numbers differ from the paper
+#
+# Each of these is explained in the chapter that owns it; most follow from a decision of the
+# specification where the paper's own numbers cannot all hold at once.
 
 # %% tags=["hide-input"]
+pd.set_option("display.max_colwidth", None)
+pd.set_option("display.max_rows", None)
+
+
 def _num(v: float | None) -> str:
     return "" if v is None or pd.isna(v) else f"{v:.4g}"
 
 
-table = frame.assign(
-    paper=[_num(v) for v in frame["paper"]],
-    ours=[_num(v) for v in frame["ours"]],
-    deviation_pct=[_num(v) for v in frame["deviation_pct"]],
-)[["claim_id", "quantity", "paper", "ours", "deviation_pct", "tolerance", "status", "note"]]
-with pd.option_context("display.max_rows", None, "display.max_colwidth", None):
-    display(table.set_index("claim_id"))  # noqa: F821 (IPython builtin)
+def claims_table(rows: pd.DataFrame, columns: list[str]) -> pd.DataFrame:
+    out = rows.assign(
+        paper=[_num(v) for v in rows["paper"]],
+        ours=[_num(v) for v in rows["ours"]],
+        deviation_pct=[_num(v) for v in rows["deviation_pct"]],
+    )
+    return out.set_index("claim_id")[columns].rename(columns={"deviation_pct": "deviation [%]"})
+
+
+claims_table(frame[frame["status"] == "diverges"], ["chapter", "quantity", "paper", "ours", "note"])
+
+# %% [markdown]
+# ## Claims that are not numeric checks
+#
+# Inputs of the models, literature bands and qualitative statements: the note says how the
+# book handles each.
+
+# %% tags=["hide-input"]
+claims_table(frame[frame["status"] == "not_numeric"], ["chapter", "quantity", "note"])
+
+# %% [markdown]
+# ## Reproduced claims, chapter by chapter
+#
+# Deviation is (ours − paper) / paper; the tolerance is the one the test suite asserts.
+
+# %% tags=["hide-input"]
+reproduced = frame[frame["status"] == "reproduced"]
+claims_table(reproduced, ["chapter", "quantity", "paper", "ours", "deviation_pct", "tolerance"])
