@@ -31,7 +31,7 @@ from numpy.typing import NDArray
 
 from ctlib.data import read_table
 from ctlib.errors import DataFileError, ParameterError
-from ctlib.validation import as_float_array, broadcast_shapes_named, check_in_range
+from ctlib.validation import broadcast_shapes_named, check_in_range
 
 __all__ = ["ParamSpec", "ReferenceParams", "reference", "spec_table", "specs"]
 
@@ -98,8 +98,12 @@ class ParamSpec:
 
         Scalars come back as ``float``, arrays as ``float64`` arrays.
         """
-        arr = as_float_array(self.name, value)
-        arr = check_in_range(self.name, arr, self.lower, self.upper, unit=self.unit)
+        owned = isinstance(value, np.ndarray) and value.dtype.kind in "iuf" and value.ndim > 0
+        if owned:
+            # Own contiguous copy first: the caller's array stays writable, and the checks
+            # below run on contiguous memory (a column of a sample matrix is strided).
+            value = np.array(value, dtype=np.float64, order="C")
+        arr = check_in_range(self.name, value, self.lower, self.upper, unit=self.unit)
         if self.kind == "int" and not np.all(arr == np.round(arr)):
             bad = float(arr[arr != np.round(arr)].flat[0]) if arr.ndim else float(arr)
             raise ParameterError(
@@ -107,7 +111,7 @@ class ParamSpec:
             )
         if arr.ndim == 0:
             return int(arr) if self.kind == "int" else float(arr)
-        return np.array(arr, dtype=np.float64)  # own copy: the caller's array stays writable
+        return arr if owned else np.array(arr, dtype=np.float64)
 
 
 @cache

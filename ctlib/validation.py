@@ -32,6 +32,32 @@ def _describe(values: NDArray[np.float64]) -> str:
     return f"array of shape {values.shape}"
 
 
+def _to_float(name: str, value: ArrayLike) -> NDArray[np.float64]:
+    """Type checks and conversion to float64, without the NaN check (callers do it)."""
+    if isinstance(value, (str, bytes, bool, np.bool_)):
+        raise ParameterError(f"{name}: expected a number or an array of numbers, got {value!r}")
+    if not isinstance(value, (numbers.Number, np.ndarray, list, tuple)):
+        raise ParameterError(
+            f"{name}: expected a number or an array of numbers, got {type(value).__name__}"
+        )
+    arr = np.asarray(value)
+    if arr.dtype == object or arr.dtype.kind not in "iuf":
+        raise ParameterError(f"{name}: expected numeric values, got dtype {arr.dtype}")
+    return arr.astype(np.float64, copy=False)
+
+
+def _raise_if_nan(name: str, arr: NDArray[np.float64]) -> None:
+    if np.isnan(arr).any():
+        bad = "NaN" if arr.ndim == 0 else f"NaN at index {np.argwhere(np.isnan(arr))[0].tolist()}"
+        raise ParameterError(f"{name}: got {bad}; a finite number is required")
+
+
+def _raise_if_not_finite(name: str, arr: NDArray[np.float64]) -> None:
+    _raise_if_nan(name, arr)
+    if not np.isfinite(arr).all():
+        raise ParameterError(f"{name}: got {_describe(arr)} with infinite entries; must be finite")
+
+
 def as_float_array(name: str, value: ArrayLike) -> NDArray[np.float64]:
     """Convert ``value`` to a float array, rejecting non-numeric input and NaN.
 
@@ -47,27 +73,15 @@ def as_float_array(name: str, value: ArrayLike) -> NDArray[np.float64]:
     numpy.ndarray
         ``float64`` array (0-d for a scalar).
     """
-    if isinstance(value, (str, bytes, bool, np.bool_)):
-        raise ParameterError(f"{name}: expected a number or an array of numbers, got {value!r}")
-    if not isinstance(value, (numbers.Number, np.ndarray, list, tuple)):
-        raise ParameterError(
-            f"{name}: expected a number or an array of numbers, got {type(value).__name__}"
-        )
-    arr = np.asarray(value)
-    if arr.dtype == object or arr.dtype.kind not in "iuf":
-        raise ParameterError(f"{name}: expected numeric values, got dtype {arr.dtype}")
-    arr = arr.astype(np.float64, copy=False)
-    if np.isnan(arr).any():
-        bad = "NaN" if arr.ndim == 0 else f"NaN at index {np.argwhere(np.isnan(arr))[0].tolist()}"
-        raise ParameterError(f"{name}: got {bad}; a finite number is required")
+    arr = _to_float(name, value)
+    _raise_if_nan(name, arr)
     return arr
 
 
 def check_finite(name: str, value: ArrayLike) -> NDArray[np.float64]:
     """Return ``value`` as a float array after checking it is finite (no NaN, no inf)."""
-    arr = as_float_array(name, value)
-    if not np.isfinite(arr).all():
-        raise ParameterError(f"{name}: got {_describe(arr)} with infinite entries; must be finite")
+    arr = _to_float(name, value)
+    _raise_if_not_finite(name, arr)
     return arr
 
 
@@ -81,7 +95,7 @@ def check_in_range(
     upper_inclusive: bool = True,
     unit: str = "",
 ) -> NDArray[np.float64]:
-    """Check every entry of ``value`` lies in the interval and return it as a float array.
+    """Check every entry of ``value`` is finite and lies in the interval; return it as floats.
 
     Parameters
     ----------
@@ -101,24 +115,31 @@ def check_in_range(
     ParameterError
         Naming the argument, the first offending value and the allowed interval.
     """
-    arr = check_finite(name, value)
-    ok = np.ones(arr.shape, dtype=bool)
-    if lower is not None:
-        ok &= arr >= lower if lower_inclusive else arr > lower
-    if upper is not None:
-        ok &= arr <= upper if upper_inclusive else arr < upper
-    if not ok.all():
-        bad = float(arr[~ok].flat[0]) if arr.ndim else float(arr)
-        left = "[" if lower_inclusive else "("
-        right = "]" if upper_inclusive else ")"
-        lo = "-inf" if lower is None else f"{lower:g}"
-        hi = "inf" if upper is None else f"{upper:g}"
-        u = f" {unit}" if unit and unit != "-" else ""
-        where = "" if arr.ndim == 0 else " (in an array)"
-        raise ParameterError(
-            f"{name}: value {bad:g}{u}{where} is outside the allowed range {left}{lo}, {hi}{right}{u}"
-        )
-    return arr
+    arr = _to_float(name, value)
+    # One pass in the common case: comparisons are False for NaN, and finite bounds on both
+    # sides exclude infinities too; the diagnosis below runs only when something failed.
+    if lower is not None and upper is not None and np.isfinite(lower) and np.isfinite(upper):
+        ok = (arr >= lower) if lower_inclusive else (arr > lower)
+        ok &= (arr <= upper) if upper_inclusive else (arr < upper)
+    else:
+        ok = np.isfinite(arr)
+        if lower is not None:
+            ok &= (arr >= lower) if lower_inclusive else (arr > lower)
+        if upper is not None:
+            ok &= (arr <= upper) if upper_inclusive else (arr < upper)
+    if ok.all():
+        return arr
+    _raise_if_not_finite(name, arr)
+    bad = float(arr[~ok].flat[0]) if arr.ndim else float(arr)
+    left = "[" if lower_inclusive else "("
+    right = "]" if upper_inclusive else ")"
+    lo = "-inf" if lower is None else f"{lower:g}"
+    hi = "inf" if upper is None else f"{upper:g}"
+    u = f" {unit}" if unit and unit != "-" else ""
+    where = "" if arr.ndim == 0 else " (in an array)"
+    raise ParameterError(
+        f"{name}: value {bad:g}{u}{where} is outside the allowed range {left}{lo}, {hi}{right}{u}"
+    )
 
 
 def check_positive(name: str, value: ArrayLike, unit: str = "") -> NDArray[np.float64]:
