@@ -1,10 +1,13 @@
-# Table of contents. Chapter notebooks are picked up in file order (01_, 02_, ...).
+# Table of contents. Pages are picked up by file name within each part, so adding a chapter
+# means adding a file (notebooks/NN_topic.py); a new part needs its glob here (an empty glob
+# is a build warning).
 format: jb-book
 root: book/intro
 parts:
   - caption: Model chapters
     chapters:
-      - glob: notebooks/*
+      - glob: notebooks/0*
+      - glob: notebooks/1[01]_*
   - caption: Site atlas
     chapters:
       - file: book/atlas/index
