@@ -1,0 +1,162 @@
+"""Tests of the co-design robustness sweep (verification study S4, spec models §20)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from ctlib import codesign_robustness as cr
+from ctlib import economics, params, screening
+from ctlib.audit import codesign_robustness as audit_s4
+from ctlib.errors import ParameterError
+from ctlib.physics import anchor
+
+
+@pytest.fixture(scope="module")
+def sweep() -> cr.CodesignSweep:
+    return cr.run_sweep()
+
+
+def test_shortfall_definition_d06():
+    # D(f) = 5250 - f (5250 - 1800): full co-design at f = 1, none at f = 0, 3180 N at 0.60.
+    assert cr.shortfall_draft_n(1.0) == pytest.approx(1800.0)
+    assert cr.shortfall_draft_n(0.0) == pytest.approx(5250.0)
+    assert cr.shortfall_draft_n(cr.SHORTFALL_FRACTION) == pytest.approx(3180.0)
+    # not the alternative reading 0.6 x 5250
+    assert cr.shortfall_draft_n(0.6) != pytest.approx(0.6 * 5250.0)
+
+
+@given(st.floats(0.0, 1.0))
+def test_delivered_fraction_inverts_shortfall(f):
+    assert cr.delivered_fraction(cr.shortfall_draft_n(f)) == pytest.approx(f, abs=1e-12)
+
+
+def test_sweep_grid(sweep):
+    assert sweep.draft_n.size == cr.N_SWEEP + 1  # 24 points plus the 0.60x point
+    assert sweep.draft_n[0] == 1800.0 and sweep.draft_n[-1] == 5250.0
+    assert np.all(np.diff(sweep.draft_n) > 0)
+    assert 3180.0 in sweep.draft_n
+
+
+def test_spec_expected_values(sweep):
+    # spec models §20 (class E): energy, throughput, augers Khand / Magnum / S7 loose
+    expected = {
+        1800.0: (889.5, 11.60, 6, 2, 2),
+        3180.0: (1382.8, 7.99, 10, 2, 3),
+        5250.0: (2122.8, 5.37, 16, 4, 4),
+    }
+    for d, (e, t, kh, mg, s7) in expected.items():
+        row = sweep.at(d)
+        assert row["energy_wh_per_decare"] == pytest.approx(e, abs=0.05)
+        assert row["decares_per_day_offgrid"] == pytest.approx(t, abs=0.005)
+        assert (row["augers_khand_2024"], row["augers_magnum_2024"], row["augers_s7_loose"]) == (
+            kh,
+            mg,
+            s7,
+        )
+
+
+def test_one_evaluate_call_matches_pointwise_screening(sweep):
+    # the sweep is a parameter transformation: each point equals a scalar evaluation
+    for d in (1800.0, 3180.0, 5250.0):
+        r = screening.evaluate(params.reference(draft_n=d)).scalar()
+        row = sweep.at(d)
+        assert row["energy_wh_per_decare"] == pytest.approx(r["energy_wh_per_decare"], rel=1e-12)
+        assert row["decares_per_day_offgrid"] == pytest.approx(
+            r["decares_per_day_offgrid"], rel=1e-12
+        )
+
+
+def test_energy_is_affine_in_draft(sweep):
+    # eq:pass: energy per decare = (F_d L + F_i L + F_s W) / (eta L w) -> linear in F_d
+    slope = np.diff(sweep.energy_wh_per_decare) / np.diff(sweep.draft_n)
+    assert np.allclose(slope, slope[0], rtol=1e-9)
+    p = params.reference()
+    analytic = 1000.0 / (p.eta_effective * p.strip_width_m * 3600.0)  # Wh/dec per N
+    assert slope[0] == pytest.approx(analytic, rel=1e-9)
+
+
+def test_monotone_trends(sweep):
+    assert np.all(np.diff(sweep.energy_wh_per_decare) > 0)
+    assert np.all(np.diff(sweep.decares_per_day_offgrid) < 0)
+    for counts in sweep.augers.values():
+        assert np.all(np.diff(counts) >= 0)
+    # weaker soil never needs fewer augers
+    assert np.all(sweep.augers["khand_2024"] >= sweep.augers["s7_loose"])
+    assert np.all(sweep.augers["s7_loose"] >= sweep.augers["s7_medium_dense"])
+
+
+def test_augers_match_formula(sweep):
+    t = sweep.tension_anchor_n
+    for name, cap in sweep.capacities_n.items():
+        n = np.maximum(1, np.ceil(anchor.AUGER_SAFETY_FACTOR * t / cap - 1e-9))
+        assert np.array_equal(sweep.augers[name], n), name
+    # draft-bound over the whole sweep: the Anchor sees the draft
+    assert not sweep.sag_bound.any()
+    assert np.allclose(sweep.tension_anchor_n, sweep.draft_n)
+    # paper: 9 Khand augers at 3.0 kN, 16 at 5.25 kN
+    assert cr.run_sweep([3000.0]).augers["khand_2024"][0] == 9
+
+
+def test_npv_flat_offgrid_and_grid_variant(sweep):
+    assert np.ptp(sweep.npv_offgrid_eur) == pytest.approx(0.0, abs=1e-9)
+    assert sweep.npv_offgrid_eur[0] == pytest.approx(3575.2, abs=0.05)
+    # grid-backed variant: extra energy above 1800 N bought at 0.18 EUR/kWh, 475 EUR at 5250 N
+    p = params.reference()
+    loss = sweep.npv_offgrid_eur - sweep.npv_grid_backed_eur
+    assert loss[0] == pytest.approx(0.0, abs=1e-9)
+    assert loss[-1] == pytest.approx(475.0, abs=0.5)
+    af = economics.annuity_factor(p.discount_rate, p.horizon_yr)
+    assert np.allclose(loss, sweep.extra_grid_kwh_per_yr * p.grid_price_eur_kwh * af)
+    assert np.all(sweep.npv_grid_backed_eur > 0)
+
+
+def test_extra_energy_never_negative():
+    s = cr.run_sweep([1000.0, 1800.0, 2500.0])
+    assert s.extra_grid_kwh_per_yr[0] == 0.0
+    assert np.array_equal(s.npv_grid_backed_eur[:2], s.npv_offgrid_eur[:2])
+
+
+def test_energy_penalty_ratio(sweep):
+    assert cr.energy_penalty_ratio(sweep) == pytest.approx(2122.8 / 889.5, rel=1e-3)
+
+
+def test_shortfall_point_matches_paper():
+    row = cr.shortfall_point()
+    assert row["draft_n"] == pytest.approx(3180.0)
+    assert row["energy_wh_per_decare"] == pytest.approx(1383, rel=0.01)  # s4_energy_at_060
+    assert row["decares_per_day_offgrid"] == pytest.approx(8.0, rel=0.05)  # s4_throughput_at_060
+
+
+def test_overrides_follow_params():
+    # a different reference draft moves the start of the sweep and the shortfall point
+    p = params.reference(draft_n=2000.0)
+    s = cr.run_sweep(params=p)
+    assert s.draft_n[0] == 2000.0
+    assert s.at(2000.0 + 0.4 * 3250.0)["delivered_fraction"] == pytest.approx(0.6)
+
+
+def test_audit_covers_claims():
+    ids = {c.claim_id for c in audit_s4.claim_checks()}
+    assert {"s4_energy_at_060", "s4_throughput_at_060", "dis_conv_energy"} <= ids
+    assert all(c.within_tolerance for c in audit_s4.claim_checks() if c.status == "reproduced")
+
+
+@pytest.mark.parametrize(
+    ("call", "match"),
+    [
+        (lambda: cr.shortfall_draft_n(1.2), "fraction"),
+        (lambda: cr.shortfall_draft_n(0.5, 1800.0, 1500.0), "draft_max_n"),
+        (lambda: cr.run_sweep([-5.0]), "draft_n"),
+        (lambda: cr.run_sweep([]), "draft_n"),
+        (lambda: cr.run_sweep(capacities_n={"bad": 0.0}), "capacities_n"),
+        (lambda: cr.run_sweep(params=params.reference(span_m=np.array([50.0, 60.0]))), "params"),
+        (lambda: cr.sweep_drafts_n(n_points=1), "n_points"),
+        (lambda: cr.run_sweep([1800.0]).at(2000.0), "not a swept draft"),
+    ],
+)
+def test_bad_input(call, match):
+    with pytest.raises(ParameterError, match=match):
+        call()
