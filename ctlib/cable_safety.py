@@ -1,0 +1,726 @@
+"""Cable safety and durability: snap-back, bending fatigue, replacement, aeroelastic checks (S2).
+
+Implements the verification study of paper sec:v-s2 as specified in spec models §23 and
+decision D-41. Four sub-models, all on the three 8 mm ropes of ``ctlib.physics.cables``:
+
+* **Snap-back.** A tensioned rope that parts releases an unloading wave travelling at
+  ``c = sqrt(EA / m')``; behind it the rope moves at ``v = T / sqrt(EA m')`` (paper), which
+  turns all stored strain energy ``T^2 L / (2 EA)`` into kinetic energy ``m' L v^2 / 2``.
+  The exclusion radius is the ballistic range of the free end, ``R = min(L, v^2 / g)``
+  [chosen, D-41]. A finite-difference transverse-wave solver checks the wave equation used
+  for the modal estimates (``c = sqrt(T / mu)``).
+* **Bending fatigue** over the drum and the sheave, Feyrer-type power law [chosen, D-41]:
+  ``N_b = N* ((D/d) / 25)^b_D (S* / S)^b_S`` with ``S* = 5 % MBL``, ``N* = 1e9`` cycles.
+* **Replacement.** UV and abrasion retire the rope every 8 yr (paper); the annualised cost
+  line is the economics chapter's (``ctlib.economics.cable_replacement_lines``), not a copy.
+* **Aeroelastic.** Vortex shedding ``f_s = St U / d`` against the taut-string modes, and the
+  Den Hartog galloping onset of an iced rope
+  ``U_c = 4 m_i omega_1 zeta / (rho D_i |H|)`` against the 72 site-month mean winds.
+
+All model functions broadcast over numpy arrays.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cache
+
+import numpy as np
+import pandas as pd
+from numpy.typing import ArrayLike, NDArray
+
+from ctlib import economics, lca, params, screening
+from ctlib.data import read_table
+from ctlib.energy.sites import load_site, site_ids
+from ctlib.energy.wind import AIR_DENSITY_KG_M3
+from ctlib.errors import DataFileError, ParameterError
+from ctlib.physics.cables import DESIGN_CABLE, GRAVITY_M_S2, cable, cable_table
+from ctlib.physics.catenary import taut_string_frequency_hz
+from ctlib.validation import check_in_range, check_nonnegative, check_positive
+
+__all__ = [
+    "BENDS_PER_ROUND",
+    "DEN_HARTOG_COEFF",
+    "FATIGUE_DESIGN_RATIO",
+    "FATIGUE_EXP_LOAD",
+    "FATIGUE_EXP_RATIO",
+    "FATIGUE_LOAD_N",
+    "FATIGUE_REF_CYCLES",
+    "FATIGUE_REF_LOAD_FRACTION",
+    "ICE_DENSITY_KG_M3",
+    "ICE_THICKNESS_M",
+    "INJURY_THRESHOLD_J",
+    "REPLACEMENT_SET_LENGTH_M",
+    "STROUHAL",
+    "STRUCTURAL_DAMPING",
+    "WaveCheck",
+    "bending_cycles_to_failure",
+    "bends_per_year",
+    "exclusion_radius_m",
+    "fatigue_life_yr",
+    "galloping_band",
+    "galloping_onset_m_s",
+    "iced_diameter_m",
+    "iced_mass_kg_per_m",
+    "line_key",
+    "npv_with_cable_line",
+    "recoil_kinetic_energy_j",
+    "replacement_table",
+    "shedding_frequency_hz",
+    "site_month_winds",
+    "snap_back_curves",
+    "snap_back_table",
+    "snap_back_velocity_m_s",
+    "stored_energy_j",
+    "tension_for_energy_n",
+    "viv_modes",
+    "wave_check",
+]
+
+#: Kinetic energy above which a projectile is taken to injure a person (spec §23). [J]
+INJURY_THRESHOLD_J = 80.0
+
+#: Feyrer-type law [chosen, D-41]: design sheave ratio of the normalisation. [-]
+FATIGUE_DESIGN_RATIO = 25.0
+#: Bending cycles to failure at D/d = 25 and S = S* [chosen, D-41; order-of-magnitude input]. [-]
+FATIGUE_REF_CYCLES = 1e9
+#: Reference load S* as a fraction of the MBL [chosen, D-41]. [-]
+FATIGUE_REF_LOAD_FRACTION = 0.05
+#: Exponent of the sheave ratio. [-]
+FATIGUE_EXP_RATIO = 2.5
+#: Exponent of the load ratio. [-]
+FATIGUE_EXP_LOAD = 3.0
+#: Rope load of the fatigue check: top of the 1.8-3 kN operating band, 5 % of the Dyneema MBL
+#: (spec data §5, models §23). [N]
+FATIGUE_LOAD_N = 3000.0
+#: Bends per round: drum half-cycle plus the sheave out and back (spec §23). [-]
+BENDS_PER_ROUND = 3
+
+#: Length of one replacement rope: 50 m span plus 10 m on drum and terminations [chosen, data §5]. [m]
+REPLACEMENT_SET_LENGTH_M = 60.0
+#: Bill-of-materials item whose CO2 intensity prices the replacement rope (lca inventory).
+_LCA_CABLE_ITEM = "cable (HMPE/steel)"
+
+#: Strouhal number of a circular cylinder in the subcritical range [chosen, spec §23]. [-]
+STROUHAL = 0.2
+#: Radial ice thickness of the galloping check [chosen, D-41]. [m]
+ICE_THICKNESS_M = 0.010
+#: Density of accreted glaze ice [chosen; gives the 0.555 kg/m iced mass of D-41]. [kg/m3]
+ICE_DENSITY_KG_M3 = 900.0
+#: Structural damping ratio of the rope [chosen, D-41]. [-]
+STRUCTURAL_DAMPING = 0.0025
+#: Den Hartog coefficient dC_L/dalpha + C_D of the iced section [chosen, D-41]; < 0 gallops. [-]
+DEN_HARTOG_COEFF = -1.0
+#: Tension range of the galloping band (spec §23). [N]
+_GALLOPING_TENSIONS_N = (1500.0, 4000.0)
+
+_LINES_FILE = economics.CABLE_FILE
+
+
+def _out(x: NDArray[np.float64]) -> NDArray[np.float64] | float:
+    return float(x) if np.ndim(x) == 0 else x
+
+
+# ----------------------------------------------------------------------------------------------
+# Snap-back
+# ----------------------------------------------------------------------------------------------
+
+
+def snap_back_velocity_m_s(
+    tension_n: ArrayLike, axial_stiffness_n: ArrayLike, mass_kg_per_m: ArrayLike
+) -> NDArray[np.float64] | float:
+    """Particle velocity behind the unloading wave of a parted rope, v = T / sqrt(EA m').
+
+    Implements the snap-back formula of paper sec:v-s2. The wave runs at c = sqrt(EA / m')
+    and removes the strain T / EA, so the rope behind it moves at c T / EA.
+
+    Parameters
+    ----------
+    tension_n : array_like
+        Tension at release, >= 0. [N]
+    axial_stiffness_n : array_like
+        Axial stiffness EA, > 0. [N]
+    mass_kg_per_m : array_like
+        Linear mass m', > 0. [kg/m]
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Recoil velocity. [m/s]
+
+    Raises
+    ------
+    ctlib.errors.ParameterError
+        Negative tension or non-positive EA or m'.
+    """
+    t = check_nonnegative("tension_n", tension_n, unit="N")
+    ea = check_positive("axial_stiffness_n", axial_stiffness_n, unit="N")
+    m = check_positive("mass_kg_per_m", mass_kg_per_m, unit="kg/m")
+    return _out(t / np.sqrt(ea * m))
+
+
+def stored_energy_j(
+    tension_n: ArrayLike, axial_stiffness_n: ArrayLike, span_m: ArrayLike
+) -> NDArray[np.float64] | float:
+    """Elastic strain energy of a uniformly tensioned rope, T^2 L / (2 EA). [J]
+
+    Parameters
+    ----------
+    tension_n : array_like
+        Tension, >= 0. [N]
+    axial_stiffness_n : array_like
+        EA, > 0. [N]
+    span_m : array_like
+        Tensioned length, > 0. [m]
+    """
+    t = check_nonnegative("tension_n", tension_n, unit="N")
+    ea = check_positive("axial_stiffness_n", axial_stiffness_n, unit="N")
+    span = check_positive("span_m", span_m, unit="m")
+    return _out(t**2 * span / (2 * ea))
+
+
+def recoil_kinetic_energy_j(
+    velocity_m_s: ArrayLike, mass_kg_per_m: ArrayLike, span_m: ArrayLike
+) -> NDArray[np.float64] | float:
+    """Kinetic energy of the whole span moving at the recoil velocity, m' L v^2 / 2. [J]
+
+    Equal to :func:`stored_energy_j` at ``v = snap_back_velocity_m_s(T, EA, m')``: the
+    unloading wave converts all strain energy into motion (the energy balance of the model).
+
+    Parameters
+    ----------
+    velocity_m_s : array_like
+        Recoil velocity, >= 0. [m/s]
+    mass_kg_per_m : array_like
+        m', > 0. [kg/m]
+    span_m : array_like
+        Length in motion, > 0. [m]
+    """
+    v = check_nonnegative("velocity_m_s", velocity_m_s, unit="m/s")
+    m = check_positive("mass_kg_per_m", mass_kg_per_m, unit="kg/m")
+    span = check_positive("span_m", span_m, unit="m")
+    return _out(0.5 * m * span * v**2)
+
+
+def tension_for_energy_n(
+    energy_j: ArrayLike, axial_stiffness_n: ArrayLike, span_m: ArrayLike
+) -> NDArray[np.float64] | float:
+    """Tension at which the rope stores ``energy_j``, sqrt(2 EA E / L) (inverse of
+    :func:`stored_energy_j`). [N]"""
+    e = check_nonnegative("energy_j", energy_j, unit="J")
+    ea = check_positive("axial_stiffness_n", axial_stiffness_n, unit="N")
+    span = check_positive("span_m", span_m, unit="m")
+    return _out(np.sqrt(2 * ea * e / span))
+
+
+def exclusion_radius_m(velocity_m_s: ArrayLike, span_m: ArrayLike) -> NDArray[np.float64] | float:
+    """Exclusion radius around a rope end, R = min(L, v^2 / g) [chosen, D-41]. [m]
+
+    v^2 / g is the longest ballistic throw of a free end leaving at v; the rope cannot carry
+    its end farther than its own length.
+
+    Parameters
+    ----------
+    velocity_m_s : array_like
+        Recoil velocity, >= 0. [m/s]
+    span_m : array_like
+        Span (free length), > 0. [m]
+    """
+    v = check_nonnegative("velocity_m_s", velocity_m_s, unit="m/s")
+    span = check_positive("span_m", span_m, unit="m")
+    return _out(np.minimum(span, v**2 / GRAVITY_M_S2))
+
+
+def _span(span_m: float | None) -> float:
+    return float(params.reference().span_m) if span_m is None else float(span_m)
+
+
+def snap_back_curves(tension_n: ArrayLike, span_m: float | None = None) -> pd.DataFrame:
+    """Recoil velocity, exclusion radius and stored energy of every rope over a tension sweep.
+
+    Parameters
+    ----------
+    tension_n : array_like
+        1-D tension grid, >= 0 (fig:f25a uses 0.5-15 kN). [N]
+    span_m : float, optional
+        Span; default the reference 50 m. [m]
+
+    Returns
+    -------
+    pandas.DataFrame
+        Long form: ``cable_id, tension_n, velocity_m_s, radius_m, energy_j``.
+    """
+    t = check_nonnegative("tension_n", np.atleast_1d(np.asarray(tension_n, dtype=float)), unit="N")
+    if t.ndim != 1:
+        raise ParameterError(f"tension_n: expected a 1-D grid, got shape {t.shape}")
+    span = _span(span_m)
+    ropes = cable_table()
+    ea = ropes["axial_stiffness_n"].to_numpy()[:, None]
+    m = ropes["mass_kg_per_m"].to_numpy()[:, None]
+    v = snap_back_velocity_m_s(t[None, :], ea, m)
+    return pd.DataFrame(
+        {
+            "cable_id": np.repeat(ropes.index.to_numpy(), t.size),
+            "tension_n": np.tile(t, len(ropes)),
+            "velocity_m_s": np.ravel(v),
+            "radius_m": np.ravel(exclusion_radius_m(v, span)),
+            "energy_j": np.ravel(stored_energy_j(t[None, :], ea, span)),
+        }
+    )
+
+
+def snap_back_table(span_m: float | None = None) -> pd.DataFrame:
+    """Snap-back of each rope at its rated working load (20 % MBL; D-41), indexed by rope id.
+
+    Columns: ``working_load_n, velocity_m_s, energy_j, radius_m, wave_speed_m_s,
+    injury_tension_n`` (tension at which the stored energy reaches
+    :data:`INJURY_THRESHOLD_J`).
+    """
+    span = _span(span_m)
+    ropes = cable_table()
+    t = ropes["rated_working_load_n"].to_numpy()
+    ea = ropes["axial_stiffness_n"].to_numpy()
+    m = ropes["mass_kg_per_m"].to_numpy()
+    v = snap_back_velocity_m_s(t, ea, m)
+    return pd.DataFrame(
+        {
+            "working_load_n": t,
+            "velocity_m_s": v,
+            "energy_j": stored_energy_j(t, ea, span),
+            "radius_m": exclusion_radius_m(v, span),
+            "wave_speed_m_s": np.sqrt(ea / m),
+            "injury_tension_n": tension_for_energy_n(INJURY_THRESHOLD_J, ea, span),
+        },
+        index=ropes.index,
+    )
+
+
+# ----------------------------------------------------------------------------------------------
+# Finite-difference transverse wave
+# ----------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class WaveCheck:
+    """Result of :func:`wave_check`.
+
+    Attributes
+    ----------
+    analytic_m_s : float
+        c = sqrt(T / mu). [m/s]
+    measured_m_s : float
+        Distance between the probes over the difference of the pulse-peak arrival times. [m/s]
+    error_pct : float
+        |measured / analytic - 1| x 100. [%]
+    n_cells, n_steps : int
+        Grid cells and time steps of the run.
+    """
+
+    analytic_m_s: float
+    measured_m_s: float
+    error_pct: float
+    n_cells: int
+    n_steps: int
+
+
+def _peak_time_s(series: NDArray[np.float64], dt_s: float) -> float:
+    """Time of the maximum of a sampled pulse, refined by a parabola through three samples."""
+    k = int(np.argmax(series))
+    k = min(max(k, 1), series.size - 2)
+    y0, y1, y2 = series[k - 1 : k + 2]
+    denom = y0 - 2 * y1 + y2
+    shift = 0.5 * (y0 - y2) / denom if denom != 0 else 0.0
+    return (k + shift) * dt_s
+
+
+@cache
+def _wave_check(
+    tension_n: float,
+    mass_kg_per_m: float,
+    dx_m: float,
+    courant: float,
+    distance_m: float,
+    pulse_width_m: float,
+) -> WaveCheck:
+    c = float(np.sqrt(tension_n / mass_kg_per_m))
+    dt = courant * dx_m / c
+    # Domain: the pulse starts 6 widths from the left end, the first probe 4 widths after it,
+    # and the right end lies far enough beyond the second probe that no reflection reaches it.
+    x_start = 6 * pulse_width_m
+    x_probe_a = x_start + 4 * pulse_width_m
+    x_probe_b = x_probe_a + distance_m
+    length = x_probe_b + 12 * pulse_width_m
+    n_cells = round(length / dx_m)
+    x = np.arange(n_cells + 1) * dx_m
+    ia, ib = round(x_probe_a / dx_m), round(x_probe_b / dx_m)
+
+    def pulse(t_s: float) -> NDArray[np.float64]:
+        return np.exp(-0.5 * ((x - x_start - c * t_s) / pulse_width_m) ** 2)
+
+    # Two exact levels of a right-running pulse start the leapfrog scheme.
+    u_prev, u = pulse(0.0), pulse(dt)
+    u_prev[[0, -1]] = 0.0
+    u[[0, -1]] = 0.0
+    n_steps = int(np.ceil((x_probe_b + 6 * pulse_width_m - x_start) / (c * dt)))
+    probe = np.empty((n_steps + 2, 2))
+    probe[0] = u_prev[[ia, ib]]
+    probe[1] = u[[ia, ib]]
+    c2 = courant**2
+    for step in range(n_steps):  # time marching is sequential; space is vectorised
+        u_next = np.empty_like(u)
+        u_next[1:-1] = 2 * u[1:-1] - u_prev[1:-1] + c2 * (u[2:] - 2 * u[1:-1] + u[:-2])
+        u_next[[0, -1]] = 0.0  # fixed rope ends
+        u_prev, u = u, u_next
+        probe[step + 2] = u[[ia, ib]]
+    t_a = _peak_time_s(probe[:, 0], dt)
+    t_b = _peak_time_s(probe[:, 1], dt)
+    measured = (x[ib] - x[ia]) / (t_b - t_a)
+    return WaveCheck(
+        analytic_m_s=c,
+        measured_m_s=float(measured),
+        error_pct=float(100 * abs(measured / c - 1)),
+        n_cells=n_cells,
+        n_steps=n_steps,
+    )
+
+
+def wave_check(
+    tension_n: float = 1800.0,
+    mass_kg_per_m: float | None = None,
+    *,
+    dx_m: float = 0.05,
+    courant: float = 0.5,
+    distance_m: float = 20.0,
+    pulse_width_m: float = 1.0,
+) -> WaveCheck:
+    """Finite-difference check of the transverse wave speed c = sqrt(T / mu) (spec §23).
+
+    Solves u_tt = (T / mu) u_xx with the explicit central (leapfrog) scheme on a rope with
+    fixed ends, launches a right-running Gaussian pulse and times its peak between two probes
+    ``distance_m`` apart.
+
+    Parameters
+    ----------
+    tension_n : float
+        Tension, > 0; default the reference draft 1800 N. [N]
+    mass_kg_per_m : float, optional
+        Linear mass, > 0; default the design rope (Dyneema, 0.046 kg/m). [kg/m]
+    dx_m : float
+        Grid spacing, > 0. [m]
+    courant : float
+        Courant number c dt / dx in (0, 1] (stability of the explicit scheme). [-]
+    distance_m : float
+        Probe separation, > 0. [m]
+    pulse_width_m : float
+        Standard deviation of the Gaussian pulse, at least 4 dx; default 1 m [chosen: 20 cells
+        per width keep the scheme's dispersion, which falls as (dx / width)^2, near 0.02 %]. [m]
+
+    Returns
+    -------
+    WaveCheck
+    """
+    mass = cable(DESIGN_CABLE).mass_kg_per_m if mass_kg_per_m is None else mass_kg_per_m
+    t = float(check_positive("tension_n", tension_n, unit="N"))
+    m = float(check_positive("mass_kg_per_m", mass, unit="kg/m"))
+    dx = float(check_positive("dx_m", dx_m, unit="m"))
+    cfl = float(check_in_range("courant", courant, 0.0, 1.0, lower_inclusive=False))
+    dist = float(check_positive("distance_m", distance_m, unit="m"))
+    width = float(check_in_range("pulse_width_m", pulse_width_m, 4 * dx, None, unit="m"))
+    if (dist + 22 * width) / dx > 2e5:
+        raise ParameterError(
+            f"dx_m: {dx} m gives more than 200 000 cells over {dist + 22 * width:.1f} m; "
+            "use a coarser grid"
+        )
+    return _wave_check(t, m, dx, cfl, dist, width)
+
+
+# ----------------------------------------------------------------------------------------------
+# Bending fatigue and replacement
+# ----------------------------------------------------------------------------------------------
+
+
+def bending_cycles_to_failure(
+    sheave_ratio: ArrayLike, load_n: ArrayLike, mbl_n: ArrayLike
+) -> NDArray[np.float64] | float:
+    """Bending cycles to failure, Feyrer-type power law [chosen, D-41].
+
+    N_b = N* ((D/d) / 25)^b_D (S* / S)^b_S with S* = 0.05 MBL, N* = 1e9, b_D = 2.5,
+    b_S = 3.0 (after the form of Feyrer 2015; the constants are an order-of-magnitude input).
+
+    Parameters
+    ----------
+    sheave_ratio : array_like
+        Sheave-to-rope diameter ratio D/d, > 0. [-]
+    load_n : array_like
+        Rope load while bending, > 0. [N]
+    mbl_n : array_like
+        Minimum breaking load, > 0. [N]
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Cycles to failure. [-]
+    """
+    ratio = check_positive("sheave_ratio", sheave_ratio)
+    s = check_positive("load_n", load_n, unit="N")
+    mbl = check_positive("mbl_n", mbl_n, unit="N")
+    s_ref = FATIGUE_REF_LOAD_FRACTION * mbl
+    return _out(
+        FATIGUE_REF_CYCLES
+        * (ratio / FATIGUE_DESIGN_RATIO) ** FATIGUE_EXP_RATIO
+        * (s_ref / s) ** FATIGUE_EXP_LOAD
+    )
+
+
+def bends_per_year(p: params.ReferenceParams | None = None) -> NDArray[np.float64] | float:
+    """Bending cycles per year: 3 bends per round x rounds per year of the screening model.
+
+    Rounds per year = off-grid decares per day x rounds per decare x operating days
+    (11.6 x 13.33 x 170 = 26 300 at the reference). [1/yr]
+    """
+    p = params.reference() if p is None else p
+    r = screening.evaluate(p)
+    rounds = r.decares_per_day * r.rounds_per_decare * np.asarray(p.op_days_per_year, dtype=float)
+    return _out(BENDS_PER_ROUND * np.asarray(rounds, dtype=float))
+
+
+def fatigue_life_yr(
+    sheave_ratio: ArrayLike,
+    load_n: ArrayLike,
+    mbl_n: ArrayLike,
+    bends_per_yr: ArrayLike,
+) -> NDArray[np.float64] | float:
+    """Bending-fatigue life in years, N_b / (bends per year). [yr]
+
+    Parameters
+    ----------
+    sheave_ratio, load_n, mbl_n : array_like
+        As in :func:`bending_cycles_to_failure`.
+    bends_per_yr : array_like
+        Bending cycles per year, > 0 (:func:`bends_per_year`). [1/yr]
+    """
+    n = check_positive("bends_per_yr", bends_per_yr, unit="1/yr")
+    return _out(np.asarray(bending_cycles_to_failure(sheave_ratio, load_n, mbl_n)) / n)
+
+
+def line_key(cable_id: str) -> str:
+    """Key of ``economics.cable_replacement_lines()`` for a rope: its material family, the
+    first word of the rope id (``steel``, ``dyneema``, ``uhmwpe``)."""
+    cable(cable_id)  # validates the id
+    return cable_id.split("_")[0]
+
+
+@cache
+def _intervals() -> dict[str, float]:
+    table = read_table(_LINES_FILE, required_columns=("cable", "replacement_interval_yr"))
+    values = pd.to_numeric(table["replacement_interval_yr"], errors="coerce")
+    if (~np.isfinite(values) | (values <= 0)).any():
+        raise DataFileError(f"{_LINES_FILE}: replacement_interval_yr must be positive numbers")
+    return {str(k): float(v) for k, v in zip(table["cable"], values, strict=True)}
+
+
+def _cable_intensity_kg_co2e_per_kg() -> float:
+    inv = lca.inventory()
+    row = inv[inv["item"] == _LCA_CABLE_ITEM]
+    if row.empty:
+        raise DataFileError(f"{lca.INVENTORY_FILE}: item {_LCA_CABLE_ITEM!r} is missing")
+    return float(row["kg_co2e_per_unit"].iloc[0])
+
+
+def replacement_table(
+    sheave_ratio: float = FATIGUE_DESIGN_RATIO, load_n: float = FATIGUE_LOAD_N
+) -> pd.DataFrame:
+    """Replacement of each rope that has a cost line in the economics chapter.
+
+    The UV/abrasion interval and the annual cost are read from the economics chapter's data
+    (``economics.cable_replacement_lines()``); the bending-fatigue life at ``sheave_ratio``
+    and ``load_n`` decides whether fatigue or UV/abrasion governs. The CO2 line prices a
+    60 m replacement rope at the lca inventory's cable intensity (1.9 kg CO2e/kg).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Indexed by rope id: ``line, eur_per_yr, uv_interval_yr, fatigue_life_yr,
+        interval_yr, governing, eur_per_replacement, eur_per_m, rope_mass_kg,
+        kg_co2e_per_yr``.
+    """
+    lines = economics.cable_replacement_lines()
+    intervals = _intervals()
+    ropes = cable_table()
+    keys = [line_key(i) for i in ropes.index]
+    keep = [k in lines for k in keys]
+    ropes = ropes[keep]
+    keys = [k for k, kept in zip(keys, keep, strict=True) if kept]
+    cost = np.array([lines[k] for k in keys])
+    uv = np.array([intervals[k] for k in keys])
+    life = np.asarray(
+        fatigue_life_yr(sheave_ratio, load_n, ropes["mbl_n"].to_numpy(), bends_per_year())
+    )
+    interval = np.minimum(uv, life)
+    mass = ropes["mass_kg_per_m"].to_numpy() * REPLACEMENT_SET_LENGTH_M
+    return pd.DataFrame(
+        {
+            "line": keys,
+            "eur_per_yr": cost,
+            "uv_interval_yr": uv,
+            "fatigue_life_yr": life,
+            "interval_yr": interval,
+            "governing": np.where(life > uv, "UV/abrasion", "bending fatigue"),
+            "eur_per_replacement": cost * uv,
+            "eur_per_m": cost * uv / REPLACEMENT_SET_LENGTH_M,
+            "rope_mass_kg": mass,
+            "kg_co2e_per_yr": mass * _cable_intensity_kg_co2e_per_kg() / interval,
+        },
+        index=ropes.index,
+    )
+
+
+def npv_with_cable_line(key: str) -> dict[str, float]:
+    """Replacement-frame NPV [EUR] and discounted payback [yr] of the reference with the
+    economics chapter's cable line ``key`` (``steel`` or ``dyneema``) added."""
+    lines = economics.cable_replacement_lines()
+    if key not in lines:
+        raise ParameterError(f"key: unknown cable line {key!r}; known lines are {sorted(lines)}")
+    p = params.reference(cable_replacement_eur_per_yr=lines[key])
+    return {
+        "eur_per_yr": lines[key],
+        "npv_eur": float(economics.npv_replacement_eur(p)),
+        "payback_yr": float(economics.discounted_payback_yr(p)),
+    }
+
+
+# ----------------------------------------------------------------------------------------------
+# Aeroelastic checks
+# ----------------------------------------------------------------------------------------------
+
+
+def shedding_frequency_hz(
+    wind_m_s: ArrayLike, diameter_m: ArrayLike, strouhal: float = STROUHAL
+) -> NDArray[np.float64] | float:
+    """Vortex-shedding frequency f_s = St U / d. [Hz]
+
+    Parameters
+    ----------
+    wind_m_s : array_like
+        Wind speed, >= 0. [m/s]
+    diameter_m : array_like
+        Rope diameter, > 0. [m]
+    strouhal : float
+        Strouhal number, > 0. [-]
+    """
+    u = check_nonnegative("wind_m_s", wind_m_s, unit="m/s")
+    d = check_positive("diameter_m", diameter_m, unit="m")
+    st = check_positive("strouhal", strouhal)
+    return _out(st * u / d)
+
+
+def viv_modes(
+    wind_m_s: ArrayLike,
+    tension_n: ArrayLike = 1800.0,
+    cable_id: str = DESIGN_CABLE,
+    span_m: float | None = None,
+) -> NDArray[np.float64] | float:
+    """Mode number whose taut-string frequency matches the shedding frequency, f_s / f_1. [-]
+
+    A mode number well above 1 means the shedding frequency falls inside the dense modal
+    spectrum (spacing f_1), so some mode can lock in whatever the wind.
+    """
+    rope = cable(cable_id)
+    f_s = np.asarray(shedding_frequency_hz(wind_m_s, rope.diameter_mm / 1e3))
+    f_1 = np.asarray(taut_string_frequency_hz(tension_n, rope.mass_kg_per_m, _span(span_m)))
+    return _out(f_s / f_1)
+
+
+def iced_diameter_m(
+    diameter_m: ArrayLike, ice_thickness_m: ArrayLike = ICE_THICKNESS_M
+) -> NDArray[np.float64] | float:
+    """Outer diameter of a rope with uniform radial ice, d + 2 t. [m]"""
+    d = check_positive("diameter_m", diameter_m, unit="m")
+    t = check_nonnegative("ice_thickness_m", ice_thickness_m, unit="m")
+    return _out(d + 2 * t)
+
+
+def iced_mass_kg_per_m(
+    cable_id: str = DESIGN_CABLE, ice_thickness_m: ArrayLike = ICE_THICKNESS_M
+) -> NDArray[np.float64] | float:
+    """Linear mass of a rope with radial ice, m' + rho_ice pi (D_i^2 - d^2) / 4. [kg/m]"""
+    rope = cable(cable_id)
+    d = rope.diameter_mm / 1e3
+    d_i = np.asarray(iced_diameter_m(d, ice_thickness_m))
+    return _out(rope.mass_kg_per_m + ICE_DENSITY_KG_M3 * np.pi / 4 * (d_i**2 - d**2))
+
+
+def galloping_onset_m_s(
+    tension_n: ArrayLike,
+    cable_id: str = DESIGN_CABLE,
+    *,
+    span_m: float | None = None,
+    ice_thickness_m: float = ICE_THICKNESS_M,
+    damping_ratio: float = STRUCTURAL_DAMPING,
+    den_hartog_coeff: float = DEN_HARTOG_COEFF,
+    air_density_kg_m3: float = AIR_DENSITY_KG_M3,
+) -> NDArray[np.float64] | float:
+    """Den Hartog galloping onset speed of the iced rope, U_c = 4 m_i omega_1 zeta / (rho D_i |H|).
+
+    Implements the Den Hartog criterion of paper sec:v-s2 with the constants of D-41;
+    omega_1 = 2 pi f_1 is the fundamental of the taut iced rope (T / m_i). Winds above U_c
+    can drive the first mode into galloping.
+
+    Parameters
+    ----------
+    tension_n : array_like
+        Rope tension, > 0. [N]
+    cable_id : str
+        Rope of ``data/cable_properties.csv``; default the design rope.
+    span_m : float, optional
+        Span; default the reference 50 m. [m]
+    ice_thickness_m : float
+        Radial ice, > 0. [m]
+    damping_ratio : float
+        Structural damping ratio zeta, > 0. [-]
+    den_hartog_coeff : float
+        H = dC_L/dalpha + C_D; must be negative (a section with H >= 0 cannot gallop). [-]
+    air_density_kg_m3 : float
+        Air density, > 0. [kg/m3]
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Onset wind speed. [m/s]
+
+    Raises
+    ------
+    ctlib.errors.ParameterError
+        Non-positive tension, ice, damping or density, or H >= 0.
+    """
+    zeta = check_positive("damping_ratio", damping_ratio)
+    rho = check_positive("air_density_kg_m3", air_density_kg_m3, unit="kg/m3")
+    ice = check_positive("ice_thickness_m", ice_thickness_m, unit="m")
+    h = check_in_range(
+        "den_hartog_coeff", den_hartog_coeff, None, 0.0, upper_inclusive=False
+    )  # H >= 0 is stable: no onset speed exists
+    rope = cable(cable_id)
+    m_i = np.asarray(iced_mass_kg_per_m(cable_id, ice))
+    d_i = np.asarray(iced_diameter_m(rope.diameter_mm / 1e3, ice))
+    omega_1 = 2 * np.pi * np.asarray(taut_string_frequency_hz(tension_n, m_i, _span(span_m)))
+    return _out(4 * m_i * omega_1 * zeta / (rho * d_i * np.abs(h)))
+
+
+def galloping_band(cable_id: str = DESIGN_CABLE) -> tuple[float, float]:
+    """Galloping onset speeds at the ends of the 1.5-4 kN operating-tension range. [m/s]"""
+    lo, hi = galloping_onset_m_s(np.array(_GALLOPING_TENSIONS_N), cable_id)
+    return float(lo), float(hi)
+
+
+def site_month_winds() -> pd.DataFrame:
+    """The monthly mean winds of every bundled site (6 x 12 = 72 rows):
+    ``site_id, month, wind_m_s``."""
+    ids = site_ids()
+    winds = np.array([load_site(s).wind_m_s for s in ids])
+    return pd.DataFrame(
+        {
+            "site_id": np.repeat(ids, 12),
+            "month": np.tile(np.arange(1, 13), len(ids)),
+            "wind_m_s": winds.ravel(),
+        }
+    )
