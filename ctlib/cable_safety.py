@@ -528,7 +528,9 @@ def _cable_intensity_kg_co2e_per_kg() -> float:
 
 
 def replacement_table(
-    sheave_ratio: float = FATIGUE_DESIGN_RATIO, load_n: float = FATIGUE_LOAD_N
+    sheave_ratio: float = FATIGUE_DESIGN_RATIO,
+    load_n: float = FATIGUE_LOAD_N,
+    p: params.ReferenceParams | None = None,
 ) -> pd.DataFrame:
     """Replacement of each rope that has a cost line in the economics chapter.
 
@@ -536,6 +538,7 @@ def replacement_table(
     (``economics.cable_replacement_lines()``); the bending-fatigue life at ``sheave_ratio``
     and ``load_n`` decides whether fatigue or UV/abrasion governs. The CO2 line prices a
     60 m replacement rope at the lca inventory's cable intensity (1.9 kg CO2e/kg).
+    ``p`` (default the reference) sets the bends per year (:func:`bends_per_year`).
 
     Returns
     -------
@@ -554,7 +557,7 @@ def replacement_table(
     cost = np.array([lines[k] for k in keys])
     uv = np.array([intervals[k] for k in keys])
     life = np.asarray(
-        fatigue_life_yr(sheave_ratio, load_n, ropes["mbl_n"].to_numpy(), bends_per_year())
+        fatigue_life_yr(sheave_ratio, load_n, ropes["mbl_n"].to_numpy(), bends_per_year(p))
     )
     interval = np.minimum(uv, life)
     mass = ropes["mass_kg_per_m"].to_numpy() * REPLACEMENT_SET_LENGTH_M
