@@ -45,6 +45,7 @@ from ctlib.validation import check_in_range, check_positive
 
 __all__ = [
     "CAPACITIES_N",
+    "CAPACITY_COLORS",
     "CAPACITY_LABELS",
     "DRAFT_MAX_N",
     "N_SWEEP",
@@ -82,10 +83,19 @@ CAPACITIES_N: dict[str, float] = {
 }
 #: Short legend labels of :data:`CAPACITIES_N`.
 CAPACITY_LABELS: dict[str, str] = {
-    anchor.WORST_CASE: "Khand 400 N (loose)",
-    anchor.NOMINAL: "Magnum 2000 N (medium-dense)",
-    "s7_loose": "S7 p-y 1626 N (loose)",
-    "s7_medium_dense": "S7 p-y 2262 N (medium-dense)",
+    anchor.WORST_CASE: f"Khand {CAPACITIES_N[anchor.WORST_CASE]:.0f} N (loose)",
+    anchor.NOMINAL: f"Magnum {CAPACITIES_N[anchor.NOMINAL]:.0f} N (medium-dense)",
+    "s7_loose": f"S7 p-y {S7_CAPACITY_LOOSE_N:.0f} N (loose)",
+    "s7_medium_dense": f"S7 p-y {S7_CAPACITY_MEDIUM_DENSE_N:.0f} N (medium-dense)",
+}
+
+#: Line colours of the capacity references in fig:f22(c) (the Khand / Magnum colours of
+#: ``plotting.COLORS``; Okabe-Ito orange and purple for the two S7 soils).
+CAPACITY_COLORS: dict[str, str] = {
+    anchor.WORST_CASE: "#D62728",
+    anchor.NOMINAL: "#1F4E9C",
+    "s7_loose": "#E69F00",
+    "s7_medium_dense": "#CC79A7",
 }
 
 WH_PER_DECARE_TO_KWH_PER_HA = 10.0 / 1000.0
@@ -200,6 +210,8 @@ class CodesignSweep:
         Off-grid area over the operating days, ``decares_per_day_offgrid x days / 10``. [ha/yr]
     pulling_power_w : numpy.ndarray
         Electrical draw while pulling at the implied loaded speed. [W]
+    grid_wh_per_day : numpy.ndarray
+        Shortfall of the battery that the off-grid area is reduced by. [Wh/day]
     tension_anchor_n : numpy.ndarray
         Horizontal cable tension at the Anchor, the lateral load on the augers. [N]
     sag_bound : numpy.ndarray of bool
@@ -225,6 +237,7 @@ class CodesignSweep:
     decares_per_day_offgrid: Array
     annual_capacity_ha: Array
     pulling_power_w: Array
+    grid_wh_per_day: Array
     tension_anchor_n: Array
     sag_bound: NDArray[np.bool_]
     augers: dict[str, NDArray[np.int64]]
@@ -341,6 +354,7 @@ def run_sweep(
         decares_per_day_offgrid=offgrid,
         annual_capacity_ha=offgrid * p.op_days_per_year / DECARES_PER_HA,
         pulling_power_w=np.asarray(result.pulling_power_w, dtype=float)[1:],
+        grid_wh_per_day=np.asarray(result.grid_wh_per_day, dtype=float)[1:],
         tension_anchor_n=t_anchor,
         sag_bound=np.asarray(balance.sag_bound),
         augers=augers,
