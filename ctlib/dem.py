@@ -1,0 +1,670 @@
+"""A small two-dimensional soft-disk DEM of a blade cutting a soil bed (S3, sec:v-s3).
+
+The paper ran a 3-D Hertz-Mindlin DEM with about 8000 spheres. No light Python DEM exists,
+so this module is our own, deliberately small model (toolchain.md): a **2-D plane-strain
+section** along the direction of travel (x horizontal, z up) holding a few hundred disks.
+Every force, mass and stiffness is per metre of thickness, so the blade force ``F'`` comes
+out in N/m and a tool of width ``w`` draws ``F = F' w`` (plane strain: no side crescents).
+
+* Bed: disks of radius U[3.5, 5.0] mm (spec §24) dropped under gravity on a jittered grid
+  into a 0.30 m bin, levelled at 0.10 m. A random 2-D disk packing is denser than a 3-D one
+  (solid fraction ~0.8 instead of 0.61), so the grain density is set to
+  ``BULK_DENSITY / SOLID_FRACTION_2D`` to give the field bulk density of 1625 kg/m3: the bed's
+  unit weight, which sets the draft, is then the field one.
+* Contacts: linear spring-dashpot in the normal direction (damping from the restitution
+  coefficient), a tangential spring with Coulomb cap (history kept per contact), no
+  cohesion. Disk rotation is not integrated: locked rotation is the simplest stand-in for
+  the rolling resistance of angular soil grains.
+* Walls (bottom, two ends) and the tool are rigid. The tool is a blunt vertical blade through
+  the full working depth, moved at constant speed; the draft is the time-mean horizontal
+  force over the second half of the travel.
+* Tilth: a grain is *disturbed* when it moved more than one mean diameter; the disturbed
+  depth is the bulk area of disturbed grains that started in the steady window divided by
+  the window length, and the transverse disturbed cross-section of a tool of width ``w``
+  is ``w`` times that depth.
+
+Integration is semi-implicit Euler with a Verlet neighbour list rebuilt from a
+:class:`scipy.spatial.cKDTree` when a grain has moved half the skin. Deterministic for a
+given seed (spec seed 20260413).
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass, replace
+
+import numpy as np
+import pandas as pd
+from numpy.typing import NDArray
+from scipy.spatial import cKDTree
+
+from ctlib import validation, wedge
+from ctlib.errors import ParameterError
+
+__all__ = [
+    "DEEP_WIDE",
+    "DEFAULT_SEED",
+    "FRICTIONS",
+    "LAB_DEPTHS_M",
+    "LAB_WIDTHS_M",
+    "SHALLOW_NARROW",
+    "SOLID_FRACTION_2D",
+    "Bed",
+    "CutResult",
+    "DemConfig",
+    "collide_pair",
+    "cut",
+    "lab_sweep",
+    "pack_bed",
+    "tilth_comparison",
+    "trends",
+]
+
+DEFAULT_SEED = 20260413
+G_M_PER_S2 = 9.81
+#: Nominal solid fraction of a random 2-D disk packing, used to set the grain density [-].
+SOLID_FRACTION_2D = 0.80
+
+
+@dataclass(frozen=True)
+class DemConfig:
+    """Constants of the DEM (per metre of thickness; [chosen] unless noted).
+
+    Attributes
+    ----------
+    bin_length_m, bed_depth_m : float
+        Bin length and levelled bed depth [m] (spec 0.30 x 0.10; 0.24 long here, enough
+        for the 0.12 m travel and the heap ahead of the blade).
+    radius_min_m, radius_max_m : float
+        Grain radii, uniform [m] (spec §24).
+    bulk_density_kg_per_m3 : float
+        Target bulk density of the bed [kg/m3] (paper, 1625).
+    stiffness_n_per_m2 : float
+        Normal contact stiffness per metre of thickness [N/m per m]; reduced (as in the
+        spec) so the time step stays affordable: grain overlaps stay below ~10 % of a radius.
+    restitution : float
+        Normal coefficient of restitution [-] (spec 0.3).
+    friction : float
+        Grain-grain friction coefficient mu_p [-] (spec 0.5; swept 0.3/0.5/0.7).
+    wall_friction : float
+        Grain-wall friction [-] (spec 0.3).
+    tool_friction_deg : float
+        Soil-metal friction angle delta on the blade [deg] (20, as the wedge).
+    tool_speed_m_per_s : float
+        Blade speed [m/s]; 0.4 rather than the spec's 0.1 to keep the run short (the
+        momentum flux ``rho v^2 d`` stays below 2 % of the draft; ``benchmarks/bench_dem.py``
+        runs the spec's 0.1 m/s over 0.15 m).
+    travel_m : float
+        Blade travel [m] (0.12; spec 0.15).
+    tool_start_m : float
+        Initial blade position from the left wall [m].
+    tool_thickness_m : float
+        Blade thickness [m].
+    dt_factor : float
+        Time step as a fraction of sqrt(m_min / k) [-].
+    settle_s : float
+        Duration of the gravity deposition [s].
+    deposition_friction : float
+        Grain friction while the bed is deposited [-]: frictionless deposition packs the
+        disks densely (solid fraction ~0.80, the nominal value that sets the grain density);
+        the working friction applies from the levelling on.
+    """
+
+    bin_length_m: float = 0.24
+    bed_depth_m: float = 0.10
+    radius_min_m: float = 3.5e-3
+    radius_max_m: float = 5.0e-3
+    bulk_density_kg_per_m3: float = 1625.0
+    stiffness_n_per_m2: float = 2.0e5
+    restitution: float = 0.3
+    friction: float = 0.5
+    wall_friction: float = 0.3
+    tool_friction_deg: float = 20.0
+    tool_speed_m_per_s: float = 0.4
+    travel_m: float = 0.12
+    tool_start_m: float = 0.04
+    tool_thickness_m: float = 2.0e-3
+    dt_factor: float = 0.2
+    settle_s: float = 0.25
+    deposition_friction: float = 0.0
+
+    def __post_init__(self) -> None:
+        chk = validation.check_in_range
+        chk("bin_length_m", self.bin_length_m, 0.05, 2.0, unit="m")
+        chk("bed_depth_m", self.bed_depth_m, 0.02, 1.0, unit="m")
+        chk("radius_min_m", self.radius_min_m, 1e-4, 0.05, unit="m")
+        chk("radius_max_m", self.radius_max_m, self.radius_min_m, 0.05, unit="m")
+        chk("bulk_density_kg_per_m3", self.bulk_density_kg_per_m3, 500.0, 3000.0, unit="kg/m3")
+        validation.check_positive("stiffness_n_per_m2", self.stiffness_n_per_m2, unit="N/m2")
+        chk("restitution", self.restitution, 0.0, 1.0, lower_inclusive=False)
+        chk("friction", self.friction, 0.0, 2.0)
+        chk("wall_friction", self.wall_friction, 0.0, 2.0)
+        chk("tool_friction_deg", self.tool_friction_deg, 0.0, 45.0, unit="deg")
+        chk("tool_speed_m_per_s", self.tool_speed_m_per_s, 0.0, 5.0, lower_inclusive=False)
+        chk("travel_m", self.travel_m, 0.0, self.bin_length_m, lower_inclusive=False, unit="m")
+        chk("tool_start_m", self.tool_start_m, 0.0, self.bin_length_m - self.travel_m, unit="m")
+        chk("tool_thickness_m", self.tool_thickness_m, 0.0, 0.05, lower_inclusive=False, unit="m")
+        chk("dt_factor", self.dt_factor, 0.0, 0.5, lower_inclusive=False)
+        chk("settle_s", self.settle_s, 0.0, 10.0, lower_inclusive=False, unit="s")
+        chk("deposition_friction", self.deposition_friction, 0.0, 2.0)
+
+    @property
+    def particle_density_kg_per_m3(self) -> float:
+        """Grain density giving the target bulk density in a 2-D packing [kg/m3]."""
+        return self.bulk_density_kg_per_m3 / SOLID_FRACTION_2D
+
+    @property
+    def mean_diameter_m(self) -> float:
+        """Mean grain diameter [m]."""
+        return self.radius_min_m + self.radius_max_m
+
+    def time_step_s(self) -> float:
+        """Time step [s]: ``dt_factor * sqrt(m_min / k)`` (m_min per metre of thickness)."""
+        m_min = self.particle_density_kg_per_m3 * np.pi * self.radius_min_m**2
+        return float(self.dt_factor * np.sqrt(m_min / self.stiffness_n_per_m2))
+
+
+@dataclass(frozen=True)
+class Bed:
+    """A packed, levelled bed (arrays read-only)."""
+
+    x_m: NDArray[np.float64]
+    z_m: NDArray[np.float64]
+    radius_m: NDArray[np.float64]
+    config: DemConfig
+    seed: int
+
+    @property
+    def n_particles(self) -> int:
+        """Number of grains."""
+        return int(self.radius_m.size)
+
+    @property
+    def surface_m(self) -> float:
+        """Bed surface height [m] (the levelling height)."""
+        return self.config.bed_depth_m
+
+    @property
+    def solid_fraction(self) -> float:
+        """Grain area over bed area below the surface [-]."""
+        area = np.pi * self.radius_m**2
+        return float(area.sum() / (self.config.bin_length_m * self.surface_m))
+
+    @property
+    def bulk_density_kg_per_m3(self) -> float:
+        """Grain mass over bed area [kg/m3]."""
+        return self.solid_fraction * self.config.particle_density_kg_per_m3
+
+
+@dataclass(frozen=True)
+class CutResult:
+    """Outcome of one blade pass.
+
+    Attributes
+    ----------
+    depth_m, friction : float
+        Working depth [m] and grain friction [-] of the run.
+    draft_n_per_m : float
+        Time-mean horizontal blade force over the steady second half, per metre of width [N/m].
+    draft_std_n_per_m : float
+        Standard deviation of the force signal in that window [N/m].
+    disturbed_depth_m : float
+        Disturbed bulk area per unit travel in the steady window [m].
+    time_s, force_n_per_m : ndarray
+        Force history (sampled every ten steps).
+    n_steps : int
+        Integration steps of the pass.
+    """
+
+    depth_m: float
+    friction: float
+    draft_n_per_m: float
+    draft_std_n_per_m: float
+    disturbed_depth_m: float
+    time_s: NDArray[np.float64]
+    force_n_per_m: NDArray[np.float64]
+    n_steps: int
+
+    def draft_n(self, width_m: float | NDArray[np.float64]) -> NDArray[np.float64]:
+        """Draft of a tool of width ``width_m`` [N] (plane strain: ``F' w``)."""
+        w = validation.check_positive("width_m", width_m, unit="m")
+        return self.draft_n_per_m * w
+
+    def disturbed_area_m2(self, width_m: float | NDArray[np.float64]) -> NDArray[np.float64]:
+        """Transverse disturbed cross-section of a tool of width ``width_m`` [m2]."""
+        w = validation.check_positive("width_m", width_m, unit="m")
+        return self.disturbed_depth_m * w
+
+
+def _damping(mass_eff: NDArray[np.float64], k: float, restitution: float) -> NDArray[np.float64]:
+    """Dashpot coefficient giving the restitution ``e`` for a linear spring [N s/m per m]."""
+    ln_e = np.log(restitution)
+    zeta = -ln_e / np.sqrt(np.pi**2 + ln_e**2)
+    return 2.0 * zeta * np.sqrt(mass_eff * k)
+
+
+class _Sim:
+    """State and force evaluation of one DEM run (internal)."""
+
+    def __init__(
+        self,
+        x: NDArray[np.float64],
+        z: NDArray[np.float64],
+        r: NDArray[np.float64],
+        cfg: DemConfig,
+        friction: float,
+    ) -> None:
+        self.cfg = cfg
+        self.pos = np.column_stack([x, z]).astype(float)
+        self.vel = np.zeros_like(self.pos)
+        self.r = r.astype(float)
+        self.m = cfg.particle_density_kg_per_m3 * np.pi * self.r**2
+        self.k = cfg.stiffness_n_per_m2
+        self.kt = 2.0 / 7.0 * self.k
+        self.mu = friction
+        self.dt = cfg.time_step_s()
+        self.skin = 0.4 * cfg.radius_min_m
+        self.keys = np.zeros(0, dtype=np.int64)
+        self.xi = np.zeros(0)
+        self.tool_x: float | None = None
+        self.tool_tip_z = 0.0
+        self._build_list()
+
+    def _build_list(self) -> None:
+        tree = cKDTree(self.pos)
+        cutoff = 2 * self.cfg.radius_max_m + self.skin
+        pairs = tree.query_pairs(cutoff, output_type="ndarray")
+        self.pi = pairs[:, 0].astype(np.int64)
+        self.pj = pairs[:, 1].astype(np.int64)
+        self.pos_at_build = self.pos.copy()
+
+    def forces(self, global_damping: float = 0.0) -> tuple[NDArray[np.float64], float]:
+        """Forces on the grains [N/m] and the horizontal force the tool exerts [N/m]."""
+        n = self.r.size
+        cfg = self.cfg
+        f = np.zeros_like(self.pos)
+        f[:, 1] = -self.m * G_M_PER_S2
+        # Grain-grain contacts.
+        i, j = self.pi, self.pj
+        dvec = self.pos[j] - self.pos[i]
+        dist = np.hypot(dvec[:, 0], dvec[:, 1])
+        overlap = self.r[i] + self.r[j] - dist
+        c = overlap > 0
+        i, j, dvec, dist, overlap = i[c], j[c], dvec[c], dist[c], overlap[c]
+        nrm = dvec / dist[:, None]
+        tan = np.column_stack([-nrm[:, 1], nrm[:, 0]])
+        dv = self.vel[j] - self.vel[i]
+        vn = np.einsum("ij,ij->i", dv, nrm)
+        vt = np.einsum("ij,ij->i", dv, tan)
+        m_eff = self.m[i] * self.m[j] / (self.m[i] + self.m[j])
+        gam = _damping(m_eff, self.k, cfg.restitution)
+        fn = np.maximum(self.k * overlap - gam * vn, 0.0)
+        # Tangential spring: carry the displacement of contacts that persist.
+        keys = i * n + j
+        xi = np.zeros(keys.size)
+        if self.keys.size:
+            idx = np.searchsorted(self.keys, keys).clip(max=self.keys.size - 1)
+            hit = self.keys[idx] == keys
+            xi[hit] = self.xi[idx[hit]]
+        xi += vt * self.dt
+        gam_t = gam * np.sqrt(2.0 / 7.0)
+        ft = -self.kt * xi - gam_t * vt
+        cap = self.mu * fn
+        slip = np.abs(ft) > cap
+        ft = np.where(slip, np.sign(ft) * cap, ft)
+        # On slip the spring is reset to the Coulomb limit (no energy stored beyond it).
+        xi = np.where(slip, -ft / self.kt, xi)
+        order = np.argsort(keys)
+        self.keys, self.xi = keys[order], xi[order]
+        fij = fn[:, None] * nrm + ft[:, None] * tan  # force on j
+        f[:, 0] += np.bincount(j, fij[:, 0], n) - np.bincount(i, fij[:, 0], n)
+        f[:, 1] += np.bincount(j, fij[:, 1], n) - np.bincount(i, fij[:, 1], n)
+        # Rigid walls: bottom (normal +z), left (+x), right (-x).
+        self._wall(f, self.pos[:, 1], np.array([0.0, 1.0]), cfg.wall_friction)
+        self._wall(f, self.pos[:, 0], np.array([1.0, 0.0]), cfg.wall_friction)
+        self._wall(f, cfg.bin_length_m - self.pos[:, 0], np.array([-1.0, 0.0]), cfg.wall_friction)
+        tool_fx = self._tool(f) if self.tool_x is not None else 0.0
+        if global_damping:
+            f -= global_damping * self.m[:, None] * self.vel
+        return f, tool_fx
+
+    def _wall(
+        self, f: NDArray[np.float64], gap: NDArray[np.float64], nrm: NDArray[np.float64], mu: float
+    ) -> None:
+        overlap = self.r - gap
+        c = np.flatnonzero(overlap > 0)
+        if c.size:
+            self._rigid_contact(f, c, overlap[c], np.broadcast_to(nrm, (c.size, 2)), 0.0, mu)
+
+    def _rigid_contact(
+        self,
+        f: NDArray[np.float64],
+        c: NDArray[np.int64],
+        overlap: NDArray[np.float64],
+        nrm: NDArray[np.float64],
+        wall_vx: float,
+        mu: float,
+    ) -> NDArray[np.float64]:
+        """Add a rigid-body contact force to grains ``c``; return it (on the grains)."""
+        tan = np.column_stack([-nrm[:, 1], nrm[:, 0]])
+        dv = self.vel[c] - np.array([wall_vx, 0.0])
+        vn = np.einsum("ij,ij->i", dv, nrm)
+        vt = np.einsum("ij,ij->i", dv, tan)
+        gam = _damping(self.m[c], self.k, self.cfg.restitution)
+        fn = np.maximum(self.k * overlap - gam * vn, 0.0)
+        # Rigid surfaces: viscous-regularised Coulomb friction (no stored history needed).
+        ft = -np.sign(vt) * np.minimum(mu * fn, 2.0 * gam * np.abs(vt))
+        fc = fn[:, None] * nrm + ft[:, None] * tan
+        f[c] += fc
+        return fc
+
+    def _tool(self, f: NDArray[np.float64]) -> float:
+        cfg = self.cfg
+        half = 0.5 * cfg.tool_thickness_m
+        dx = self.pos[:, 0] - self.tool_x
+        near = np.flatnonzero(np.abs(dx) < self.r + half)
+        if not near.size:
+            return 0.0
+        zc = np.maximum(self.pos[near, 1], self.tool_tip_z)  # closest point on the blade
+        vec = np.column_stack([dx[near], self.pos[near, 1] - zc])
+        dist = np.hypot(vec[:, 0], vec[:, 1])
+        overlap = self.r[near] + half - dist
+        c = overlap > 0
+        if not c.any():
+            return 0.0
+        nrm = vec[c] / np.maximum(dist[c], 1e-12)[:, None]
+        fc = self._rigid_contact(
+            f,
+            near[c],
+            overlap[c],
+            nrm,
+            cfg.tool_speed_m_per_s,
+            float(np.tan(np.deg2rad(cfg.tool_friction_deg))),
+        )
+        return float(fc[:, 0].sum())
+
+    def step(self, global_damping: float = 0.0) -> float:
+        f, tool_fx = self.forces(global_damping)
+        self.vel += f / self.m[:, None] * self.dt
+        self.pos += self.vel * self.dt
+        if self.tool_x is not None:
+            self.tool_x += self.cfg.tool_speed_m_per_s * self.dt
+        moved = np.max(np.sum((self.pos - self.pos_at_build) ** 2, axis=1))
+        if moved > (0.5 * self.skin) ** 2:
+            self._build_list()
+        return tool_fx
+
+
+def collide_pair(
+    speed_m_per_s: float,
+    restitution: float = 0.3,
+    friction: float = 0.5,
+    offset: float = 0.0,
+    radius_m: float = 4e-3,
+    config: DemConfig | None = None,
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """Head-on (or offset) collision of two equal free grains, without gravity or walls.
+
+    For the tests: grain 0 moves at ``speed_m_per_s`` towards grain 1 at rest; ``offset``
+    is the impact parameter in radii (0 = head-on).
+
+    Returns
+    -------
+    (masses [kg/m], velocities before [m/s], velocities after [m/s]), shapes (2,), (2, 2), (2, 2).
+    """
+    validation.check_positive("speed_m_per_s", speed_m_per_s, unit="m/s")
+    validation.check_in_range("offset", offset, 0.0, 1.9)
+    cfg = replace(config or DemConfig(), restitution=restitution, friction=friction)
+    gap = 0.5 * radius_m
+    x = np.array([0.1, 0.1 + 2 * radius_m + gap])
+    z = np.array([0.5, 0.5 + offset * radius_m])
+    sim = _Sim(x, z, np.array([radius_m, radius_m]), cfg, friction)
+    sim.cfg = replace(cfg, wall_friction=0.0)
+    sim.vel[0, 0] = speed_m_per_s
+    before = sim.vel.copy()
+    contact_time = np.pi * np.sqrt(0.5 * sim.m[0] / sim.k)
+    n_steps = int((gap / speed_m_per_s + 3 * contact_time) / sim.dt) + 1
+    for _ in range(n_steps):
+        f, _ = sim.forces()
+        f[:, 1] += sim.m * G_M_PER_S2  # no gravity in this test
+        sim.vel += f / sim.m[:, None] * sim.dt
+        sim.pos += sim.vel * sim.dt
+    return sim.m.copy(), before, sim.vel.copy()
+
+
+def _check_seed(seed: int) -> int:
+    if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or seed < 0:
+        raise ParameterError(f"seed: got {seed!r}; a non-negative integer is required")
+    return int(seed)
+
+
+@functools.cache
+def _packed(cfg: DemConfig, seed: int) -> Bed:
+    rng = np.random.default_rng(seed)
+    spacing = 2.05 * cfg.radius_max_m
+    ncol = int((cfg.bin_length_m - spacing) / spacing) + 1
+    # Enough grains to overfill the bin by ~20 % before levelling.
+    mean_area = (
+        np.pi
+        * (cfg.radius_min_m**2 + cfg.radius_min_m * cfg.radius_max_m + cfg.radius_max_m**2)
+        / 3
+    )
+    n_need = 1.2 * SOLID_FRACTION_2D * cfg.bin_length_m * cfg.bed_depth_m / mean_area
+    nrow = int(np.ceil(n_need / ncol))
+    ix, iz = np.meshgrid(np.arange(ncol), np.arange(nrow))
+    x = (ix.ravel() + 0.5) * spacing + (cfg.bin_length_m - ncol * spacing) / 2
+    z = (iz.ravel() + 0.5) * spacing
+    r = rng.uniform(cfg.radius_min_m, cfg.radius_max_m, x.size)
+    x = x + rng.uniform(-0.1, 0.1, x.size) * spacing  # break the lattice symmetry
+    sim = _Sim(x, z, r, cfg, cfg.deposition_friction)
+    n_settle = int(cfg.settle_s / sim.dt)
+    for _ in range(n_settle):
+        sim.step(global_damping=5.0)
+    # Level at the bed depth and let the remaining grains come to rest.
+    keep = sim.pos[:, 1] + sim.r <= cfg.bed_depth_m
+    sim = _Sim(sim.pos[keep, 0], sim.pos[keep, 1], sim.r[keep], cfg, cfg.friction)
+    for _ in range(n_settle // 3):
+        sim.step(global_damping=5.0)
+    pos = sim.pos.copy()
+    rad = sim.r.copy()
+    for a in (pos, rad):
+        a.setflags(write=False)
+    return Bed(pos[:, 0], pos[:, 1], rad, cfg, seed)
+
+
+def pack_bed(config: DemConfig | None = None, seed: int = DEFAULT_SEED) -> Bed:
+    """Gravity-deposited, levelled bed of grains (cached per configuration and seed).
+
+    Parameters
+    ----------
+    config : DemConfig, optional
+        DEM constants (default :class:`DemConfig`).
+    seed : int
+        Seed of the grain radii and the lattice jitter (spec: 20260413).
+
+    Returns
+    -------
+    Bed
+    """
+    return _packed(config or DemConfig(), _check_seed(seed))
+
+
+@functools.cache
+def _cut(cfg: DemConfig, seed: int, depth_m: float, friction: float) -> CutResult:
+    bed = _packed(cfg, seed)
+    x0 = cfg.tool_start_m
+    tip = bed.surface_m - depth_m
+    # Open the slot the blade starts in: grains it would overlap are removed.
+    half = 0.5 * cfg.tool_thickness_m
+    zc = np.maximum(bed.z_m, tip)
+    clear = np.hypot(bed.x_m - x0, bed.z_m - zc) > bed.radius_m + half
+    sim = _Sim(bed.x_m[clear], bed.z_m[clear], bed.radius_m[clear], cfg, friction)
+    start = sim.pos.copy()
+    sim.tool_x = x0
+    sim.tool_tip_z = tip
+    n_steps = round(cfg.travel_m / cfg.tool_speed_m_per_s / sim.dt)
+    fx = np.empty(n_steps)
+    for k in range(n_steps):
+        fx[k] = sim.step()
+    steady = fx[n_steps // 2 :]
+    # Tilth: grains that began in the steady window and moved more than a mean diameter.
+    lo, hi = x0 + 0.5 * cfg.travel_m, x0 + cfg.travel_m
+    in_window = (start[:, 0] >= lo) & (start[:, 0] < hi)
+    moved = np.hypot(*(sim.pos - start).T) > cfg.mean_diameter_m
+    area = np.pi * sim.r[in_window & moved] ** 2
+    disturbed_depth = float(area.sum() / bed.solid_fraction / (hi - lo))
+    t = np.arange(n_steps) * sim.dt
+    return CutResult(
+        depth_m=depth_m,
+        friction=friction,
+        draft_n_per_m=float(steady.mean()),
+        draft_std_n_per_m=float(steady.std()),
+        disturbed_depth_m=disturbed_depth,
+        time_s=t[::10].copy(),
+        force_n_per_m=fx[::10].copy(),
+        n_steps=n_steps,
+    )
+
+
+def cut(
+    depth_m: float,
+    friction: float | None = None,
+    config: DemConfig | None = None,
+    seed: int = DEFAULT_SEED,
+) -> CutResult:
+    """Pull the blunt vertical blade through the packed bed (cached per inputs).
+
+    Parameters
+    ----------
+    depth_m : float
+        Working depth of the blade below the bed surface [m], in (0, 0.8 bed depth].
+    friction : float, optional
+        Grain-grain friction for the cut [-], in [0, 2] (default: the configuration's).
+        The bed is packed once with the configuration's friction.
+    config : DemConfig, optional
+        DEM constants.
+    seed : int
+        Bed seed (spec 20260413).
+
+    Returns
+    -------
+    CutResult
+        Draft per metre of width [N/m], disturbed depth [m] and the force history.
+
+    Raises
+    ------
+    ctlib.errors.ParameterError
+        For a depth, friction or seed out of range.
+    """
+    cfg = config or DemConfig()
+    d = float(
+        validation.check_in_range(
+            "depth_m", depth_m, 0.0, 0.8 * cfg.bed_depth_m, lower_inclusive=False, unit="m"
+        )
+    )
+    mu = (
+        cfg.friction
+        if friction is None
+        else float(validation.check_in_range("friction", friction, 0.0, 2.0))
+    )
+    return _cut(cfg, _check_seed(seed), d, mu)
+
+
+#: Lab-scale tool sizes of the sweep (spec §24) [m].
+LAB_DEPTHS_M = (0.02, 0.04, 0.06)
+LAB_WIDTHS_M = (0.015, 0.03, 0.045)
+#: Grain friction values of the friction sweep [-] (at 3 cm x 4 cm).
+FRICTIONS = (0.3, 0.5, 0.7)
+#: The two tools of the tilth comparison, (width, depth) [m].
+SHALLOW_NARROW = (0.015, 0.02)
+DEEP_WIDE = (0.045, 0.06)
+
+
+def lab_sweep(config: DemConfig | None = None, seed: int = DEFAULT_SEED) -> pd.DataFrame:
+    """DEM and wedge draft for every lab tool (depth x width at mu_p 0.5, plus mu_p sweep).
+
+    Five DEM passes (three depths at the configuration's friction, two more frictions at
+    4 cm); each width is the plane-strain scaling of the pass at its depth. The wedge columns
+    are :func:`ctlib.wedge.draft_n` for the same tool, cohesionless and with the field
+    cohesion.
+
+    Returns
+    -------
+    DataFrame
+        Columns ``depth_m, width_m, friction, dem_draft_n, dem_draft_std_n,
+        dem_disturbed_area_m2, wedge_draft_n, wedge_field_draft_n, wedge_disturbed_area_m2``.
+    """
+    cfg = config or DemConfig()
+    rows = []
+    cases = [(d, w, cfg.friction) for d in LAB_DEPTHS_M for w in LAB_WIDTHS_M]
+    cases += [(0.04, 0.03, mu) for mu in FRICTIONS if mu != cfg.friction]
+    for d, w, mu in cases:
+        res = cut(d, mu, cfg, seed)
+        rows.append(
+            {
+                "depth_m": d,
+                "width_m": w,
+                "friction": mu,
+                "dem_draft_n": float(res.draft_n(w)),
+                "dem_draft_std_n": res.draft_std_n_per_m * w,
+                "dem_disturbed_area_m2": float(res.disturbed_area_m2(w)),
+            }
+        )
+    out = pd.DataFrame(rows)
+    d_m, w_m = out["depth_m"].to_numpy(), out["width_m"].to_numpy()
+    out["wedge_draft_n"] = wedge.draft_n(d_m, w_m)
+    out["wedge_field_draft_n"] = wedge.draft_n(d_m, w_m, cohesion_pa=wedge.FIELD_COHESION_PA)
+    out["wedge_disturbed_area_m2"] = wedge.disturbed_area_m2(d_m, w_m)
+    return out
+
+
+def _tool(sweep: pd.DataFrame, width_m: float, depth_m: float, friction: float) -> pd.Series:
+    sel = (
+        np.isclose(sweep["width_m"], width_m)
+        & np.isclose(sweep["depth_m"], depth_m)
+        & np.isclose(sweep["friction"], friction)
+    )
+    if sel.sum() != 1:
+        raise ParameterError(
+            f"sweep: no single row for w={width_m} m, d={depth_m} m, mu={friction}"
+        )
+    return sweep[sel].iloc[0]
+
+
+def tilth_comparison(sweep: pd.DataFrame, friction: float = 0.5) -> dict[str, float]:
+    """Shallow-narrow versus deep-wide tool (fig:f27): area, draft and draft-per-area ratios.
+
+    Returns
+    -------
+    dict
+        ``area_ratio`` (deep-wide / shallow-narrow disturbed area), ``draft_ratio``
+        (shallow-narrow / deep-wide draft), ``per_area_ratio`` (shallow-narrow / deep-wide
+        draft per unit disturbed area), each for the DEM (``dem_``) and the wedge (``wedge_``).
+    """
+    sn = _tool(sweep, *SHALLOW_NARROW, friction)
+    dw = _tool(sweep, *DEEP_WIDE, friction)
+    out: dict[str, float] = {}
+    for m in ("dem", "wedge"):
+        a_sn, a_dw = sn[f"{m}_disturbed_area_m2"], dw[f"{m}_disturbed_area_m2"]
+        f_sn, f_dw = sn[f"{m}_draft_n"], dw[f"{m}_draft_n"]
+        out[f"{m}_area_ratio"] = float(a_dw / a_sn)
+        out[f"{m}_draft_ratio"] = float(f_sn / f_dw)
+        out[f"{m}_per_area_ratio"] = float((f_sn / a_sn) / (f_dw / a_dw))
+    return out
+
+
+def trends(sweep: pd.DataFrame, friction: float = 0.5) -> dict[str, bool]:
+    """The D-39 gates: draft rises with depth, width and friction; DEM above the
+    cohesionless wedge; the narrow tool disturbs less."""
+    base = sweep[np.isclose(sweep["friction"], friction)]
+    by_depth = base.pivot(index="depth_m", columns="width_m", values="dem_draft_n")
+    mu = sweep[np.isclose(sweep["depth_m"], 0.04) & np.isclose(sweep["width_m"], 0.03)]
+    mu = mu.sort_values("friction")["dem_draft_n"].to_numpy()
+    tilth = tilth_comparison(sweep, friction)
+    return {
+        "rises_with_depth": bool((np.diff(by_depth.to_numpy(), axis=0) > 0).all()),
+        "rises_with_width": bool((np.diff(by_depth.to_numpy(), axis=1) > 0).all()),
+        "rises_with_friction": bool(mu.size >= 2 and (np.diff(mu) > 0).all()),
+        "above_cohesionless_wedge": bool((sweep["dem_draft_n"] > sweep["wedge_draft_n"]).all()),
+        "narrow_disturbs_less": tilth["dem_area_ratio"] > 1.0,
+    }

@@ -1,0 +1,113 @@
+"""Tests of the 2-D soft-disk DEM (S3): contact physics, determinism, trends on a tiny bed."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from ctlib import dem
+from ctlib.errors import ParameterError
+
+# A tiny, short bed keeps the tests fast; the chapter runs the default configuration.
+TINY = dem.DemConfig(
+    bin_length_m=0.12, bed_depth_m=0.05, travel_m=0.05, tool_start_m=0.02, settle_s=0.15
+)
+
+
+def test_head_on_collision_conserves_momentum_and_dissipates() -> None:
+    m, before, after = dem.collide_pair(0.5, restitution=0.3)
+    p0 = (m[:, None] * before).sum(axis=0)
+    p1 = (m[:, None] * after).sum(axis=0)
+    np.testing.assert_allclose(p1, p0, atol=1e-12)
+    ke0 = 0.5 * (m * (before**2).sum(axis=1)).sum()
+    ke1 = 0.5 * (m * (after**2).sum(axis=1)).sum()
+    assert ke1 < ke0
+    e = (after[1, 0] - after[0, 0]) / 0.5
+    # The no-tension clamp of the dashpot makes the effective restitution slightly higher.
+    assert 0.25 < e < 0.42
+
+
+def test_nearly_elastic_collision_keeps_energy() -> None:
+    m, before, after = dem.collide_pair(0.5, restitution=0.999)
+    ke0 = 0.5 * (m * (before**2).sum(axis=1)).sum()
+    ke1 = 0.5 * (m * (after**2).sum(axis=1)).sum()
+    assert ke1 == pytest.approx(ke0, rel=0.01)
+    # Equal masses, head-on: velocities exchange.
+    assert after[0, 0] == pytest.approx(0.0, abs=0.01)
+    assert after[1, 0] == pytest.approx(0.5, rel=0.01)
+
+
+def test_oblique_collision_momentum_and_friction_loss() -> None:
+    m, before, after = dem.collide_pair(0.5, restitution=0.9, friction=0.5, offset=0.8)
+    np.testing.assert_allclose(
+        (m[:, None] * after).sum(0), (m[:, None] * before).sum(0), atol=1e-12
+    )
+    ke0 = 0.5 * (m * (before**2).sum(axis=1)).sum()
+    ke1 = 0.5 * (m * (after**2).sum(axis=1)).sum()
+    assert ke1 < ke0
+
+
+def test_bed_is_deterministic_and_seed_dependent() -> None:
+    a = dem.pack_bed(TINY, seed=7)
+    dem._packed.cache_clear()
+    b = dem.pack_bed(TINY, seed=7)
+    np.testing.assert_array_equal(a.x_m, b.x_m)
+    np.testing.assert_array_equal(a.radius_m, b.radius_m)
+    c = dem.pack_bed(TINY, seed=8)
+    assert not np.array_equal(a.radius_m, c.radius_m)
+
+
+def test_bed_packs_to_field_bulk_density() -> None:
+    # s3_bulk_density: paper 1625 kg/m3, ledger tolerance ±3 % (the chapter's bed, ~1.5 s).
+    bed = dem.pack_bed()
+    assert bed.n_particles > 250
+    assert bed.bulk_density_kg_per_m3 == pytest.approx(1625.0, rel=0.03)
+    assert (bed.z_m + bed.radius_m <= bed.config.bed_depth_m + 1e-3).all()
+    assert (bed.z_m > 0).all()
+
+
+def test_cut_is_deterministic_and_draft_rises_with_depth_and_friction() -> None:
+    shallow = dem.cut(0.015, config=TINY)
+    deep = dem.cut(0.03, config=TINY)
+    grippy = dem.cut(0.03, friction=0.8, config=TINY)
+    dem._cut.cache_clear()
+    again = dem.cut(0.03, config=TINY)
+    assert again.draft_n_per_m == deep.draft_n_per_m
+    assert deep.draft_n_per_m > shallow.draft_n_per_m > 0
+    assert grippy.draft_n_per_m > deep.draft_n_per_m
+    assert deep.disturbed_depth_m > shallow.disturbed_depth_m > 0
+    # Plane strain: draft and disturbed section scale with the tool width.
+    assert deep.draft_n(0.03) == pytest.approx(2 * deep.draft_n(0.015))
+
+
+def test_sweep_trends_and_ratios_on_tiny_bed() -> None:
+    cfg = replace(TINY, bed_depth_m=0.08, bin_length_m=0.16, travel_m=0.06)
+    sweep = dem.lab_sweep(cfg)
+    assert len(sweep) == 11
+    gates = dem.trends(sweep)
+    assert gates["rises_with_depth"] and gates["rises_with_width"]
+    assert gates["above_cohesionless_wedge"] and gates["narrow_disturbs_less"]
+    ratios = dem.tilth_comparison(sweep)
+    assert ratios["wedge_area_ratio"] == pytest.approx(9.0)
+    assert ratios["dem_area_ratio"] > 1.0
+
+
+@pytest.mark.parametrize(
+    ("call", "field"),
+    [
+        (lambda: dem.cut(0.0, config=TINY), "depth_m"),
+        (lambda: dem.cut(0.049, config=TINY), "depth_m"),
+        (lambda: dem.cut(0.02, friction=-0.1, config=TINY), "friction"),
+        (lambda: dem.pack_bed(TINY, seed=-1), "seed"),
+        (lambda: dem.pack_bed(TINY, seed=1.5), "seed"),
+        (lambda: dem.DemConfig(restitution=0.0), "restitution"),
+        (lambda: dem.DemConfig(travel_m=0.5), "travel_m"),
+        (lambda: dem.DemConfig(radius_min_m=6e-3), "radius_max_m"),
+        (lambda: dem.collide_pair(-1.0), "speed_m_per_s"),
+    ],
+)
+def test_bad_input(call, field: str) -> None:
+    with pytest.raises(ParameterError, match=field):
+        call()
