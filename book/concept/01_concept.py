@@ -1,0 +1,223 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3 (ctlib)
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# (ch-concept)=
+# # The machine and its co-designed tools
+#
+# What does a CableTract look like, how does one round of work go, and why are its tools not
+# the ones a tractor pulls? This page describes the machine before any model is run. The
+# paper's own drawings were lost (one rendering and three TikZ diagrams), so the four figures
+# below are schematics redrawn from their descriptions, with the numbers on them taken from
+# the parameter set and the models of later chapters.
+
+# %% tags=["parameters"]
+# Study knobs (papermill): parameter overrides; paper checks run only without them.
+overrides = {}
+check_reference = True
+example_field = "field_001"
+
+# %% tags=["hide-input"]
+import logging
+
+import pandas as pd
+
+from ctlib import narrative, params, plotting, report, schematics, soil
+from ctlib.audit import compaction as audit_compaction
+from ctlib.audit import narrative as audit_narrative
+from ctlib.energy import wind
+from ctlib.physics import anchor
+
+# The corpus repairs a few invalid outlines with a logged note; the layout chapter reports it.
+logging.getLogger("ctlib.fields_io").addHandler(logging.NullHandler())
+logging.getLogger("ctlib.fields_io").propagate = False
+plotting.apply_style()
+pd.set_option("display.max_colwidth", None)
+p = params.reference(**overrides)
+check_reference = check_reference and not p.overrides()
+corpus = audit_compaction.results()["corpus"]
+field = corpus.loc[example_field]
+library = soil.library_table()
+summary = soil.library_summary(library)
+report.glue_many(
+    {
+        "span_m": p.span_m,
+        "strip_width_m": p.strip_width_m,
+        "round_area_m2": p.span_m * p.strip_width_m,
+        "carriage_mass_kg": p.carriage_mass_kg,
+        "speed_ref_kmh": p.speed_ref_kmh,
+        "speed_max_kmh": p.speed_max_kmh,
+        "setup_time_s": p.setup_time_s,
+        "pv_area_m2": p.pv_area_m2,
+        "battery_kwh": p.battery_wh / 1000,
+        "vawt_w": wind.RATED_POWER_W,
+        "anchor_augers": anchor.ANCHOR_AUGERS,
+        "mu_augers": anchor.MAIN_UNIT_AUGERS,
+        "anchor_cost_pct": 100 * p.anchor_eur / p.main_unit_eur,
+        "anchor_eur": p.anchor_eur,
+        "main_unit_eur": p.main_unit_eur,
+        "tractor_pct": field["tractor_pct"],
+        "carriage_pct": field["carriage_pct"],
+        "median_ratio": summary["median_ratio"],
+        "median_reduction_pct": summary["median_reduction_pct"],
+        "median_conv_kn": summary["median_conventional_p50_n"] / 1000,
+        "median_codes_kn": summary["median_codesigned_p50_n"] / 1000,
+        "speed_lever_pct": narrative.computed("lib_speed_lever"),
+        "depth_lever_pct": narrative.computed("lib_depth_lever"),
+        "planter_factor": narrative.computed("lib_planter_factor"),
+    }
+)
+
+# %% [markdown]
+# ## Two modules on the headlands, one carriage in the field
+#
+# A CableTract is split in two. The **Main Unit** holds everything that needs power: the winch
+# and its drum, the motor with inverter and gearbox, the battery, a deployable PV array and a
+# small vertical-axis wind turbine. The **Anchor** on the opposite headland is little more
+# than a pulley (sheave) held in the ground by helical screw piles. Between them a cable of
+# {glue:text}`span_m:.0f` m carries a carriage of {glue:text}`carriage_mass_kg:.0f` kg that
+# holds the tool. Only that carriage, and the cable above it, ever enter the worked field
+# ({numref}`fig-concept-scene`).
+
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "CableTract at work, schematic and not to scale. (a) Side view: the Main Unit (winch, battery, PV, wind turbine) and the Anchor (a sheave on helical piles) stand on opposite headlands; the cable sags slightly between them and the carriage moves along it. (b) Plan view: the modules stay on the headlands and step sideways after each strip; the field itself sees only the carriage.", "name": "fig-concept-scene"}}
+fig = schematics.concept_scene(
+    span_m=p.span_m, carriage_mass_kg=p.carriage_mass_kg, strip_width_m=p.strip_width_m
+)
+
+# %% [markdown]
+# {numref}`fig-concept-modules` lists what each module carries. The Main Unit's energy stack is
+# {glue:text}`pv_area_m2:.0f` m² of PV, a {glue:text}`vawt_w:.0f` W turbine and a
+# {glue:text}`battery_kwh:.0f` kWh battery. Both modules anchor themselves with augers driven
+# in parallel, one small motor per auger: {glue:text}`mu_augers:d` on the Main Unit and
+# {glue:text}`anchor_augers:d` (a square cluster) on the Anchor, which has to resist the whole
+# horizontal pull of the cable. Because the Anchor carries no winch, no PV and no main
+# battery, it is the cheaper module: {glue:text}`anchor_eur:,.0f` EUR against
+# {glue:text}`main_unit_eur:,.0f` EUR, i.e. {glue:text}`anchor_cost_pct:.0f` % of the Main
+# Unit's price in the cost model of the {ref}`economics chapter <ch-economics>`.
+
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The two modules as blocks. The Main Unit (left) holds the whole drivetrain and energy stack and self-anchors with its own augers; the Anchor (right) is a sheave on a cluster of parallel auger drives, with only a small auxiliary pack and a controller. The red arrow is the cable force the Anchor has to hold.", "name": "fig-concept-modules"}}
+fig = schematics.module_diagram(
+    pv_area_m2=p.pv_area_m2,
+    wind_power_w=wind.RATED_POWER_W,
+    battery_kwh=p.battery_wh / 1000,
+    mu_augers=anchor.MAIN_UNIT_AUGERS,
+    anchor_augers=anchor.ANCHOR_AUGERS,
+)
+
+# %% [markdown]
+# ## One round of work
+#
+# A round starts with the carriage at the Anchor end and its tool in the soil. The winch reels
+# the cable in and pulls the carriage toward the Main Unit at walking pace (reference
+# {glue:text}`speed_ref_kmh:.1f` km/h, at most {glue:text}`speed_max_kmh:.1f` km/h); the tool's
+# draft goes through the cable into the Anchor's piles. At the Main Unit the tool is lifted
+# and the carriage goes back empty, which lets the motor brake regeneratively. Then both
+# modules move sideways by one strip, {glue:text}`strip_width_m:.1f` m, and re-anchor; the
+# model budgets {glue:text}`setup_time_s:.0f` s for that step. One round therefore works
+# {glue:text}`round_area_m2:.0f` m² ({numref}`fig-concept-round`).
+
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "One round seen from above. (a) The loaded pull: the winch draws the carriage toward the Main Unit with the tool engaged, and the Anchor reacts the cable tension. (b) The return: tool lifted, carriage back to the Anchor end with regenerative braking, then both modules step one strip width along the headlands.", "name": "fig-concept-round"}}
+fig = schematics.operating_round(
+    span_m=p.span_m, strip_width_m=p.strip_width_m, speed_kmh=(1.0, p.speed_max_kmh)
+)
+
+# %% [markdown]
+# ## Why one heavy and one light module
+#
+# Earlier cable-traction machines, such as the one of patent US 8,763,714 B2, used two
+# identical powered machines. Putting all power electronics in one module leaves the second
+# one as a passive, anchored pulley; the cost of that choice is that the whole draft is held
+# on one side, by the Anchor's piles, which the {ref}`physics chapter <ch-physics>` sizes
+# against two soil references.
+#
+# The gain shows in the soil ({numref}`fig-concept-coverage`). A tractor drives its wheels
+# over the field on every operation; with its track width and gauge the compaction model
+# counts {glue:text}`tractor_pct:.0f` % of example field `001` as trafficked per season. The
+# carriage runs on narrow rollers along the cable lines, and the same model gives
+# {glue:text}`carriage_pct:.1f` %. These are the fractions of the
+# {ref}`compaction chapter <ch-compaction>` with its band mid-line accounting; a carriage that
+# crossed every strip would traffic far more, as that chapter shows.
+
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Where the wheels go in a season. (a) A tractor follows a snake path over the whole field. (b) CableTract's modules walk only the headlands and the light carriage runs along the cable strips. The titles carry the compacted fractions computed for example field 001 by the compaction model.", "name": "fig-concept-coverage"}}
+fig = schematics.coverage_comparison(
+    field["tractor_pct"], field["carriage_pct"], carriage_mass_kg=p.carriage_mass_kg
+)
+
+# %% [markdown]
+# ## The co-designed implement library
+#
+# A conventional planter or disk harrow is built for a four-tonne tractor driving at 5–9 km/h;
+# pulled by a cable it would need a far bigger motor, battery and anchor. The study therefore
+# pairs the machine with ten tools sized for it, each derived from an entry of the ASABE
+# D497.7 draft standard. Three levers lower the draft, all visible in the D497 equation
+# $D = F_i (A + B v + C v^2) W T$:
+#
+# * **Width** — strips of {glue:text}`strip_width_m:.1f` m, e.g. a 4-row planter instead of an
+#   8-row one (the planter's draft falls by a factor {glue:text}`planter_factor:.1f`);
+# * **Speed** — walking pace instead of tractor speed removes
+#   {glue:text}`speed_lever_pct:.0f` % of the speed-dependent draft term (see the
+#   {ref}`draft chapter <ch-soil>` for how this compares with the paper's ≈60 %);
+# * **Depth** — tillage tools run {glue:text}`depth_lever_pct:.0f` % shallower, paid for with
+#   an extra pass.
+#
+# Over the ten operations the median P50 draft falls from {glue:text}`median_conv_kn:.1f` kN to
+# {glue:text}`median_codes_kn:.1f` kN, a median ratio of {glue:text}`median_ratio:.2f`
+# ({glue:text}`median_reduction_pct:.0f` % less draft). Two of the levers are operating-point
+# choices, not new hardware, and a shallow narrow pass does not do every job a deep wide one
+# does; the {ref}`draft chapter <ch-soil>` lists the agronomic status of each pair.
+
+# %% tags=["hide-input"]
+table = library.reset_index()[
+    ["operation", "conventional", "conventional_p50_n", "codesigned", "p50_n", "ratio"]
+]
+report.format_table(
+    table.rename(
+        columns={
+            "conventional_p50_n": "conv. P50 [N]",
+            "p50_n": "co-designed P50 [N]",
+            "ratio": "ratio [-]",
+        }
+    ),
+    {"conv. P50 [N]": "{:,.0f}", "co-designed P50 [N]": "{:,.0f}", "ratio [-]": "{:.2f}"},
+)
+
+# %% [markdown]
+# ## Where it sits among other machines
+#
+# CableTract is not the only attempt to take weight off the field. Battery-electric tractors
+# remove the diesel but keep the heavy body; small solar weeding and spraying robots are light
+# and off-grid but cannot till. The {ref}`competitor chapter <ch-competitors>` puts the
+# machine's computed row beside these classes. The claims of the study, and the questions
+# they are broken into, are on the next page.
+
+# %% tags=["hide-input"]
+report.headline(
+    {
+        "round_area_m2": p.span_m * p.strip_width_m,
+        "tractor_pct": field["tractor_pct"],
+        "carriage_pct": field["carriage_pct"],
+        "median_ratio": summary["median_ratio"],
+        "median_conventional_p50_n": summary["median_conventional_p50_n"],
+        "median_codesigned_p50_n": summary["median_codesigned_p50_n"],
+    }
+)
+
+# %% tags=["remove-cell"]
+# Reference-value checks against the paper (skipped when a study overrides parameters).
+if check_reference:
+    failed = [
+        c.claim_id
+        for c in audit_narrative.claim_checks()
+        if c.status == "reproduced" and not c.within_tolerance
+    ]
+    assert not failed, f"claims no longer reproduced: {failed}"
