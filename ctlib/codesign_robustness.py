@@ -24,35 +24,34 @@ D-06): ``D(f) = D_max - f (D_max - D_ref)``; f = 1 is full co-design, f = 0 none
 paper's "0.60x shortfall" is f = 0.60, i.e. 3180 N.
 
 The S7 per-auger working capacities (free-head p-y capacity at 25.4 mm x group efficiency 0.5 /
-SF 1.5; spec models §21) are module constants here, 1626 N in loose and 2262 N in
-medium-dense sand: the S7 p-y chapter did not expose a derived capacity function when this
-module was written.
+SF 1.5; spec models §21, decision D-20) come from the S7 chapter,
+:func:`ctlib.pile.derived_auger_capacity_n`: about 1626 N in loose and 2262 N in medium-dense
+sand. They are solved once per process (cached, about 2 s).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, fields
+from functools import cache
 
 import numpy as np
 import pandas as pd
 from numpy.typing import ArrayLike, NDArray
 
-from ctlib import economics, screening
+from ctlib import economics, pile, screening
 from ctlib.errors import ParameterError
 from ctlib.params import ReferenceParams, reference
 from ctlib.physics import anchor, cables, tension
 from ctlib.validation import check_in_range, check_positive
 
 __all__ = [
-    "CAPACITIES_N",
     "CAPACITY_COLORS",
     "CAPACITY_LABELS",
     "DRAFT_MAX_N",
     "N_SWEEP",
-    "S7_CAPACITY_LOOSE_N",
-    "S7_CAPACITY_MEDIUM_DENSE_N",
     "SHORTFALL_FRACTION",
     "CodesignSweep",
+    "default_capacities_n",
     "delivered_fraction",
     "energy_penalty_ratio",
     "run_sweep",
@@ -69,24 +68,12 @@ DRAFT_MAX_N = 5250.0
 SHORTFALL_FRACTION = 0.60
 #: Evenly spaced sweep points between the reference and the endpoint (spec models §20).
 N_SWEEP = 24
-#: S7-derived per-auger working capacity, loose submerged sand (spec models §21). [N]
-S7_CAPACITY_LOOSE_N = 1626.0
-#: S7-derived per-auger working capacity, medium-dense submerged sand (spec models §21). [N]
-S7_CAPACITY_MEDIUM_DENSE_N = 2262.0
-
-#: Per-auger lateral working capacities of the auger counts, keyed by reference id. [N]
-CAPACITIES_N: dict[str, float] = {
-    anchor.WORST_CASE: anchor.auger_capacity_n(anchor.WORST_CASE),
-    anchor.NOMINAL: anchor.auger_capacity_n(anchor.NOMINAL),
-    "s7_loose": S7_CAPACITY_LOOSE_N,
-    "s7_medium_dense": S7_CAPACITY_MEDIUM_DENSE_N,
-}
-#: Short legend labels of :data:`CAPACITIES_N`.
+#: Short legend labels of the capacity references of :func:`default_capacities_n`.
 CAPACITY_LABELS: dict[str, str] = {
-    anchor.WORST_CASE: f"Khand {CAPACITIES_N[anchor.WORST_CASE]:.0f} N (loose)",
-    anchor.NOMINAL: f"Magnum {CAPACITIES_N[anchor.NOMINAL]:.0f} N (medium-dense)",
-    "s7_loose": f"S7 p-y {S7_CAPACITY_LOOSE_N:.0f} N (loose)",
-    "s7_medium_dense": f"S7 p-y {S7_CAPACITY_MEDIUM_DENSE_N:.0f} N (medium-dense)",
+    anchor.WORST_CASE: "Khand (loose)",
+    anchor.NOMINAL: "Magnum (medium-dense)",
+    "s7_loose": "S7 p-y (loose)",
+    "s7_medium_dense": "S7 p-y (medium-dense)",
 }
 
 #: Line colours of the capacity references in fig:f22(c) (the Khand / Magnum colours of
@@ -100,6 +87,26 @@ CAPACITY_COLORS: dict[str, str] = {
 
 WH_PER_DECARE_TO_KWH_PER_HA = 10.0 / 1000.0
 DECARES_PER_HA = 10.0
+
+
+@cache
+def _default_capacities_n() -> tuple[tuple[str, float], ...]:
+    return (
+        (anchor.WORST_CASE, anchor.auger_capacity_n(anchor.WORST_CASE)),
+        (anchor.NOMINAL, anchor.auger_capacity_n(anchor.NOMINAL)),
+        ("s7_loose", pile.derived_auger_capacity_n("loose")),
+        ("s7_medium_dense", pile.derived_auger_capacity_n("medium_dense")),
+    )
+
+
+def default_capacities_n() -> dict[str, float]:
+    """Per-auger lateral working capacities of the auger counts, by reference id. [N]
+
+    Khand (2024) 400 N loose sand and Magnum (2024) 2000 N medium-dense sand from
+    ``data/anchor_capacity.csv``; the S7-derived capacities ``s7_loose`` (about 1626 N) and
+    ``s7_medium_dense`` (about 2262 N) from :func:`ctlib.pile.derived_auger_capacity_n`.
+    """
+    return dict(_default_capacities_n())
 
 
 def _scalar_params(params: ReferenceParams | None) -> ReferenceParams:
@@ -298,7 +305,7 @@ def run_sweep(
     draft_max_n : float
         Conventional draft D_max defining the delivered fraction (D-06). [N]
     capacities_n : dict, optional
-        Per-auger working capacities by name (default :data:`CAPACITIES_N`). [N]
+        Per-auger working capacities by name (default :func:`default_capacities_n`). [N]
     cable_id : str
         Rope of ``data/cable_properties.csv`` for the tension balance.
 
@@ -320,7 +327,7 @@ def run_sweep(
         drafts = np.unique(check_positive("draft_n", draft_n, unit="N"))
         if drafts.size == 0:
             raise ParameterError("draft_n: got an empty array; at least one draft is required")
-    caps = dict(CAPACITIES_N if capacities_n is None else capacities_n)
+    caps = default_capacities_n() if capacities_n is None else dict(capacities_n)
     for name, cap in caps.items():
         check_positive(f"capacities_n[{name!r}]", cap, unit="N")
 

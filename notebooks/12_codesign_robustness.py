@@ -201,7 +201,7 @@ for name, counts in dense.augers.items():
         where="post",
         color=cr.CAPACITY_COLORS[name],
         ls=":" if name == "s7_medium_dense" else "-",
-        label=cr.CAPACITY_LABELS[name],
+        label=f"{cr.CAPACITY_LABELS[name]}, {dense.capacities_n[name]:.0f} N",
     )
 ax_n.axhline(anchor.ANCHOR_AUGERS, color=plotting.COLORS["limit"], ls="--", lw=1.0)
 ax_n.annotate(
@@ -417,9 +417,9 @@ report.format_table(
 # * **NPV stays positive in the degraded scenario**: yes, even when the extra energy is paid
 #   for, {glue:text}`npv_grid_end:,.0f` EUR at the endpoint.
 #
-# The S7-derived per-auger capacities are the spec's values (models §21), held as constants in
-# `ctlib.codesign_robustness`; every claim of the chapter is in the
-# {ref}`audit <ch-audit>`.
+# The S7-derived per-auger capacities are computed by the p–y pile model of the S7 chapter
+# (`ctlib.pile.derived_auger_capacity_n`), not copied from the spec. Every claim of this
+# chapter is checked in the {ref}`audit <ch-audit>`.
 
 # %% tags=["hide-input"]
 report.headline(

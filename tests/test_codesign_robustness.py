@@ -88,6 +88,15 @@ def test_monotone_trends(sweep):
     assert np.all(sweep.augers["s7_loose"] >= sweep.augers["s7_medium_dense"])
 
 
+def test_capacities_from_data_and_s7_chapter():
+    caps = cr.default_capacities_n()
+    assert caps["khand_2024"] == 400.0 and caps["magnum_2024"] == 2000.0
+    # S7-derived working nominal of spec models §21 (decision D-20): 1626 N / 2262 N
+    assert caps["s7_loose"] == pytest.approx(1626.0, abs=1.0)
+    assert caps["s7_medium_dense"] == pytest.approx(2262.0, abs=1.0)
+    assert set(cr.CAPACITY_LABELS) == set(caps)
+
+
 def test_augers_match_formula(sweep):
     t = sweep.tension_anchor_n
     for name, cap in sweep.capacities_n.items():
