@@ -47,6 +47,7 @@ __all__ = [
     "FATIGUE_LOAD_N",
     "FATIGUE_REF_CYCLES",
     "FATIGUE_REF_LOAD_FRACTION",
+    "GALLOPING_TENSIONS_N",
     "ICE_DENSITY_KG_M3",
     "ICE_THICKNESS_M",
     "INJURY_THRESHOLD_J",
@@ -66,6 +67,7 @@ __all__ = [
     "npv_with_cable_line",
     "recoil_kinetic_energy_j",
     "replacement_table",
+    "sheave_ratio_for_life",
     "shedding_frequency_hz",
     "site_month_winds",
     "snap_back_curves",
@@ -111,8 +113,8 @@ ICE_DENSITY_KG_M3 = 900.0
 STRUCTURAL_DAMPING = 0.0025
 #: Den Hartog coefficient dC_L/dalpha + C_D of the iced section [chosen, D-41]; < 0 gallops. [-]
 DEN_HARTOG_COEFF = -1.0
-#: Tension range of the galloping band (spec §23). [N]
-_GALLOPING_TENSIONS_N = (1500.0, 4000.0)
+#: Operating-tension range over which the galloping band is evaluated (spec §23). [N]
+GALLOPING_TENSIONS_N = (1500.0, 4000.0)
 
 _LINES_FILE = economics.CABLE_FILE
 
@@ -314,6 +316,8 @@ class WaveCheck:
         |measured / analytic - 1| x 100. [%]
     n_cells, n_steps : int
         Grid cells and time steps of the run.
+    distance_m, dx_m, pulse_width_m : float
+        Probe separation, grid spacing and pulse width used. [m]
     """
 
     analytic_m_s: float
@@ -321,6 +325,9 @@ class WaveCheck:
     error_pct: float
     n_cells: int
     n_steps: int
+    distance_m: float
+    dx_m: float
+    pulse_width_m: float
 
 
 def _peak_time_s(series: NDArray[np.float64], dt_s: float) -> float:
@@ -381,6 +388,9 @@ def _wave_check(
         error_pct=float(100 * abs(measured / c - 1)),
         n_cells=n_cells,
         n_steps=n_steps,
+        distance_m=distance_m,
+        dx_m=dx_m,
+        pulse_width_m=pulse_width_m,
     )
 
 
@@ -501,6 +511,30 @@ def fatigue_life_yr(
     """
     n = check_positive("bends_per_yr", bends_per_yr, unit="1/yr")
     return _out(np.asarray(bending_cycles_to_failure(sheave_ratio, load_n, mbl_n)) / n)
+
+
+def sheave_ratio_for_life(
+    life_yr: ArrayLike,
+    load_n: ArrayLike,
+    mbl_n: ArrayLike,
+    bends_per_yr: ArrayLike,
+) -> NDArray[np.float64] | float:
+    """Sheave ratio D/d at which the bending-fatigue life equals ``life_yr`` (inverse of
+    :func:`fatigue_life_yr`); below it, fatigue rather than UV/abrasion ends the rope. [-]
+
+    Parameters
+    ----------
+    life_yr : array_like
+        Target life, > 0. [yr]
+    load_n, mbl_n : array_like
+        Rope load and breaking load, > 0. [N]
+    bends_per_yr : array_like
+        Bending cycles per year, > 0. [1/yr]
+    """
+    life = check_positive("life_yr", life_yr, unit="yr")
+    n = check_positive("bends_per_yr", bends_per_yr, unit="1/yr")
+    at_design = np.asarray(bending_cycles_to_failure(FATIGUE_DESIGN_RATIO, load_n, mbl_n))
+    return _out(FATIGUE_DESIGN_RATIO * (life * n / at_design) ** (1 / FATIGUE_EXP_RATIO))
 
 
 def line_key(cable_id: str) -> str:
@@ -711,7 +745,7 @@ def galloping_onset_m_s(
 
 def galloping_band(cable_id: str = DESIGN_CABLE) -> tuple[float, float]:
     """Galloping onset speeds at the ends of the 1.5-4 kN operating-tension range. [m/s]"""
-    lo, hi = galloping_onset_m_s(np.array(_GALLOPING_TENSIONS_N), cable_id)
+    lo, hi = galloping_onset_m_s(np.array(GALLOPING_TENSIONS_N), cable_id)
     return float(lo), float(hi)
 
 

@@ -16,11 +16,12 @@
 # # Cable safety and durability
 #
 # The cable is the one part of CableTract that stores a lot of energy in the open field: a
-# 50 m rope pulled tight across the strip. Three questions follow. If it parts, how fast does
+# rope pulled tight across the whole strip. Three questions follow. If it parts, how fast does
 # it whip back and how far must people stay away? How long does it last when it bends over the
 # drum and the sheave several times a round, and what does replacing it cost the farm each
 # year? And can wind set it into vibration? This chapter answers each with a short model
-# (`ctlib.cable_safety`) applied to the three 8 mm ropes the physics chapter compares.
+# (`ctlib.cable_safety`) applied to the three ropes the physics chapter compares, all of the
+# same nominal diameter.
 
 # %% tags=["parameters"]
 # Study knobs (papermill): parameter overrides; paper checks run only without them.
@@ -32,7 +33,7 @@ import numpy as np
 import pandas as pd
 
 from ctlib import cable_safety as cs
-from ctlib import params, plotting, report
+from ctlib import economics, params, plotting, report
 from ctlib.audit import cable_safety as audit_cable_safety
 from ctlib.physics import cables, catenary
 
@@ -58,7 +59,9 @@ bends = cs.bends_per_year(p)
 repl = cs.replacement_table(p=p)
 npv_dy = cs.npv_with_cable_line("dyneema")
 npv_st = cs.npv_with_cable_line("steel")
+npv_ref = float(economics.npv_replacement_eur(p))
 gal_lo, gal_hi = cs.galloping_band()
+paper_gal_lo = 0.4  # paper sec:v-s2, lower end of its onset band [m/s]
 winds = cs.site_month_winds()
 viv = np.asarray(cs.viv_modes(winds["wind_m_s"].to_numpy(), float(p.draft_n), span_m=span_m))
 f1_hz = float(catenary.taut_string_frequency_hz(float(p.draft_n), design.mass_kg_per_m, span_m))
@@ -102,6 +105,14 @@ report.glue_many(
         "co2_dy": repl.loc[design.id, "kg_co2e_per_yr"],
         "co2_st": repl.loc[steel_id, "kg_co2e_per_yr"],
         "npv_dy": npv_dy["npv_eur"],
+        "npv_ref": npv_ref,
+        "npv_drop_dy_pct": 100 * (1 - npv_dy["npv_eur"] / npv_ref),
+        "ratio_fatigue_dy": cs.sheave_ratio_for_life(
+            repl.loc[design.id, "uv_interval_yr"], cs.FATIGUE_LOAD_N, design.mbl_n, bends
+        ),
+        "ratio_fatigue_st": cs.sheave_ratio_for_life(
+            repl.loc[steel_id, "uv_interval_yr"], cs.FATIGUE_LOAD_N, steel.mbl_n, bends
+        ),
         "npv_st": npv_st["npv_eur"],
         "pb_dy": npv_dy["payback_yr"],
         "pb_st": npv_st["payback_yr"],
@@ -117,6 +128,18 @@ report.glue_many(
         "viv_lo": viv.min(),
         "viv_hi": viv.max(),
         "strouhal": cs.STROUHAL,
+        "wl_frac_pct": 100 * design.rated_working_load_n / design.mbl_n,
+        "den_hartog": cs.DEN_HARTOG_COEFF,
+        "wave_dist": wave.distance_m,
+        "cells_per_width": wave.pulse_width_m / wave.dx_m,
+        "design_ratio": cs.FATIGUE_DESIGN_RATIO,
+        "horizon_yr": p.horizon_yr,
+        "gal_t_lo": cs.GALLOPING_TENSIONS_N[0] / 1e3,
+        "gal_t_hi": cs.GALLOPING_TENSIONS_N[1] / 1e3,
+        "paper_gal_lo": paper_gal_lo,
+        "paper_wave_err": 0.03,
+        # U_c grows as sqrt(T): the tension at which our band would reach the paper's bound
+        "t_paper_lo_kn": cs.GALLOPING_TENSIONS_N[0] * (paper_gal_lo / gal_lo) ** 2 / 1e3,
     }
 )
 
@@ -134,7 +157,7 @@ report.glue_many(
 # small mass per metre therefore recoils *faster* at the same stored energy. For the danger
 # zone we take the farthest a free end can be thrown, $v^2/g$, but never more than the rope's
 # own length: $R = \min(L, v^2/g)$. Velocities are evaluated at each rope's rated working
-# load, 20 % of its breaking load (decision D-41).
+# load, {glue:text}`wl_frac_pct:.0f` % of its breaking load (decision D-41).
 #
 # **Bending fatigue.** Each round bends the rope {glue:text}`bends_per_round` times over the
 # drum and the sheave. A Feyrer-type power law gives the bending cycles to failure,
@@ -154,7 +177,7 @@ report.glue_many(
 # $$U_c = \frac{4\,m_i\,\omega_1\,\zeta}{\rho\,D_i\,|H|}, \qquad H = \frac{dC_L}{d\alpha} + C_D < 0,$$
 #
 # for {glue:text}`ice_mm:.0f` mm of radial ice ($m_i$ = {glue:text}`iced_mass:.3f` kg/m),
-# damping ratio $\zeta$ = {glue:text}`zeta:.4f` and $H = -1$.
+# damping ratio $\zeta$ = {glue:text}`zeta:.4f` and $H$ = {glue:text}`den_hartog:.1f`.
 
 # %% [markdown]
 # ## Results
@@ -162,7 +185,7 @@ report.glue_many(
 # At their working loads the synthetic ropes recoil at {glue:text}`v_dy:.1f` m/s (Dyneema)
 # and {glue:text}`v_sp:.1f` m/s (Spectra), the steel rope at {glue:text}`v_st:.2f` m/s.
 # Dyneema at {glue:text}`wl_dy_kn:.1f` kN stores {glue:text}`e_dy:,.0f` J over the span,
-# steel at {glue:text}`wl_st_kn:.2f` kN {glue:text}`e_st:,.0f` J. Both are far above the
+# steel at {glue:text}`wl_st_kn:.2f` kN {glue:text}`e_st:,.0f` J. Both exceed the
 # {glue:text}`injury_j:.0f` J we take as an injury threshold, which the design rope already
 # reaches at {glue:text}`injury_t_dy_kn:.1f` kN. The thrown end of a synthetic rope can reach
 # the whole {glue:text}`r_dy:.0f` m span; the heavy steel rope's end only
@@ -194,17 +217,18 @@ report.format_table(
 # %% [markdown]
 # The transverse wave equation behind the modal estimates is checked numerically: an explicit
 # central-difference solver on {glue:text}`wave_cells:,.0f` cells times a Gaussian pulse over
-# 20 m at the reference draft of {glue:text}`draft_n:,.0f` N. It measures
+# {glue:text}`wave_dist:.0f` m at the reference draft of {glue:text}`draft_n:,.0f` N. It measures
 # {glue:text}`wave_meas:.2f` m/s against $\sqrt{T/\mu}$ = {glue:text}`wave_c:.2f` m/s, an
 # error of {glue:text}`wave_err:.3f` %, the scheme's dispersion (it vanishes at Courant number
 # one and falls fourfold when the grid is halved).
 #
 # Bending fatigue is no concern. At {glue:text}`fat_load_kn:.0f` kN, the top of the operating
 # band and {glue:text}`fat_load_pct:.0f` % of the Dyneema breaking load, and the design
-# sheave ratio $D/d = 25$, the law gives {glue:text}`life_dy:,.0f` years for Dyneema and
+# sheave ratio $D/d$ = {glue:text}`design_ratio:.0f`, the law gives {glue:text}`life_dy:,.0f` years for Dyneema and
 # {glue:text}`life_st:,.0f` for the weaker steel rope. Sunlight and abrasion end the rope's
-# life first, after about {glue:text}`uv_yr:.0f` years; a sheave would have to be far smaller
-# than any practical one before fatigue took over.
+# life first, after about {glue:text}`uv_yr:.0f` years. Fatigue would take over only on a
+# sheave below $D/d$ = {glue:text}`ratio_fatigue_dy:.1f` (Dyneema) or
+# {glue:text}`ratio_fatigue_st:.1f` (steel), far smaller than any practical one.
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Cable safety and durability (S2). (a) Recoil velocity (solid, left axis) and exclusion radius (dashed, right axis) against tension for the three ropes; stars mark each rope at its rated working load and ticks on the x axis the tension at which the span stores 80 J. (b) Bending-fatigue life against sheave ratio at 3 kN on a log scale; the grey line is the 8-year UV/abrasion replacement, so everything above it is limited by the sun, not by bending. (c) Galloping onset band of the iced design rope over 1.5-4 kN (shaded) against the monthly mean wind of every bundled site: every month of every site is above the band.", "name": "fig-cable-safety-f25"}}
 tension_n = np.linspace(500.0, 15000.0, 120)
@@ -267,10 +291,11 @@ _ = ax_c.legend(fontsize=7.5, ncol=3, loc="upper center")
 # The replacement line is the economics chapter's: {glue:text}`cost_dy:.0f` EUR a year for
 # Dyneema and {glue:text}`cost_st:.0f` EUR for steel, every {glue:text}`uv_yr:.0f` years, which
 # amounts to {glue:text}`eur_m_dy:.0f` and {glue:text}`eur_m_st:.0f` EUR per metre of a
-# {glue:text}`set_m:.0f` m rope. Added to the reference cash flow it lowers the 15-year NPV to
+# {glue:text}`set_m:.0f` m rope. Added to the reference cash flow it lowers the
+# {glue:text}`horizon_yr:.0f`-year NPV from {glue:text}`npv_ref:,.0f` EUR to
 # {glue:text}`npv_dy:,.0f` EUR with the design rope (payback {glue:text}`pb_dy:.2f` yr) and
-# {glue:text}`npv_st:,.0f` EUR with steel ({glue:text}`pb_st:.2f` yr). Making the rope again
-# emits {glue:text}`co2_dy:.2f` kg CO2e a year for Dyneema and {glue:text}`co2_st:.1f` kg for
+# {glue:text}`npv_st:,.0f` EUR with steel ({glue:text}`pb_st:.2f` yr). Manufacturing the
+# replacement ropes emits {glue:text}`co2_dy:.2f` kg CO2e a year for Dyneema and {glue:text}`co2_st:.1f` kg for
 # steel, a small item next to the rest of the machine's footprint.
 
 # %% tags=["hide-input"]
@@ -307,7 +332,7 @@ report.format_table(
 # ## Wind
 #
 # The iced rope starts to gallop between {glue:text}`gal_lo:.2f` and {glue:text}`gal_hi:.2f`
-# m/s over 1.5-4 kN of tension, while the {glue:text}`n_site_months` monthly mean winds of the
+# m/s over {glue:text}`gal_t_lo:.1f`-{glue:text}`gal_t_hi:.0f` kN of tension, while the {glue:text}`n_site_months` monthly mean winds of the
 # site library run from {glue:text}`wind_min:.1f` to {glue:text}`wind_max:.1f` m/s. An iced
 # cable would gallop at every site in every month, so it must be slackened when ice forms;
 # the machine works the growing season, when that rarely happens. Vortex shedding at the same
@@ -318,18 +343,23 @@ report.format_table(
 # ## What it means
 #
 # The rope is a safety item, not a wear item. Fatigue and wind are handled by ordinary
-# measures (a sheave of $D/d \ge 25$, dampers, slack cable in icing weather); the snap-back
+# measures (a sheave of at least the design ratio, dampers, slack cable in icing weather); the snap-back
 # hazard is not, and asks for an exclusion zone over the full span whenever the cable is
-# tensioned. The replacement cost is real but small: it trims the NPV without changing the
-# verdict of the economics chapter.
+# tensioned. The replacement line is not negligible for the farm: the design rope takes
+# {glue:text}`npv_drop_dy_pct:.0f` % off the NPV, which nevertheless stays positive, with the
+# capital back after {glue:text}`pb_dy:.2f` years.
 #
 # ## Comparison with the paper
 #
-# Every claim of the paper's S2 section is checked below (and in the audit page). The recoil
+# Every claim of the paper's S2 section is checked below (and in the
+# {ref}`audit <ch-audit>`). The recoil
 # velocities come out at the rated working loads of decision D-41. Our galloping band is
-# narrower than the paper's at its lower end because we evaluate it over 1.5-4 kN; the
-# paper's 0.4 m/s corresponds to a slacker rope. Our finite-difference error depends on the
-# pulse width the paper does not give; with a width of 20 grid cells it lands near theirs.
+# narrower than the paper's at its lower end because we evaluate it over
+# {glue:text}`gal_t_lo:.1f`-{glue:text}`gal_t_hi:.0f` kN; the paper's lower bound of
+# {glue:text}`paper_gal_lo:.1f` m/s corresponds to a slacker rope, about
+# {glue:text}`t_paper_lo_kn:.2f` kN with our constants. Our finite-difference error depends on
+# the pulse width, which the paper does not give; with {glue:text}`cells_per_width:.0f` grid
+# cells per width it lands near their {glue:text}`paper_wave_err:.2f` %.
 
 # %% tags=["hide-input"]
 claims = audit_cable_safety.claim_checks()

@@ -155,6 +155,14 @@ def test_fatigue_life_paper_value():
     assert abs(np.log10(life) - 4.0) <= 0.5  # claim s2_fatigue_life, order of magnitude
 
 
+def test_sheave_ratio_for_life_inverts_life():
+    mbl, bends = cable(DESIGN_CABLE).mbl_n, 8e4
+    ratio = cs.sheave_ratio_for_life(np.array([8.0, 100.0]), 3000.0, mbl, bends)
+    life = cs.fatigue_life_yr(ratio, 3000.0, mbl, bends)
+    assert life == pytest.approx([8.0, 100.0], rel=1e-12)
+    assert ratio[0] < 5  # fatigue would only govern on an impractically small sheave
+
+
 def test_fatigue_bad_input():
     with pytest.raises(ParameterError, match="sheave_ratio"):
         cs.bending_cycles_to_failure(0.0, 3000.0, 6e4)
