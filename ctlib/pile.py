@@ -45,6 +45,7 @@ __all__ = [
     "N_ELEMENTS",
     "REFERENCE_PILE",
     "SOILS",
+    "SOIL_COLORS",
     "WORKING_SAFETY_FACTOR",
     "ConvergenceError",
     "Pile",
@@ -82,6 +83,8 @@ N_ELEMENTS = 100
 K0 = 0.4
 #: Soil ids of ``data/pile_soils.csv``.
 SOILS = ("loose", "medium_dense")
+#: Figure colours of the two sands (the book's palette has no soil-density key).
+SOIL_COLORS = {"loose": "#E69F00", "medium_dense": "#0072B2"}
 
 SOIL_FILE = "pile_soils.csv"
 _SOIL_COLUMNS = (
@@ -134,6 +137,11 @@ class Pile:
         """Second moment of area of the tube, pi (D^4 - d^4) / 64. [m^4]"""
         inner = self.diameter_m - 2 * self.wall_m
         return float(np.pi * (self.diameter_m**4 - inner**4) / 64)
+
+    @property
+    def section_modulus_m3(self) -> float:
+        """Elastic section modulus I / (D / 2); bending stress = M / this. [m^3]"""
+        return 2 * self.second_moment_m4 / self.diameter_m
 
     @property
     def bending_stiffness_n_m2(self) -> float:
@@ -733,6 +741,7 @@ def nonlinear_group_efficiency(
     *,
     fixed_head: bool = False,
     row_multipliers: ArrayLike = GROUP_ROW_MULTIPLIERS,
+    pile: Pile = REFERENCE_PILE,
 ) -> float:
     """Capacity-based group efficiency: mean over rows of H(25.4 mm, f_m) / H(25.4 mm, 1). [-]
 
@@ -740,7 +749,9 @@ def nonlinear_group_efficiency(
     scaling the springs by f_m lowers its capacity by less than f_m.
     """
     fm = check_in_range("row_multipliers", row_multipliers, 0.0, 1.0, lower_inclusive=False)
-    caps = head_capacity_n(soil_id, fixed_head=fixed_head, p_multiplier=np.append(fm, 1.0))
+    caps = head_capacity_n(
+        soil_id, fixed_head=fixed_head, pile=pile, p_multiplier=np.append(fm, 1.0)
+    )
     return float(np.mean(caps[:-1]) / caps[-1])
 
 
@@ -812,7 +823,9 @@ def _nonlinear_eff(soil_id: str, fixed_head: bool) -> float:
 
 
 def auger_counts(
-    load_n: ArrayLike, safety_factor: float = anchor.AUGER_SAFETY_FACTOR
+    load_n: ArrayLike,
+    safety_factor: float = anchor.AUGER_SAFETY_FACTOR,
+    derived_n: float | None = None,
 ) -> dict[str, NDArray[np.int64]]:
     """Augers needed for an anchor load on the three per-auger capacities (fig:f28 d).
 
@@ -825,6 +838,8 @@ def auger_counts(
         Anchor load T. [N]
     safety_factor : float
         Working safety factor of the counts, default 1.15.
+    derived_n : float, optional
+        Derived per-auger capacity; default :func:`derived_auger_capacity_n` of loose sand. [N]
 
     Returns
     -------
@@ -834,6 +849,6 @@ def auger_counts(
     caps = {
         "khand": anchor.auger_capacity_n(anchor.WORST_CASE),
         "magnum": anchor.auger_capacity_n(anchor.NOMINAL),
-        "derived": derived_auger_capacity_n("loose"),
+        "derived": derived_auger_capacity_n("loose") if derived_n is None else derived_n,
     }
     return {k: anchor.augers_required(load_n, c, safety_factor) for k, c in caps.items()}
