@@ -16,7 +16,7 @@ import numpy as np
 import pandas as pd
 
 from ctlib import economics, params, soil, variants
-from ctlib.audit import ClaimCheck, chapter_modules
+from ctlib.audit import ClaimCheck, chapter_modules, owned_ids
 from ctlib.errors import ParameterError
 from ctlib.physics import anchor
 
@@ -85,19 +85,23 @@ HEAVY_CODESIGNED = (
 
 
 @cache
-def _other_checks() -> dict[str, ClaimCheck]:
-    # Every chapter's audit except this one (which itself calls computed()).
-    out: dict[str, ClaimCheck] = {}
+def _owner(claim_id: str) -> str | None:
+    # The model chapter whose audit module owns the id (never this one: it calls computed()).
     for name, module in chapter_modules().items():
-        if name == "narrative":
-            continue
-        for check in module.claim_checks():
-            out[check.claim_id] = check
-    return out
+        if name != "narrative" and claim_id in owned_ids(module):
+            return name
+    return None
+
+
+@cache
+def _module_checks(name: str) -> dict[str, ClaimCheck]:
+    return {c.claim_id: c for c in chapter_modules()[name].claim_checks()}
 
 
 def computed(claim_id: str) -> float:
     """Our value of a claim checked by another chapter's audit module.
+
+    Only the owning chapter's checks are evaluated (once per process).
 
     Parameters
     ----------
@@ -112,15 +116,16 @@ def computed(claim_id: str) -> float:
     Raises
     ------
     ParameterError
-        If no chapter checks ``claim_id`` or the check carries no number.
+        If no other chapter owns ``claim_id`` or its check carries no number.
     """
-    checks = _other_checks()
-    if claim_id not in checks or checks[claim_id].ours is None:
-        known = len(checks)
+    owner = _owner(claim_id)
+    check = None if owner is None else _module_checks(owner).get(claim_id)
+    if check is None or check.ours is None:
         raise ParameterError(
-            f"claim_id={claim_id!r}: no numeric check of that id among {known} model-chapter claims"
+            f"claim_id={claim_id!r}: not a numeric claim of a model chapter "
+            f"(owner: {owner or 'none'})"
         )
-    return float(checks[claim_id].ours)
+    return float(check.ours)
 
 
 def setup_decomposition(setup_time_s: float | None = None) -> pd.DataFrame:

@@ -1,0 +1,155 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3 (ctlib)
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# (ch-research-questions)=
+# # Claims and research questions
+#
+# The study defends four claims, C1 to C4, and splits them into seven research questions.
+# This page states each in our words, gives the threshold the paper sets itself where it sets
+# one, and points to the chapter of the book that answers it. Whether each threshold is met is
+# shown in the results chapter and, claim by claim, in the {ref}`audit <ch-audit>`.
+
+# %% tags=["parameters"]
+# Study knobs (papermill): parameter overrides; paper checks run only without them.
+overrides = {}
+check_reference = True
+
+# %% tags=["hide-input"]
+import logging
+
+import pandas as pd
+
+from ctlib import params, report
+from ctlib.audit import narrative as audit_narrative
+
+# The field corpus repairs a few invalid outlines with a logged note (see the layout chapter).
+logging.getLogger("ctlib.fields_io").addHandler(logging.NullHandler())
+logging.getLogger("ctlib.fields_io").propagate = False
+pd.set_option("display.max_colwidth", None)
+p = params.reference(**overrides)
+check_reference = check_reference and not p.overrides()
+k = audit_narrative.key_numbers()
+report.glue_many(
+    {
+        "pv_area_m2": p.pv_area_m2,
+        "battery_kwh": p.battery_wh / 1000,
+        "solar_hours_h": p.solar_hours_h,
+        "farm_area": p.farm_area_ha_per_yr,
+        "discount_pct": 100 * p.discount_rate,
+        "area_reduction": k["area_reduction_median_pct"],
+        "index_ratio": k["index_ratio"],
+        "energy_wh_dec": k["energy_wh_dec"],
+        "npv_ref_eur": k["npv_ref_eur"],
+        "lca_ratio": k["lca_ratio"],
+    }
+)
+
+# %% [markdown]
+# ## The four claims
+#
+# **C1 Compaction.** On the same field as an 80 hp four-wheel-drive tractor, CableTract
+# compacts at least 90 % less of the field's area and lowers the contact-energy index
+# (pressure squared times contact area, summed over the running gear) at least twenty-fold,
+# because only the carriage runs inside the field. Answered in the
+# {ref}`compaction chapter <ch-compaction>` (computed: {glue:text}`area_reduction:.1f` % and
+# {glue:text}`index_ratio:.0f`×).
+#
+# **C2 Energy.** With the co-designed tools and the regenerative default drivetrain, the
+# machine needs about 0.89 kWh of delivered electricity per decare — several times less
+# useful work than a diesel tractor on the same job, and far less primary energy. Answered in
+# the {ref}`reference-design chapter <ch-reference>` (computed:
+# {glue:text}`energy_wh_dec:.0f` Wh/dec), with the tools in the {ref}`draft chapter <ch-soil>`
+# and the drivetrain in the {ref}`physics chapter <ch-physics>`.
+#
+# **C3 Off-grid.** With {glue:text}`pv_area_m2:.0f` m² of PV and a
+# {glue:text}`battery_kwh:.0f` kWh battery, off-grid work is possible in sunny climates,
+# conditional in Mediterranean ones and out of reach in the north of France, under a duty of
+# {glue:text}`solar_hours_h:.0f` h a day. The claim is conditional on climate by construction.
+# Answered in the {ref}`energy chapter <ch-energy>` and the
+# {ref}`envelope chapter <ch-envelope>`; the results chapter separates the three different
+# things "off-grid" can mean.
+#
+# **C4 Economics and CO₂.** Replacing a used diesel tractor, CableTract has a positive NPV at
+# every farm size from 1 to 100 ha a year and at discount rates of 5, 8 and 12 %, pays back
+# fast, and emits about half the life-cycle CO₂ per hectare of the diesel machine without
+# counting on a cleaner grid. Answered in the {ref}`economics chapter <ch-economics>`
+# (computed at {glue:text}`farm_area:.0f` ha/yr and {glue:text}`discount_pct:.0f` %:
+# {glue:text}`npv_ref_eur:,.0f` EUR; CO₂ ratio {glue:text}`lca_ratio:.2f`), with its
+# uncertainty in the {ref}`uncertainty chapter <ch-uncertainty>`.
+#
+# ## The seven research questions
+
+# %% tags=["hide-input"]
+questions = pd.DataFrame(
+    [
+        (
+            "RQ1",
+            "Compacted area and contact energy on rectangular, L-shaped and concave fields",
+            "C1",
+            "Compaction",
+        ),
+        (
+            "RQ2",
+            "Energy per decare and its split into draft, transport, repositioning and losses",
+            "C2",
+            "Reference design; physics",
+        ),
+        ("RQ3", "Which GHI, PV area and battery make the system off-grid capable", "C3", "Energy"),
+        (
+            "RQ4",
+            "Which operations suit the machine; where the pile anchor binds",
+            "C2, C4",
+            "Draft; physics",
+        ),
+        ("RQ5", "How field shape and size erode throughput", "C2", "Layout"),
+        ("RQ6", "Whether the reference is Pareto-optimal against its variants", "all", "Variants"),
+        (
+            "RQ7",
+            "Where in GHI × farm size the NPV is positive and the energy balance binds",
+            "C3, C4",
+            "Envelope",
+        ),
+    ],
+    columns=["question", "asks", "claims", "answered in"],
+).set_index("question")
+questions
+
+# %% [markdown]
+# The links: RQ1 {ref}`compaction <ch-compaction>`; RQ2 {ref}`reference design <ch-reference>`
+# and {ref}`physics <ch-physics>`; RQ3 {ref}`energy <ch-energy>`; RQ4
+# {ref}`draft <ch-soil>` and {ref}`physics <ch-physics>`; RQ5 {ref}`layout <ch-layout>`; RQ6
+# {ref}`variants <ch-variants>`, where the paper's four-objective Pareto question is answered
+# by a non-dominance check on the three compared variants rather than by an optimiser
+# (decision D-36); RQ7 {ref}`envelope <ch-envelope>`.
+
+# %% tags=["hide-input"]
+report.headline(
+    {
+        "area_reduction_pct": k["area_reduction_median_pct"],
+        "index_ratio": k["index_ratio"],
+        "energy_wh_per_decare": k["energy_wh_dec"],
+        "npv_ref_eur": k["npv_ref_eur"],
+        "lca_ratio": k["lca_ratio"],
+    }
+)
+
+# %% tags=["remove-cell"]
+# Reference-value checks against the paper (skipped when a study overrides parameters).
+if check_reference:
+    failed = [
+        c.claim_id
+        for c in audit_narrative.claim_checks()
+        if c.status == "reproduced" and not c.within_tolerance
+    ]
+    assert not failed, f"claims no longer reproduced: {failed}"
