@@ -12,7 +12,7 @@ import numpy as np
 
 from ctlib import codesign_robustness as cr
 from ctlib.audit import ClaimCheck, reproduced
-from ctlib.physics import anchor
+from ctlib.physics import anchor, drafts
 
 PREFIXES = ("s4_",)
 IDS = ("dis_conv_energy", "dis_degraded_npv")
@@ -41,7 +41,7 @@ def claim_checks() -> list[ClaimCheck]:
             rel_tol=0.0,
             note=f"input: {s.draft_n.size} drafts from {s.draft_ref_n / 1e3:.2f} to "
             f"{s.draft_max_n / 1e3:.2f} kN as the section states (D-06; the library median "
-            "6.15 kN is used only for the library statistics)",
+            f"{drafts.conventional_median_p50_n()[0] / 1e3:.2f} kN is reported as an extra point)",
         ),
         reproduced(
             "s4_energy_at_060",
