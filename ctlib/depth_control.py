@@ -1,0 +1,881 @@
+"""Closed-loop tilling-depth control of the light carriage (paper sec:v-s1, spec models §22, D-40).
+
+Two parts.
+
+**Cable checks.** A planar lumped-mass model of the 50 m Dyneema cable (``N`` axial Hookean
+segments, the mass lumped at the nodes, gravity) is validated against four analytic limits:
+the catenary sag at the same horizontal tension (:func:`cable_sag_check`), the taut-string
+first frequency ``f1 = (1/2L) sqrt(T/mu)`` of the gravity-free cable
+(:func:`cable_frequency_check`), energy conservation of velocity-Verlet free vibration
+(:func:`cable_energy_check`) and the midspan point stiffness ``4T/L``
+(:func:`cable_point_stiffness`). The last one is the number the control study needs: the
+cable is some three orders of magnitude softer than the gauge wheel, so the wheel sets depth.
+
+**Reduced vertical plant.** The depth error ``z`` [m] (+ = tool rises) of a body of mass
+``m`` obeys
+
+    m z'' = F_lift(t) + (N - N0) - u_a - k_c z - k_h z - c_h z'
+
+with a unilateral gauge-wheel contact ``N = max(0, k_g (delta0 - z) - c_g z')`` while
+``delta0 - z > 0`` (else 0), ``delta0 = N0 / k_g``; ``u_a >= 0`` is the down-pressure increment of
+a first-order, rate- and range-limited actuator, ``u_a' = 2 pi f_bw (u_cmd - u_a)``. The light
+carriage has the cable stiffness ``k_c`` and no hitch; the heavy-tractor benchmark has a stiff
+three-point hitch ``k_h`` and no actuator. :func:`simulate` integrates it explicitly
+(semi-implicit Euler, dt = 1e-4 s) under a PID, an offset-free MPC (box-constrained QP solved exactly as a
+bounded least-squares problem, ``scipy.optimize.lsq_linear``) or no controller. Every plant constant may be an array:
+the cells of a design grid are integrated together in one time loop, which is how
+:func:`envelope` computes fig:f24.
+
+All constants are the spec's (models §22, decision D-40, tag [chosen] unless the paper gives
+them); the paper states only 1.5 kN, ±2 cm, 5.6 mm, 0.4 mm, 5.7 kN, <= 0.15 s, 1.75 kN / 5 Hz.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cache
+from typing import Literal
+
+import numpy as np
+import scipy.linalg
+import scipy.optimize
+from numpy.typing import ArrayLike, NDArray
+
+from ctlib.errors import ParameterError
+from ctlib.physics.catenary import sag_exact_m, taut_string_frequency_hz
+from ctlib.validation import check_in_range, check_nonnegative, check_positive
+
+__all__ = [
+    "ACTUATOR_MAX_N",
+    "ACTUATOR_RATE_N_PER_S",
+    "CABLE_EA_N",
+    "CABLE_MASS_KG_PER_M",
+    "CABLE_SEGMENTS",
+    "CABLE_SPAN_M",
+    "CABLE_TENSION_N",
+    "DEPTH_TOLERANCE_M",
+    "DISTURBANCES",
+    "ENVELOPE_BANDWIDTH_HZ",
+    "ENVELOPE_RESERVE_N",
+    "CableEquilibrium",
+    "DepthPlant",
+    "DepthResult",
+    "Envelope",
+    "MPCSettings",
+    "PIDGains",
+    "cable_energy_check",
+    "cable_equilibrium",
+    "cable_frequency_check",
+    "cable_point_stiffness",
+    "cable_sag_check",
+    "carriage_plant",
+    "disturbance_n",
+    "envelope",
+    "minimum_reserve_n",
+    "simulate",
+    "tractor_plant",
+]
+
+GRAVITY_M_PER_S2 = 9.81
+
+#: Cable of the checks: span [m], segments [-], axial stiffness EA [N], linear mass [kg/m],
+#: horizontal tension [N] (models §22).
+CABLE_SPAN_M = 50.0
+CABLE_SEGMENTS = 50
+CABLE_EA_N = 5.014e6
+CABLE_MASS_KG_PER_M = 0.046
+CABLE_TENSION_N = 1800.0
+
+#: Agronomic depth tolerance, ±2 cm (paper). [m]
+DEPTH_TOLERANCE_M = 0.02
+#: Actuator range 0..3 kN and slew-rate limit 20 kN/s (models §22 [chosen]).
+ACTUATOR_MAX_N = 3000.0
+ACTUATOR_RATE_N_PER_S = 20_000.0
+
+#: Grid of fig:f24: steady down-pressure reserve N0 [N] × actuator bandwidth [Hz] (models §22).
+ENVELOPE_RESERVE_N = np.array([1000, 1250, 1500, 1625, 1750, 1875, 2000, 2500, 3000], dtype=float)
+ENVELOPE_BANDWIDTH_HZ = np.array([0.5, 1, 2, 3, 5, 8, 12, 20], dtype=float)
+
+#: Programmed disturbances (models §22): upward lift force on the tool.
+DISTURBANCES = ("stone", "hardpan", "ramp")
+_STONE_PEAK_N, _STONE_DURATION_S, _ONSET_S = 1500.0, 0.15, 0.5
+_HARDPAN_N = 800.0
+_RAMP_N, _RAMP_DURATION_S = 500.0, 5.0
+
+
+# ---------------------------------------------------------------------------------------------
+# Lumped-mass cable
+# ---------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class CableEquilibrium:
+    """Static equilibrium of the lumped-mass cable.
+
+    Attributes
+    ----------
+    x_m, y_m : numpy.ndarray
+        Node coordinates, ``N + 1`` nodes, ends fixed at (0, 0) and (L, 0); y up. [m]
+    rest_length_m : float
+        Unstretched length of one segment. [m]
+    tension_h_n : float
+        Horizontal tension (the same in every segment at equilibrium). [N]
+    node_mass_kg : float
+        Mass lumped at each interior node, mu L / N. [kg]
+    ea_n : float
+        Axial stiffness EA. [N]
+    gravity_m_per_s2 : float
+        Gravity used (0 for the taut check). [m/s²]
+    """
+
+    x_m: NDArray[np.float64]
+    y_m: NDArray[np.float64]
+    rest_length_m: float
+    tension_h_n: float
+    node_mass_kg: float
+    ea_n: float
+    gravity_m_per_s2: float
+
+    @property
+    def midspan_sag_m(self) -> float:
+        """Sag of the midspan node below the chord (N even). [m]"""
+        return float(-self.y_m[len(self.y_m) // 2])
+
+
+def _segment_forces(
+    x: NDArray[np.float64], y: NDArray[np.float64], rest_m: float, ea_n: float
+) -> tuple[NDArray[np.float64], ...]:
+    dx, dy = np.diff(x), np.diff(y)
+    length = np.hypot(dx, dy)
+    # a cable carries no compression: a segment shorter than its rest length goes slack
+    tension = np.maximum(ea_n * (length / rest_m - 1.0), 0.0)
+    return dx, dy, length, tension
+
+
+def _tangent_stiffness(
+    x: NDArray[np.float64], y: NDArray[np.float64], rest_m: float, ea_n: float
+) -> NDArray[np.float64]:
+    """Global tangent stiffness (2(N+1) square) of the segment chain: material EA/l0 along
+    each segment plus the geometric term t/l across it."""
+    dx, dy, length, tension = _segment_forces(x, y, rest_m, ea_n)
+    nx, ny = dx / length, dy / length
+    k_axial = np.where(length > rest_m, ea_n / rest_m, 0.0)
+    k_geo = tension / length
+    # 2 x 2 block per segment: k_axial n n^T + k_geo (I - n n^T)
+    blocks = np.empty((len(dx), 2, 2))
+    blocks[:, 0, 0] = k_axial * nx * nx + k_geo * (1 - nx * nx)
+    blocks[:, 1, 1] = k_axial * ny * ny + k_geo * (1 - ny * ny)
+    blocks[:, 0, 1] = blocks[:, 1, 0] = (k_axial - k_geo) * nx * ny
+    n_dof = 2 * (len(dx) + 1)
+    stiffness = np.zeros((n_dof, n_dof))
+    seg = np.arange(len(dx))
+    for a_off, b_off, sign in ((0, 0, 1.0), (1, 1, 1.0), (0, 1, -1.0), (1, 0, -1.0)):
+        rows = 2 * (seg + a_off)
+        cols = 2 * (seg + b_off)
+        for i in range(2):
+            for j in range(2):
+                np.add.at(stiffness, (rows + i, cols + j), sign * blocks[:, i, j])
+    return stiffness
+
+
+def _solve_nodes(
+    rest_m: float,
+    n_segments: int,
+    span_m: float,
+    ea_n: float,
+    node_load_n: NDArray[np.float64],
+    y_guess: NDArray[np.float64],
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Newton on nodal equilibrium for a given segment rest length; ``node_load_n`` is the
+    external (x, y) load of every node, shape (N + 1, 2)."""
+    x = np.linspace(0.0, span_m, n_segments + 1)
+    y = y_guess.copy()
+    interior = np.arange(2, 2 * n_segments)  # dof of nodes 1..N-1
+    for _ in range(50):
+        dx, dy, length, tension = _segment_forces(x, y, rest_m, ea_n)
+        fx, fy = tension * dx / length, tension * dy / length
+        residual = node_load_n.copy()
+        residual[:-1, 0] += fx  # each segment pulls its first node towards the second
+        residual[:-1, 1] += fy
+        residual[1:, 0] -= fx
+        residual[1:, 1] -= fy
+        r = residual.reshape(-1)[interior]
+        k = _tangent_stiffness(x, y, rest_m, ea_n)[np.ix_(interior, interior)]
+        step = np.linalg.solve(k, r)
+        x[1:-1] += step[0::2]
+        y[1:-1] += step[1::2]
+        if np.max(np.abs(step)) < 1e-13 * span_m:
+            break
+    return x, y
+
+
+def cable_equilibrium(
+    tension_h_n: float = CABLE_TENSION_N,
+    *,
+    span_m: float = CABLE_SPAN_M,
+    n_segments: int = CABLE_SEGMENTS,
+    ea_n: float = CABLE_EA_N,
+    mass_kg_per_m: float = CABLE_MASS_KG_PER_M,
+    gravity: bool = True,
+    midspan_load_n: float = 0.0,
+) -> CableEquilibrium:
+    """Static shape of the lumped-mass cable hung at a given horizontal tension.
+
+    Newton on the nodal equilibrium (residual = segment forces + node weight + load) for a
+    trial segment rest length, and a secant iteration on that rest length until the
+    horizontal tension equals ``tension_h_n``. The mass ``mu`` is per metre of hung cable, so
+    each interior node carries ``mu L / N`` (the catenary's load per unit length).
+
+    Parameters
+    ----------
+    tension_h_n : float
+        Target horizontal tension T_h, > 0. [N]
+    span_m : float
+        Support spacing L, > 0. [m]
+    n_segments : int
+        Number of segments N, even, >= 2. [-]
+    ea_n : float
+        Axial stiffness EA, > 0. [N]
+    mass_kg_per_m : float
+        Linear mass mu, > 0. [kg/m]
+    gravity : bool
+        Include the self-weight (False: the gravity-free taut cable).
+    midspan_load_n : float
+        Extra downward point load at the midspan node, >= 0. [N]
+    """
+    t_h = float(check_positive("tension_h_n", tension_h_n, unit="N"))
+    span = float(check_positive("span_m", span_m, unit="m"))
+    ea = float(check_positive("ea_n", ea_n, unit="N"))
+    mu = float(check_positive("mass_kg_per_m", mass_kg_per_m, unit="kg/m"))
+    load = float(check_nonnegative("midspan_load_n", midspan_load_n, unit="N"))
+    if not isinstance(n_segments, int | np.integer) or n_segments < 2 or n_segments % 2:
+        raise ParameterError(f"n_segments: got {n_segments!r}; an even integer >= 2 is required")
+    n = int(n_segments)
+    g = GRAVITY_M_PER_S2 if gravity else 0.0
+    node_mass = mu * span / n
+    node_load = np.zeros((n + 1, 2))
+    node_load[1:-1, 1] = -node_mass * g
+    node_load[n // 2, 1] -= load
+    x0 = np.linspace(0.0, span, n + 1)
+    # parabola of the total load as the first guess of the shape
+    w_eq = mu * g + load / span
+    y_guess = -w_eq * x0 * (span - x0) / (2 * t_h)
+
+    def horizontal_tension(rest: float) -> tuple[float, NDArray[np.float64], NDArray[np.float64]]:
+        x, y = _solve_nodes(rest, n, span, ea, node_load, y_guess)
+        dx, _, length, tension = _segment_forces(x, y, rest, ea)
+        return float(np.mean(tension * dx / length)), x, y
+
+    # secant on the rest length; H(l0) is smooth and decreasing
+    arc = np.sum(np.hypot(np.diff(x0), np.diff(y_guess)))
+    r0 = arc / n / (1 + t_h / ea)
+    r1 = r0 * (1 - 1e-5)
+    h0, x, y = horizontal_tension(r0)
+    h1, x, y = horizontal_tension(r1)
+    for _ in range(30):
+        if abs(h1 - t_h) < 1e-9 * t_h or h1 == h0:
+            break
+        r0, r1 = r1, r1 - (h1 - t_h) * (r1 - r0) / (h1 - h0)
+        h0 = h1
+        h1, x, y = horizontal_tension(r1)
+    return CableEquilibrium(x, y, float(r1), h1, node_mass, ea, g)
+
+
+def cable_sag_check(**kwargs: float) -> dict[str, float]:
+    """Midspan sag of the lumped-mass cable vs the exact catenary at the same horizontal
+    tension (eq:sag-exact, ``ctlib.physics.catenary.sag_exact_m``).
+
+    Returns ``sag_lumped_m``, ``sag_catenary_m`` [m] and ``error_pct`` [%] (signed).
+    Keyword arguments go to :func:`cable_equilibrium`.
+    """
+    eq = cable_equilibrium(**kwargs)
+    span = eq.x_m[-1]
+    weight = eq.node_mass_kg * len(eq.x_m[1:]) / span * eq.gravity_m_per_s2
+    cat = float(sag_exact_m(eq.tension_h_n, weight, span))
+    return {
+        "sag_lumped_m": eq.midspan_sag_m,
+        "sag_catenary_m": cat,
+        "error_pct": 100 * (eq.midspan_sag_m / cat - 1),
+    }
+
+
+def _modes(eq: CableEquilibrium) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Natural frequencies [Hz] and mass-normalised mode shapes of the interior dof."""
+    n = len(eq.x_m) - 1
+    interior = np.arange(2, 2 * n)
+    k = _tangent_stiffness(eq.x_m, eq.y_m, eq.rest_length_m, eq.ea_n)[np.ix_(interior, interior)]
+    omega2, shapes = scipy.linalg.eigh(k / eq.node_mass_kg)
+    return np.sqrt(omega2) / (2 * np.pi), shapes
+
+
+def cable_frequency_check(
+    tension_h_n: float = CABLE_TENSION_N,
+    *,
+    span_m: float = CABLE_SPAN_M,
+    n_segments: int = CABLE_SEGMENTS,
+    ea_n: float = CABLE_EA_N,
+    mass_kg_per_m: float = CABLE_MASS_KG_PER_M,
+) -> dict[str, float]:
+    """First natural frequency of the lumped-mass cable vs the taut string.
+
+    The gated check uses the gravity-free taut cable, whose first (transverse) mode is
+    ``(N/pi) sin(pi/2N) f1``, i.e. -0.016 % for N = 50. Under gravity the in-plane symmetric
+    mode is raised by the Irvine effect, ``lambda² = (wL/H)² L EA / (H L)``; that frequency
+    and ``lambda²`` are reported, not gated (decision D-40).
+
+    Returns ``f_lumped_hz``, ``f_string_hz``, ``error_pct``, ``f_sagged_hz``, ``irvine_lambda2``.
+    """
+    common = dict(span_m=span_m, n_segments=n_segments, ea_n=ea_n, mass_kg_per_m=mass_kg_per_m)
+    taut = cable_equilibrium(tension_h_n, gravity=False, **common)
+    sagged = cable_equilibrium(tension_h_n, gravity=True, **common)
+    f_taut = float(_modes(taut)[0][0])
+    f_sag = float(_modes(sagged)[0][0])
+    f1 = float(taut_string_frequency_hz(tension_h_n, mass_kg_per_m, span_m))
+    w = mass_kg_per_m * GRAVITY_M_PER_S2
+    lam2 = (w * span_m / tension_h_n) ** 2 * ea_n / tension_h_n
+    return {
+        "f_lumped_hz": f_taut,
+        "f_string_hz": f1,
+        "error_pct": 100 * (f_taut / f1 - 1),
+        "f_sagged_hz": f_sag,
+        "irvine_lambda2": lam2,
+    }
+
+
+def _cable_energy(
+    z: NDArray[np.complex128], v: NDArray[np.complex128], eq: CableEquilibrium
+) -> float:
+    d = np.diff(z)
+    stretch = np.maximum(np.abs(d) - eq.rest_length_m, 0.0)
+    strain = 0.5 * eq.ea_n / eq.rest_length_m * np.sum(stretch**2)
+    kinetic = 0.5 * eq.node_mass_kg * np.sum(np.abs(v) ** 2)
+    potential = eq.node_mass_kg * eq.gravity_m_per_s2 * np.sum(z.imag[1:-1])
+    return float(strain + kinetic + potential)
+
+
+@cache
+def cable_energy_check(
+    amplitude_m: float = 0.01, dt_s: float = 2e-5, duration_s: float = 5.0, sample_every: int = 25
+) -> dict[str, float]:
+    """Energy drift of undamped free vibration of the reference cable (velocity Verlet).
+
+    The gravity-loaded equilibrium is displaced by its first mode scaled to ``amplitude_m``
+    at the largest node and released from rest. The drift is the spread (max - min) of the
+    total energy (strain + kinetic + gravity) over the run, relative to the vibration energy
+    (initial total minus static total), sampled every ``sample_every`` steps. Cached.
+
+    Returns ``drift_pct`` [%], ``vibration_energy_j`` [J], ``axial_cfl_s`` (the explicit
+    stability limit l0 / sqrt(EA/mu) of the axial wave) [s] and ``dt_s``.
+    """
+    amp = float(check_positive("amplitude_m", amplitude_m, unit="m"))
+    dt = float(check_in_range("dt_s", dt_s, 0.0, 1e-3, lower_inclusive=False, unit="s"))
+    dur = float(check_positive("duration_s", duration_s, unit="s"))
+    eq = cable_equilibrium()
+    n = len(eq.x_m) - 1
+    _, shapes = _modes(eq)
+    mode = shapes[:, 0].reshape(-1, 2)
+    mode = mode / np.max(np.hypot(mode[:, 0], mode[:, 1])) * amp
+    z0 = eq.x_m + 1j * eq.y_m
+    z = z0.copy()
+    z[1:-1] += mode[:, 0] + 1j * mode[:, 1]
+    v = np.zeros_like(z)
+    e_static = _cable_energy(z0, v, eq)
+    e_start = _cable_energy(z, v, eq)
+    m, ea, rest, g = eq.node_mass_kg, eq.ea_n, eq.rest_length_m, eq.gravity_m_per_s2
+
+    def accel(pos: NDArray[np.complex128]) -> NDArray[np.complex128]:
+        d = pos[1:] - pos[:-1]
+        length = np.abs(d)
+        pull = np.maximum(ea * (length / rest - 1.0), 0.0) / length * d
+        return (pull[1:] - pull[:-1]) / m - 1j * g
+
+    n_steps = round(dur / dt)
+    a = accel(z)
+    energies = [e_start]
+    for step in range(1, n_steps + 1):
+        v[1:-1] += 0.5 * dt * a
+        z[1:-1] += dt * v[1:-1]
+        a = accel(z)
+        v[1:-1] += 0.5 * dt * a
+        if step % sample_every == 0:
+            energies.append(_cable_energy(z, v, eq))
+    e = np.asarray(energies)
+    e_vib = e_start - e_static
+    return {
+        "drift_pct": float(100 * (e.max() - e.min()) / e_vib),
+        "vibration_energy_j": float(e_vib),
+        "axial_cfl_s": float(rest / np.sqrt(ea / CABLE_MASS_KG_PER_M)),
+        "dt_s": dt,
+        "n_segments": float(n),
+    }
+
+
+def cable_point_stiffness(load_n: float = 1.0, **kwargs: float) -> dict[str, float]:
+    """Vertical point stiffness of the hung cable at midspan, from a small extra load.
+
+    ``k = P / (y(0) - y(P))`` at fixed horizontal end positions, so the tension may change as
+    the elastic cable stretches. Compared with the taut-string value ``4 T / L``.
+
+    Returns ``stiffness_n_per_m``, ``string_n_per_m`` [N/m] and ``error_pct`` [%].
+    """
+    p = float(check_positive("load_n", load_n, unit="N"))
+    base = cable_equilibrium(**kwargs)
+    n = len(base.x_m) - 1
+    # same rest length, i.e. the same cable, now with the point load
+    node_load = np.zeros((n + 1, 2))
+    node_load[1:-1, 1] = -base.node_mass_kg * base.gravity_m_per_s2
+    node_load[n // 2, 1] -= p
+    _, y = _solve_nodes(base.rest_length_m, n, base.x_m[-1], base.ea_n, node_load, base.y_m)
+    k = p / (base.y_m[n // 2] - y[n // 2])
+    k_string = 4 * base.tension_h_n / base.x_m[-1]
+    return {
+        "stiffness_n_per_m": float(k),
+        "string_n_per_m": k_string,
+        "error_pct": 100 * (k / k_string - 1),
+    }
+
+
+# ---------------------------------------------------------------------------------------------
+# Reduced vertical plant
+# ---------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class DepthPlant:
+    """Constants of the reduced vertical plant; every field may be an array (grid cells).
+
+    Attributes
+    ----------
+    mass_kg : array_like
+        Vertically moving mass m. [kg]
+    reserve_n : array_like
+        Steady gauge-wheel load N0 (the down-pressure reserve). [N]
+    gauge_stiffness_n_per_m, gauge_damping_ns_per_m : array_like
+        Gauge-wheel contact k_g, c_g. [N/m], [N s/m]
+    cable_stiffness_n_per_m : array_like
+        Cable vertical point stiffness k_c (0 for the tractor). [N/m]
+    hitch_stiffness_n_per_m, hitch_damping_ns_per_m : array_like
+        Three-point hitch k_h, c_h (0 for the carriage). [N/m], [N s/m]
+    bandwidth_hz : array_like
+        Actuator bandwidth f_bw. [Hz]
+    actuator_max_n, actuator_rate_n_per_s : array_like
+        Actuator range [0, u_max] and slew limit. [N], [N/s]
+    """
+
+    mass_kg: ArrayLike
+    reserve_n: ArrayLike
+    gauge_stiffness_n_per_m: ArrayLike = 3e5
+    gauge_damping_ns_per_m: ArrayLike = 0.0
+    cable_stiffness_n_per_m: ArrayLike = 0.0
+    hitch_stiffness_n_per_m: ArrayLike = 0.0
+    hitch_damping_ns_per_m: ArrayLike = 0.0
+    bandwidth_hz: ArrayLike = 2.0
+    actuator_max_n: ArrayLike = ACTUATOR_MAX_N
+    actuator_rate_n_per_s: ArrayLike = ACTUATOR_RATE_N_PER_S
+
+    def arrays(self) -> dict[str, NDArray[np.float64]]:
+        """Validated fields as float arrays broadcast to the common cell shape."""
+        checks = {
+            "mass_kg": (check_positive, "kg"),
+            "reserve_n": (check_positive, "N"),
+            "gauge_stiffness_n_per_m": (check_positive, "N/m"),
+            "gauge_damping_ns_per_m": (check_nonnegative, "N s/m"),
+            "cable_stiffness_n_per_m": (check_nonnegative, "N/m"),
+            "hitch_stiffness_n_per_m": (check_nonnegative, "N/m"),
+            "hitch_damping_ns_per_m": (check_nonnegative, "N s/m"),
+            "bandwidth_hz": (check_positive, "Hz"),
+            "actuator_max_n": (check_nonnegative, "N"),
+            "actuator_rate_n_per_s": (check_positive, "N/s"),
+        }
+        out = {k: f(k, getattr(self, k), unit=u) for k, (f, u) in checks.items()}
+        try:
+            shape = np.broadcast_shapes(*(a.shape for a in out.values()))
+        except ValueError as exc:
+            shapes = {k: a.shape for k, a in out.items() if a.shape}
+            raise ParameterError(f"DepthPlant: field shapes {shapes} do not broadcast") from exc
+        if np.any(out["bandwidth_hz"] > 200):
+            raise ParameterError(
+                "bandwidth_hz: must be <= 200 Hz for the explicit 1e-4 s step (lag time step)"
+            )
+        return {k: np.broadcast_to(a, shape).astype(float) for k, a in out.items()}
+
+
+def carriage_plant(
+    reserve_n: ArrayLike = 1600.0,
+    bandwidth_hz: ArrayLike = 2.0,
+    *,
+    mass_kg: ArrayLike = 250.0,
+    gauge_stiffness_n_per_m: ArrayLike = 3e5,
+    damping_ratio: ArrayLike = 0.25,
+    cable_stiffness_n_per_m: ArrayLike = 144.0,
+) -> DepthPlant:
+    """The light cable carriage (models §22): 250 kg [paper], k_g = 3e5 N/m [paper],
+    zeta = 0.25 on (k_g, m), cable stiffness 144 N/m (the lumped-cable check), N0 = 1.6 kN and
+    a 2 Hz actuator [chosen]. ``c_g = 2 zeta sqrt(k_g m)``."""
+    m = check_positive("mass_kg", mass_kg, unit="kg")
+    kg = check_positive("gauge_stiffness_n_per_m", gauge_stiffness_n_per_m, unit="N/m")
+    zeta = check_nonnegative("damping_ratio", damping_ratio)
+    return DepthPlant(
+        mass_kg=m,
+        reserve_n=reserve_n,
+        gauge_stiffness_n_per_m=kg,
+        gauge_damping_ns_per_m=2 * zeta * np.sqrt(kg * m),
+        cable_stiffness_n_per_m=cable_stiffness_n_per_m,
+        bandwidth_hz=bandwidth_hz,
+    )
+
+
+def tractor_plant(
+    reserve_n: ArrayLike = 5700.0,
+    *,
+    mass_kg: ArrayLike = 4000.0,
+    gauge_stiffness_n_per_m: ArrayLike = 3e5,
+    hitch_stiffness_n_per_m: ArrayLike = 3.5e6,
+    damping_ratio: ArrayLike = 0.5,
+) -> DepthPlant:
+    """Heavy-tractor benchmark (models §22): 4000 kg on a 3.5e6 N/m three-point hitch in
+    parallel with the gauge wheel, zeta = 0.5 on (k_g + k_h, m) with the damping split in
+    proportion to stiffness, static gauge-wheel load 5.7 kN [paper]; no actuator."""
+    m = check_positive("mass_kg", mass_kg, unit="kg")
+    kg = check_positive("gauge_stiffness_n_per_m", gauge_stiffness_n_per_m, unit="N/m")
+    kh = check_nonnegative("hitch_stiffness_n_per_m", hitch_stiffness_n_per_m, unit="N/m")
+    zeta = check_nonnegative("damping_ratio", damping_ratio)
+    c_total = 2 * zeta * np.sqrt((kg + kh) * m)
+    return DepthPlant(
+        mass_kg=m,
+        reserve_n=reserve_n,
+        gauge_stiffness_n_per_m=kg,
+        gauge_damping_ns_per_m=c_total * kg / (kg + kh),
+        hitch_stiffness_n_per_m=kh,
+        hitch_damping_ns_per_m=c_total * kh / (kg + kh),
+        actuator_max_n=0.0,
+    )
+
+
+def disturbance_n(kind: str, t_s: ArrayLike) -> NDArray[np.float64]:
+    """Upward lift force on the tool of a programmed disturbance (models §22).
+
+    ``"stone"``: half-sine of 1.5 kN [paper] lasting 0.15 s from t = 0.5 s; ``"hardpan"``: a
+    sustained +0.8 kN step from t = 0.5 s; ``"ramp"``: moisture change, +0.5 kN rising
+    linearly over 5 s from t = 0.5 s, then held.
+
+    Parameters
+    ----------
+    kind : {"stone", "hardpan", "ramp"}
+    t_s : array_like
+        Times. [s]
+
+    Returns
+    -------
+    numpy.ndarray
+        F_lift(t). [N]
+    """
+    t = check_nonnegative("t_s", t_s, unit="s")
+    tau = t - _ONSET_S
+    if kind == "stone":
+        inside = (tau >= 0) & (tau <= _STONE_DURATION_S)
+        return np.where(inside, _STONE_PEAK_N * np.sin(np.pi * tau / _STONE_DURATION_S), 0.0)
+    if kind == "hardpan":
+        return np.where(tau >= 0, _HARDPAN_N, 0.0)
+    if kind == "ramp":
+        return _RAMP_N * np.clip(tau / _RAMP_DURATION_S, 0.0, 1.0)
+    raise ParameterError(f"disturbance: got {kind!r}; allowed are {list(DISTURBANCES)}")
+
+
+@dataclass(frozen=True)
+class PIDGains:
+    """PID on the depth error (models §22): u_cmd = clip(Kp z + Ki ∫z + Kd z', 0, u_max)."""
+
+    kp_n_per_m: float = 2e5
+    ki_n_per_m_s: float = 1e6
+    kd_ns_per_m: float = 1e3
+
+
+@dataclass(frozen=True)
+class MPCSettings:
+    """Offset-free MPC (models §22): sample time [s], horizon [steps], weights of
+    ``Σ q z_k² + r (u_k - u_{k-1})²`` (z in m, u in N), and the design noises of the estimator of
+    (z, z', u_a, d): disturbance random-walk step per sample [N], depth and actuator-force
+    measurement noise [m], [N]."""
+
+    sample_s: float = 5e-3
+    horizon: int = 40
+    q_per_m2: float = 1e10
+    r_per_n2: float = 1.0
+    disturbance_step_n: float = 1000.0
+    depth_noise_m: float = 1e-5
+    actuator_noise_n: float = 1.0
+
+
+@dataclass(frozen=True)
+class DepthResult:
+    """Outcome of :func:`simulate`. Histories have shape ``cells + (n_samples,)``.
+
+    Attributes
+    ----------
+    t_s : numpy.ndarray
+        Sample times of the histories. [s]
+    depth_error_m, contact_n, actuator_n, lift_n : numpy.ndarray
+        z, gauge-wheel force N, actuator force u_a, disturbance F_lift. [m], [N], [N], [N]
+    peak_error_m : numpy.ndarray
+        max |z| over the run (every integration step). [m]
+    liftoff_s : numpy.ndarray
+        Total time with N = 0 (gauge wheel unloaded). [s]
+    min_contact_n, max_contact_n : numpy.ndarray
+        Extremes of N. [N]
+    actuator_min_n, actuator_max_n : numpy.ndarray
+        Extremes of u_a (the box is [0, u_max]). [N]
+    """
+
+    t_s: NDArray[np.float64]
+    depth_error_m: NDArray[np.float64]
+    contact_n: NDArray[np.float64]
+    actuator_n: NDArray[np.float64]
+    lift_n: NDArray[np.float64]
+    peak_error_m: NDArray[np.float64]
+    liftoff_s: NDArray[np.float64]
+    min_contact_n: NDArray[np.float64]
+    max_contact_n: NDArray[np.float64]
+    actuator_min_n: NDArray[np.float64]
+    actuator_max_n: NDArray[np.float64]
+
+
+class _MPC:
+    """Offset-free MPC of one plant (scalar constants)."""
+
+    def __init__(self, pl: dict[str, float], s: MPCSettings) -> None:
+        m, kg, kc = pl["mass_kg"], pl["gauge_stiffness_n_per_m"], pl["cable_stiffness_n_per_m"]
+        cg, wa = pl["gauge_damping_ns_per_m"], 2 * np.pi * pl["bandwidth_hz"]
+        kh, ch = pl["hitch_stiffness_n_per_m"], pl["hitch_damping_ns_per_m"]
+        # continuous model in contact: x = (z, z', u_a, d), input u_cmd; d is a constant force
+        a = np.array(
+            [
+                [0, 1, 0, 0],
+                [-(kg + kc + kh) / m, -(cg + ch) / m, -1 / m, 1 / m],
+                [0, 0, -wa, 0],
+                [0, 0, 0, 0],
+            ]
+        )
+        b = np.array([0.0, 0.0, wa, 0.0])
+        block = np.zeros((5, 5))
+        block[:4, :4], block[:4, 4] = a * s.sample_s, b * s.sample_s
+        ed = scipy.linalg.expm(block)  # zero-order hold
+        self.ad, self.bd = ed[:4, :4], ed[:4, 4]
+        self.c = np.array([[1.0, 0, 0, 0], [0, 0, 1.0, 0]])  # z and u_a are measured
+        # Luenberger gain of the steady-state Kalman filter (discrete Riccati equation): always
+        # a stable estimator; the disturbance is a random walk, so it absorbs any constant
+        # model error (offset-free)
+        w_cov = np.diag([0.0, 0.0, 0.0, s.disturbance_step_n**2]) + 1e-12 * np.eye(4)
+        v_cov = np.diag([s.depth_noise_m**2, s.actuator_noise_n**2])
+        p_cov = scipy.linalg.solve_discrete_are(self.ad.T, self.c.T, w_cov, v_cov)
+        self.gain = p_cov @ self.c.T @ np.linalg.inv(self.c @ p_cov @ self.c.T + v_cov)
+        self.observer_poles = np.linalg.eigvals((np.eye(4) - self.gain @ self.c) @ self.ad)
+        h = s.horizon
+        # prediction z_k = phi_k x0 + sum_j gamma_kj u_j, k = 1..h
+        phi = np.empty((h, 4))
+        gamma = np.zeros((h, h))
+        power = np.eye(4)
+        impulse = []
+        for k in range(h):
+            impulse.append(power @ self.bd)
+            power = self.ad @ power
+            phi[k] = power[0]
+        for k in range(h):
+            for j in range(k + 1):
+                gamma[k, j] = impulse[k - j][0]
+        diff = np.eye(h) - np.eye(h, k=-1)
+        self.phi, self.gamma = phi, gamma
+        self.q, self.r = s.q_per_m2, s.r_per_n2
+        self.ls_matrix = np.vstack([np.sqrt(s.q_per_m2) * gamma, np.sqrt(s.r_per_n2) * diff])
+        self.u_max = pl["actuator_max_n"]
+        self.x_hat = np.zeros(4)
+        self.plan = np.zeros(h)
+        self.u_prev = 0.0
+
+    def control(self, z: float, u_a: float) -> float:
+        """One MPC step from the measured (z, u_a); returns the command held for Ts."""
+        y = np.array([z, u_a])
+        x_hat = self.x_hat
+        # current-estimate correction, then the QP, then the time update
+        x_hat = x_hat + self.gain @ (y - self.c @ x_hat)
+        # box-constrained least squares: || sqrt(q) (phi x + gamma u) ||² + || sqrt(r) D u - ... ||²
+        target = np.r_[-np.sqrt(self.q) * (self.phi @ x_hat), np.zeros(len(self.plan))]
+        target[len(self.plan)] = np.sqrt(self.r) * self.u_prev
+        u = scipy.optimize.lsq_linear(
+            self.ls_matrix, target, bounds=(0.0, self.u_max), method="bvls"
+        ).x
+        self.plan = u
+        self.u_prev = float(u[0])
+        self.x_hat = self.ad @ x_hat + self.bd * u[0]
+        return float(u[0])
+
+
+def simulate(
+    plant: DepthPlant,
+    disturbance: str = "stone",
+    controller: Literal["pid", "mpc", "none"] = "pid",
+    *,
+    duration_s: float = 2.0,
+    dt_s: float = 1e-4,
+    record_every: int = 10,
+    gains: PIDGains = PIDGains(),
+    mpc: MPCSettings = MPCSettings(),
+) -> DepthResult:
+    """Integrate the reduced vertical plant under a disturbance and a controller.
+
+    Semi-implicit Euler at ``dt_s``: contact force from (z, z'), acceleration, velocity,
+    position, then the actuator lag ``u_a' = 2 pi f_bw (u_cmd - u_a)`` with the slew limit and
+    the box [0, u_max]. All cells of an array-valued ``plant`` advance in the same time loop.
+
+    Parameters
+    ----------
+    plant : DepthPlant
+        Plant constants (arrays broadcast to the cells; ``"mpc"`` needs a single cell).
+    disturbance : {"stone", "hardpan", "ramp"}
+        Programmed lift force, see :func:`disturbance_n`.
+    controller : {"pid", "mpc", "none"}
+        Depth controller; ``"none"`` holds u_cmd = 0 (the tractor).
+    duration_s : float
+        Simulated time, (0, 60]. [s]
+    dt_s : float
+        Integration step, (0, 1e-3]. [s]
+    record_every : int
+        Keep every n-th step in the histories (metrics use every step).
+    gains, mpc : PIDGains, MPCSettings
+        Controller settings.
+    """
+    if controller not in ("pid", "mpc", "none"):
+        raise ParameterError(f"controller: got {controller!r}; allowed are ['pid', 'mpc', 'none']")
+    dur = float(
+        check_in_range("duration_s", duration_s, 0.0, 60.0, lower_inclusive=False, unit="s")
+    )
+    dt = float(check_in_range("dt_s", dt_s, 0.0, 1e-3, lower_inclusive=False, unit="s"))
+    if not isinstance(record_every, int | np.integer) or record_every < 1:
+        raise ParameterError(f"record_every: got {record_every!r}; a positive integer is required")
+    pl = plant.arrays()
+    shape = pl["mass_kg"].shape
+    n_steps = round(dur / dt)
+    force = disturbance_n(disturbance, np.arange(n_steps) * dt)
+    if controller == "mpc":
+        if shape:
+            raise ParameterError(f"plant: MPC runs one cell at a time; got cell shape {shape}")
+        ctrl = _MPC({k: float(v) for k, v in pl.items()}, mpc)
+        hold = round(mpc.sample_s / dt)
+        if hold < 1 or abs(hold * dt - mpc.sample_s) > 1e-9:
+            raise ParameterError(
+                f"mpc.sample_s: {mpc.sample_s:g} s is not a whole number of dt_s = {dt:g} s"
+            )
+    if shape:
+        c = pl
+        mx, mn, fabs = np.maximum, np.minimum, np.abs
+        zeros = np.zeros(shape)
+    else:
+        # one cell: Python floats and builtins step ~20x faster than 0-d numpy arrays; the
+        # update below is the same expression for both
+        c = {k: float(val) for k, val in pl.items()}
+        mx, mn, fabs = max, min, abs
+        zeros = 0.0
+    m, n0 = c["mass_kg"], c["reserve_n"]
+    k_g, c_g = c["gauge_stiffness_n_per_m"], c["gauge_damping_ns_per_m"]
+    delta0 = n0 / k_g
+    k_lin = c["cable_stiffness_n_per_m"] + c["hitch_stiffness_n_per_m"]
+    c_lin = c["hitch_damping_ns_per_m"]
+    omega_dt = 2 * np.pi * c["bandwidth_hz"] * dt
+    rate, u_max = c["actuator_rate_n_per_s"] * dt, c["actuator_max_n"]
+    kp, ki, kd = gains.kp_n_per_m, gains.ki_n_per_m_s, gains.kd_ns_per_m
+    z = v = u_a = integral = u_cmd = peak = lift_time = zeros
+    n_min = u_lo = zeros + np.inf
+    n_max = u_hi = zeros - np.inf
+    n_rec = (n_steps + record_every - 1) // record_every
+    hist = {k: np.empty((*shape, n_rec)) for k in ("z", "n", "u")}
+    forces = force.tolist()
+    for step in range(n_steps):
+        # unilateral gauge wheel: no force once its compression delta0 - z is gone, and the
+        # viscous term may not make it pull
+        compression = delta0 - z
+        contact = mx(k_g * compression - c_g * v, 0.0) * (compression > 0)
+        if step % record_every == 0:
+            i = step // record_every
+            hist["z"][..., i], hist["n"][..., i], hist["u"][..., i] = z, contact, u_a
+        peak = mx(peak, fabs(z))
+        lift_time = lift_time + dt * (contact <= 0.0)
+        n_min, n_max = mn(n_min, contact), mx(n_max, contact)
+        u_lo, u_hi = mn(u_lo, u_a), mx(u_hi, u_a)
+        if controller == "pid":
+            u_cmd = mn(mx(kp * z + ki * integral + kd * v, 0.0), u_max)
+        elif controller == "mpc" and step % hold == 0:
+            u_cmd = ctrl.control(z, u_a)
+        acc = (forces[step] + contact - n0 - u_a - k_lin * z - c_lin * v) / m
+        integral = integral + z * dt
+        v = v + acc * dt
+        z = z + v * dt
+        # first-order lag, slew limit, then the actuator range
+        du = mn(mx(omega_dt * (u_cmd - u_a), -rate), rate)
+        u_a = mn(mx(u_a + du, 0.0), u_max)
+    t_rec = np.arange(n_rec) * record_every * dt
+    return DepthResult(
+        t_s=t_rec,
+        depth_error_m=hist["z"],
+        contact_n=hist["n"],
+        actuator_n=hist["u"],
+        lift_n=force[::record_every],
+        peak_error_m=np.asarray(peak, dtype=float),
+        liftoff_s=np.asarray(lift_time, dtype=float),
+        min_contact_n=np.asarray(n_min, dtype=float),
+        max_contact_n=np.asarray(n_max, dtype=float),
+        actuator_min_n=np.asarray(u_lo, dtype=float),
+        actuator_max_n=np.asarray(u_hi, dtype=float),
+    )
+
+
+@dataclass(frozen=True)
+class Envelope:
+    """fig:f24: PID stone-strike metrics over (reserve N0 × bandwidth), shape (n_N0, n_bw)."""
+
+    reserve_n: NDArray[np.float64]
+    bandwidth_hz: NDArray[np.float64]
+    liftoff_s: NDArray[np.float64]
+    peak_error_m: NDArray[np.float64]
+
+
+def envelope(
+    reserve_n: ArrayLike = ENVELOPE_RESERVE_N,
+    bandwidth_hz: ArrayLike = ENVELOPE_BANDWIDTH_HZ,
+    *,
+    disturbance: str = "stone",
+    duration_s: float = 2.0,
+    dt_s: float = 1e-4,
+) -> Envelope:
+    """Lift-off duration and peak depth error of the PID carriage over a design grid.
+
+    All ``len(reserve_n) × len(bandwidth_hz)`` cells are integrated in one vectorised time
+    loop (:func:`simulate` with an array-valued plant).
+    """
+    n0 = np.atleast_1d(check_positive("reserve_n", reserve_n, unit="N"))
+    bw = np.atleast_1d(check_positive("bandwidth_hz", bandwidth_hz, unit="Hz"))
+    if n0.ndim != 1 or bw.ndim != 1:
+        raise ParameterError("reserve_n, bandwidth_hz: one-dimensional grids are required")
+    plant = carriage_plant(reserve_n=n0[:, None], bandwidth_hz=bw[None, :])
+    res = simulate(plant, disturbance, "pid", duration_s=duration_s, dt_s=dt_s, record_every=1000)
+    return Envelope(n0, bw, res.liftoff_s, res.peak_error_m)
+
+
+def minimum_reserve_n(env: Envelope, min_bandwidth_hz: float) -> float:
+    """Smallest grid reserve N0 whose cells at every bandwidth >= ``min_bandwidth_hz`` show
+    no lift-off (and neither does any larger reserve). [N]; ``nan``-free: raises if none."""
+    bw_min = float(check_positive("min_bandwidth_hz", min_bandwidth_hz, unit="Hz"))
+    cols = env.bandwidth_hz >= bw_min
+    if not cols.any():
+        raise ParameterError(
+            f"min_bandwidth_hz: {bw_min:g} Hz is above the grid's largest bandwidth "
+            f"{env.bandwidth_hz.max():g} Hz"
+        )
+    clean = np.all(env.liftoff_s[:, cols] <= 0.0, axis=1)
+    # the reserve must be clean and stay clean for every larger reserve
+    ok_from_here = np.flip(np.cumprod(np.flip(clean)).astype(bool))
+    if not ok_from_here.any():
+        raise ParameterError(
+            f"no reserve of the grid (max {env.reserve_n.max():g} N) removes lift-off at "
+            f">= {bw_min:g} Hz"
+        )
+    return float(env.reserve_n[np.argmax(ok_from_here)])
