@@ -1,0 +1,186 @@
+"""Tests of ctlib.depth_control (S1, paper sec:v-s1, spec models §22)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from ctlib import depth_control as dc
+from ctlib.errors import ParameterError
+
+# --- cable checks -------------------------------------------------------------------------
+
+
+def test_sag_matches_catenary_s1_sag_check():
+    out = dc.cable_sag_check()
+    assert abs(out["error_pct"]) < 0.1  # s1_sag_check: < 0.1 %
+    assert out["sag_lumped_m"] == pytest.approx(0.0783, abs=5e-4)
+
+
+def test_taut_frequency_discrete_string_limit_s1_freq_check():
+    out = dc.cable_frequency_check()
+    n = dc.CABLE_SEGMENTS
+    x = np.pi / (2 * n)
+    # the lumped taut string's first mode is exactly (N/pi) sin(pi/2N) f1
+    assert out["error_pct"] == pytest.approx(100 * (np.sin(x) / x - 1), abs=1e-5)
+    assert abs(out["error_pct"]) <= 0.05
+    assert out["f_string_hz"] == pytest.approx(1.978, abs=1e-3)
+    # gravity raises the in-plane symmetric mode (Irvine); lambda² ≈ 0.44
+    assert out["f_sagged_hz"] > out["f_lumped_hz"]
+    assert out["irvine_lambda2"] == pytest.approx(0.44, abs=0.01)
+
+
+def test_point_stiffness_is_4t_over_l_s1_cable_stiffness():
+    out = dc.cable_point_stiffness(gravity=False)
+    assert out["stiffness_n_per_m"] == pytest.approx(144.0, rel=0.02)
+    assert out["string_n_per_m"] == pytest.approx(4 * 1800 / 50)
+
+
+def test_point_stiffness_scales_with_tension():
+    lo = dc.cable_point_stiffness(tension_h_n=900.0, gravity=False)["stiffness_n_per_m"]
+    hi = dc.cable_point_stiffness(tension_h_n=3600.0, gravity=False)["stiffness_n_per_m"]
+    assert hi / lo == pytest.approx(4.0, rel=1e-3)
+
+
+def test_energy_drift_below_gate_s1_energy_check():
+    out = dc.cable_energy_check()
+    assert out["dt_s"] < out["axial_cfl_s"]  # explicit scheme inside its stability limit
+    assert 0 <= out["drift_pct"] <= 0.01
+
+
+def test_cable_bad_input():
+    with pytest.raises(ParameterError, match="n_segments"):
+        dc.cable_equilibrium(n_segments=7)
+    with pytest.raises(ParameterError, match="tension_h_n"):
+        dc.cable_equilibrium(-5.0)
+    with pytest.raises(ParameterError, match="ea_n"):
+        dc.cable_equilibrium(ea_n=float("nan"))
+
+
+# --- reduced plant ------------------------------------------------------------------------
+
+
+def test_rest_is_an_equilibrium():
+    """Before the disturbance (t < 0.5 s) nothing moves and the wheel carries N0."""
+    res = dc.simulate(dc.carriage_plant(), "stone", "pid", duration_s=0.4)
+    assert np.all(res.depth_error_m == 0.0)
+    assert np.all(res.contact_n == pytest.approx(1600.0))
+
+
+def test_tractor_stone_s1_tractor_peak_err_and_contact():
+    res = dc.simulate(dc.tractor_plant(), "stone", "none", duration_s=2.0)
+    assert 1e3 * float(res.peak_error_m) == pytest.approx(0.4, rel=0.25)
+    assert float(res.min_contact_n) / 1e3 == pytest.approx(5.7, rel=0.10)
+    assert float(res.max_contact_n) / 1e3 == pytest.approx(5.7, rel=0.10)
+    assert float(res.liftoff_s) == 0.0
+
+
+def test_tractor_quasi_static_limit():
+    """A slowly applied force on the passive tractor deflects it by F / (k_g + k_h)."""
+    res = dc.simulate(dc.tractor_plant(), "ramp", "none", duration_s=6.5)
+    assert res.depth_error_m[-1] == pytest.approx(500.0 / (3e5 + 3.5e6), rel=1e-4)
+    # during the ramp only the damper's small rate-dependent force adds to the static value
+    assert float(res.peak_error_m) == pytest.approx(500.0 / (3e5 + 3.5e6), rel=0.01)
+
+
+def test_pid_stone_s1_pid_peak_err_and_liftoff():
+    res = dc.simulate(dc.carriage_plant(), "stone", "pid", duration_s=2.0)
+    assert 1e3 * float(res.peak_error_m) == pytest.approx(5.6, rel=0.25)
+    # the gauge wheel unloads briefly: lift-off > 0 but within the paper's bound
+    assert 0.0 < float(res.liftoff_s) <= 0.15
+    # lift-off happens exactly when the tool rises past the wheel's static compression
+    assert float(res.peak_error_m) > 1600.0 / 3e5
+
+
+@pytest.mark.parametrize("controller", ["pid", "mpc"])
+def test_hardpan_steady_state_error_vanishes(controller):
+    """Integral action (PID) and the disturbance estimate (MPC) remove the offset of a
+    sustained 0.8 kN lift; the actuator ends up carrying it."""
+    res = dc.simulate(dc.carriage_plant(), "hardpan", controller, duration_s=5.0)
+    assert abs(res.depth_error_m[-1]) < 1e-5
+    assert res.actuator_n[-1] == pytest.approx(800.0, rel=1e-3)
+    assert float(res.peak_error_m) < dc.DEPTH_TOLERANCE_M
+
+
+def test_uncontrolled_carriage_hardpan_offset():
+    """Without control the carriage settles at F / (k_g + k_c): the controller matters."""
+    res = dc.simulate(dc.carriage_plant(), "hardpan", "none", duration_s=3.0)
+    assert res.depth_error_m[-1] == pytest.approx(800.0 / (3e5 + 144.0), rel=1e-3)
+
+
+def test_mpc_stone_no_worse_than_pid_and_within_box():
+    pid = dc.simulate(dc.carriage_plant(), "stone", "pid", duration_s=2.0)
+    mpc = dc.simulate(dc.carriage_plant(), "stone", "mpc", duration_s=2.0)
+    assert float(mpc.peak_error_m) <= float(pid.peak_error_m)
+    assert float(mpc.actuator_min_n) >= 0.0
+    assert float(mpc.actuator_max_n) <= dc.ACTUATOR_MAX_N
+    assert abs(mpc.depth_error_m[-1]) < 1e-5  # stable: back to zero after the stone
+
+
+def test_actuator_rate_limit_respected():
+    res = dc.simulate(dc.carriage_plant(bandwidth_hz=20.0), "stone", "pid", record_every=1)
+    rate = np.abs(np.diff(res.actuator_n)) / 1e-4
+    assert rate.max() <= dc.ACTUATOR_RATE_N_PER_S * (1 + 1e-9)
+
+
+def test_vectorised_equals_per_cell():
+    n0 = np.array([1250.0, 1750.0])
+    bw = np.array([1.0, 5.0, 12.0])
+    env = dc.envelope(n0, bw, duration_s=1.2)
+    for i, reserve in enumerate(n0):
+        for j, f in enumerate(bw):
+            one = dc.simulate(dc.carriage_plant(reserve, f), "stone", "pid", duration_s=1.2)
+            assert env.peak_error_m[i, j] == pytest.approx(float(one.peak_error_m), rel=1e-12)
+            assert env.liftoff_s[i, j] == pytest.approx(float(one.liftoff_s), abs=1e-12)
+
+
+def test_envelope_reference_grid_s1_reserve_spec():
+    env = dc.envelope()
+    assert dc.minimum_reserve_n(env, 5.0) / 1e3 == pytest.approx(1.75, rel=0.15)
+    assert dc.minimum_reserve_n(env, 3.0) == 1750.0
+    assert env.peak_error_m.max() < dc.DEPTH_TOLERANCE_M
+    # more reserve never lengthens lift-off
+    assert np.all(np.diff(env.liftoff_s, axis=0) <= 1e-12)
+
+
+@settings(max_examples=8)
+@given(
+    st.floats(1000.0, 3000.0),
+    st.floats(0.5, 20.0),
+)
+def test_pid_bounded_and_box_property(reserve_n, bandwidth_hz):
+    res = dc.simulate(dc.carriage_plant(reserve_n, bandwidth_hz), "stone", "pid", duration_s=1.0)
+    assert float(res.peak_error_m) < dc.DEPTH_TOLERANCE_M
+    assert 0.0 <= float(res.actuator_min_n) <= float(res.actuator_max_n) <= dc.ACTUATOR_MAX_N
+    assert float(res.min_contact_n) >= 0.0
+
+
+def test_disturbance_shapes():
+    t = np.array([0.0, 0.5, 0.575, 0.65, 1.0, 5.5, 9.0])
+    stone = dc.disturbance_n("stone", t)
+    assert stone[2] == pytest.approx(1500.0)
+    assert stone[[0, 4]].tolist() == [0.0, 0.0]
+    assert dc.disturbance_n("hardpan", t)[1:].tolist() == [800.0] * 6
+    ramp = dc.disturbance_n("ramp", t)
+    assert ramp[-2] == pytest.approx(500.0) and ramp[-1] == pytest.approx(500.0)
+
+
+def test_bad_input():
+    with pytest.raises(ParameterError, match="disturbance"):
+        dc.simulate(dc.carriage_plant(), "earthquake")
+    with pytest.raises(ParameterError, match="controller"):
+        dc.simulate(dc.carriage_plant(), "stone", "lqr")  # type: ignore[arg-type]
+    with pytest.raises(ParameterError, match="reserve_n"):
+        dc.simulate(dc.carriage_plant(reserve_n=-1.0))
+    with pytest.raises(ParameterError, match="bandwidth_hz"):
+        dc.simulate(dc.carriage_plant(bandwidth_hz=float("nan")))
+    with pytest.raises(ParameterError, match="duration_s"):
+        dc.simulate(dc.carriage_plant(), duration_s=0.0)
+    with pytest.raises(ParameterError, match="MPC runs one cell"):
+        dc.simulate(dc.carriage_plant(reserve_n=np.array([1500.0, 1600.0])), controller="mpc")
+    with pytest.raises(ParameterError, match="do not broadcast"):
+        dc.simulate(dc.carriage_plant(np.ones(3) * 1600, np.ones(2) * 2.0))
+    with pytest.raises(ParameterError, match="min_bandwidth_hz"):
+        dc.minimum_reserve_n(dc.envelope([1600.0], [2.0], duration_s=1.0), 50.0)
