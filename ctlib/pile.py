@@ -33,6 +33,7 @@ from functools import cache
 import numpy as np
 import pandas as pd
 from numpy.typing import ArrayLike, NDArray
+from scipy.linalg import solve_banded
 
 from ctlib.data import read_table
 from ctlib.errors import DataFileError, ParameterError
@@ -395,6 +396,21 @@ def _system_matrix(n: int, fixed_head: bool) -> NDArray[np.float64]:
     return k
 
 
+#: Lower and upper bandwidth of the FD operator once the head rows are put first.
+_BANDS = (4, 3)
+
+
+def _banded(k: NDArray[np.float64]) -> NDArray[np.float64]:
+    """LAPACK band storage ``ab[u + i - j, j] = k[i, j]`` of a banded square matrix."""
+    lower, upper = _BANDS
+    m = k.shape[0]
+    ab = np.zeros((lower + upper + 1, m))
+    for d in range(-lower, upper + 1):  # d = j - i
+        i = np.arange(max(0, -d), min(m, m - d))
+        ab[upper - d, i + d] = k[i, i + d]
+    return ab
+
+
 def _newton(
     kz: NDArray[np.float64],
     apu: NDArray[np.float64],
@@ -405,9 +421,13 @@ def _newton(
     head_load_n: NDArray[np.float64] | None = None,
     head_deflection_m: NDArray[np.float64] | None = None,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], int, bool]:
-    """Batched Newton solve; load control (H given) or displacement control (y0 given).
+    """Newton solve for a batch of cases; load control (H given) or displacement control.
 
     kz, apu have shape (b, n+1); returns y at all nodes (b, n+5), H (b,), iterations, converged.
+    With the two head rows moved to the top the Jacobian is banded (4 below, 3 above the
+    diagonal) and the spring tangents sit on its diagonal, so each step is a banded LU
+    (scipy.linalg.solve_banded). Under displacement control the unknown H borders the system;
+    it is eliminated with a second right-hand side, J x2 = -d(residual)/dH.
     """
     b, n1 = kz.shape
     n = n1 - 1
@@ -417,41 +437,50 @@ def _newton(
     k = _system_matrix(n, fixed_head)
     m = n + 5
     nodes = np.arange(2, n + 3)
+    perm = np.r_[n + 1, n + 2, np.arange(n + 1), n + 3, n + 4]  # head rows first
+    ab0 = _banded(k[perm])
+    diag = _BANDS[1]  # row of the main diagonal in band storage
     disp = head_deflection_m is not None
-    size = m + 1 if disp else m
-    jac0 = np.zeros((size, size))
-    jac0[:m, :m] = k
+    e_shear = np.zeros(m)
+    e_shear[1] = shear  # -d(residual)/dH, in the permuted head-shear row
+    u = np.zeros((b, m))
     if disp:
-        jac0[n + 2, m] = -shear  # unknown H enters the head-shear row
-        jac0[m, 2] = 1.0  # y(0) = target
-    u = np.zeros((b, size))
-    load = None if disp else np.asarray(head_load_n, dtype=float)
+        head = np.zeros(b)
+    else:
+        head = np.broadcast_to(np.asarray(head_load_n, dtype=float), (b,)).copy()
     converged = False
     it = 0
     while it < _NEWTON_MAX_ITER:
         it += 1
-        y_nodes = u[:, nodes]
-        p, dp = _spring(y_nodes, kz, apu)
-        res = u[:, :m] @ k.T
+        p, dp = _spring(u[:, nodes], kz, apu)
+        res = u @ k.T
         res[:, nodes - 2] += scale * p
-        if disp:
-            res[:, n + 2] -= shear * u[:, m]
-            res = np.concatenate([res, (u[:, 2] - head_deflection_m)[:, None]], axis=1)
-        else:
-            res[:, n + 2] -= shear * load
-        jac = np.broadcast_to(jac0, (b, size, size)).copy()
-        jac[:, nodes - 2, nodes] += scale * dp
-        step = np.linalg.solve(jac, -res[..., None])[..., 0]
+        res[:, n + 2] -= shear * head
+        res = res[:, perm]
+        step = np.empty((b, m))
+        d_head = np.zeros(b)
+        try:
+            for j in range(b):
+                ab = ab0.copy()
+                ab[diag, nodes] += scale * dp[j]
+                if disp:
+                    x = solve_banded(_BANDS, ab, np.stack([-res[j], e_shear], axis=1))
+                    d_head[j] = (head_deflection_m[j] - u[j, 2] - x[2, 0]) / x[2, 1]
+                    step[j] = x[:, 0] + d_head[j] * x[:, 1]
+                else:
+                    step[j] = solve_banded(_BANDS, ab, -res[j])
+        except (np.linalg.LinAlgError, ValueError):
+            break
         if not np.all(np.isfinite(step)):
             break
         u += step
-        if np.max(np.abs(step[:, :m])) < _NEWTON_TOL_M:
+        head += d_head
+        if np.max(np.abs(step)) < _NEWTON_TOL_M:
             converged = True
             break
-        if np.max(np.abs(u[:, :m])) > 1e3:  # runaway: no equilibrium at this load
+        if np.max(np.abs(u)) > 1e3:  # runaway: no equilibrium at this load
             break
-    head = u[:, m] if disp else np.broadcast_to(load, (b,)).astype(float)
-    return u[:, :m], head, it, converged
+    return u, head, it, converged
 
 
 def _check_elements(n_elements: int) -> None:
@@ -772,7 +801,7 @@ def _single_capacities() -> dict[tuple[str, bool], float]:
     return {(s, f): head_capacity_n(s, fixed_head=f) for s in SOILS for f in (False, True)}
 
 
-def derived_auger_capacity_n(soil_id: str = "loose") -> float:
+def derived_auger_capacity_n(soil: str = "loose") -> float:
     """Derived per-auger working lateral capacity of the Anchor's augers. [N]
 
     Free-head single-pile capacity at 25.4 mm x group efficiency 0.50 / SF 1.5 (decision
@@ -781,11 +810,18 @@ def derived_auger_capacity_n(soil_id: str = "loose") -> float:
 
     Parameters
     ----------
-    soil_id : {"loose", "medium_dense"}
+    soil : {"loose", "medium_dense"}
+        Sand of ``data/pile_soils.csv``.
+
+    Examples
+    --------
+    >>> from ctlib import pile
+    >>> round(pile.derived_auger_capacity_n("loose")), round(pile.derived_auger_capacity_n("medium_dense"))
+    (1626, 2262)
     """
-    if soil_id not in SOILS:
-        raise ParameterError(f"soil: unknown soil {soil_id!r}; known are {list(SOILS)}")
-    single = _single_capacities()[(soil_id, False)]
+    if soil not in SOILS:
+        raise ParameterError(f"soil: unknown soil {soil!r}; known are {list(SOILS)}")
+    single = _single_capacities()[(soil, False)]
     return float(working_capacity_n(single, group_efficiency()))
 
 

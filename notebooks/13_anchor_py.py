@@ -71,6 +71,9 @@ magnum_n = anchor.auger_capacity_n(anchor.NOMINAL)
 shapes = {
     k: pile.solve_head_load(v, k[0], fixed_head=k[1], pile=shaft) for k, v in single_n.items()
 }
+free_moment_depth_m = float(
+    shapes[("loose", False)].depth_m[np.argmax(np.abs(shapes[("loose", False)].moment_n_m))]
+)
 stress_mpa = {
     k: float(np.max(np.abs(sol.moment_n_m))) / shaft.section_modulus_m3 / 1e6
     for k, sol in shapes.items()
@@ -137,6 +140,7 @@ report.glue_many(
         "c3_loose": float(c3[0]),
         "c3_md": float(c3[1]),
         "trailing_fm": trailing,
+        "free_moment_depth_m": free_moment_depth_m,
         "trailing_keep_pct": 100 * trailing_keep,
         "het_kh_mn": 5.4,
         "dev_loose_pct": 100 * (single_n[("loose", False)] / 4800 - 1),
@@ -361,8 +365,8 @@ report.format_table(
 # also ask a lot of the shaft: the elastic model does not check its strength, and at the
 # fixed-head capacity the clamped head carries a bending stress of
 # {glue:text}`stress_fixed_loose_mpa:.0f`–{glue:text}`stress_fixed_md_mpa:.0f` MPa, against
-# {glue:text}`stress_free_loose_mpa:.0f`–{glue:text}`stress_free_md_mpa:.0f` MPa at a depth of
-# about a metre for the free head.
+# {glue:text}`stress_free_loose_mpa:.0f`–{glue:text}`stress_free_md_mpa:.0f` MPa for the free
+# head, whose largest moment lies {glue:text}`free_moment_depth_m:.1f` m down (loose sand).
 #
 # The derived range sits close to the 2 kN the physics chapter took as nominal and
 # {glue:text}`derived_over_khand:.1f` times above the 400 N worst case, which now reads as what
@@ -375,10 +379,11 @@ report.format_table(
 # season. The extra augers cost steel and a little setup time but no throughput, since they
 # are driven once per strip while the carriage is idle.
 #
-# Two limits of the model point in opposite directions. Sand below the water table is the
-# weak case; a dry or cohesive soil would carry more. On the other hand the helix plates, the
-# cyclic back-and-forth of the cable and installation disturbance are not modelled, and the
-# soil constants are chosen, not measured: the working value is a design estimate to be
+# The model's limits point both ways. Sand below the water table is the weak case; a dry or
+# cohesive soil would carry more, and the helix plates, which are not modelled, add some
+# resistance. Against that, the cable loads the augers back and forth all season and driving
+# them disturbs the sand around the shaft, neither of which the static curves include; and
+# the soil constants are chosen, not measured. The working value is a design estimate, to be
 # replaced by a field load test of one auger.
 #
 # ## Comparison with the paper
