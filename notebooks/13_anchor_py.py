@@ -174,7 +174,7 @@ report.glue_many(
 # asymptote $A p_u$ caps what the sand can give, and the tanh joins the two smoothly.
 #
 # At the head the bending moment is zero (*free head*, the auger may rotate) or the rotation
-# is zero (*fixed head*, the Anchor frame clamps it), and the shear equals $H$; at the toe
+# is zero (*fixed head*, as if the Anchor frame clamped it), and the shear equals $H$; at the toe
 # moment and shear vanish. The equation is discretised with central differences on
 # {glue:text}`n_elements` elements ({glue:text}`h_mm:.0f` mm apart, two fictitious nodes at each
 # end for the boundary conditions) and solved by Newton's method with the exact spring tangent

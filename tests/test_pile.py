@@ -216,6 +216,18 @@ def test_auger_counts_monotone_and_ordered():
     assert np.all(c["derived"] >= c["magnum"])
 
 
+def test_public_call_forms():
+    # The S4 chapter calls derived_auger_capacity_n positionally; the keyword works too.
+    assert pile.derived_auger_capacity_n(soil="medium_dense") == pile.derived_auger_capacity_n(
+        "medium_dense"
+    )
+    # Deflections and p-multipliers broadcast; a batch equals the single solves.
+    h = pile.pushover(np.array([[0.01], [0.02]]), "loose", p_multiplier=np.array([0.5, 1.0]))
+    assert h.shape == (2, 2)
+    assert h[1, 1] == pytest.approx(float(pile.pushover(0.02, "loose")), rel=1e-9)
+    assert isinstance(pile.head_capacity_n("loose"), float)
+
+
 def test_capacity_table():
     t = pile.capacity_table()
     assert list(t.index) == [(s, h) for s in pile.SOILS for h in ("free", "fixed")]
