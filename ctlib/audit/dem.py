@@ -65,8 +65,8 @@ def claim_checks() -> list[ClaimCheck]:
         ),
         not_numeric(
             "s3_trends",
-            "gated by D-39 and asserted in tests/test_dem.py: draft rises with depth, width "
-            "and friction and lies above the cohesionless wedge"
+            "gated by D-39 (chapter sweep in the notebook check, tiny bed in tests/test_dem.py): "
+            "draft rises with depth, width and friction and lies above the cohesionless wedge"
             + ("" if not failed else f"; FAILED here: {', '.join(failed)}"),
         ),
         not_numeric(
