@@ -1,0 +1,94 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3 (ctlib)
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# (ch-appendix)=
+# # Appendix: variants, acronyms and decisions
+#
+# ## Architectural variants considered
+#
+# The machine has several possible relatives. The baseline already includes the regenerative
+# drive; two relatives are compared with it in the {ref}`variants chapter <ch-variants>`, two
+# act only on setup time and are left out of that comparison because setup is a small share
+# of the season ({glue:text}`setup_share_pct:.1f` % with the paper's accounting, see the
+# {ref}`layout chapter <ch-layout>`), and two are left for later work. The catalogue below is
+# read from the library, as every chapter reads it.
+
+# %% tags=["parameters"]
+# Study knobs (papermill): parameter overrides; paper checks run only without them.
+overrides = {}
+check_reference = True
+
+# %% tags=["hide-input"]
+import logging
+
+import pandas as pd
+
+from ctlib import narrative, params, report, variants
+from ctlib.audit import narrative as audit_narrative
+
+# The field corpus repairs a few invalid outlines with a logged note (see the layout chapter).
+logging.getLogger("ctlib.fields_io").addHandler(logging.NullHandler())
+logging.getLogger("ctlib.fields_io").propagate = False
+pd.set_option("display.max_colwidth", None)
+p = params.reference(**overrides)
+check_reference = check_reference and not p.overrides()
+catalogue = narrative.variant_table()
+glossary = narrative.acronym_table()
+report.glue_many(
+    {
+        "setup_share_pct": narrative.computed("lay_tb_setup_share"),
+        "n_variants": len(variants.catalogue()),
+        "n_acronyms": len(glossary),
+    }
+)
+
+# %% tags=["hide-input"]
+catalogue.set_index("variant")
+
+# %% [markdown]
+# ## Acronyms
+#
+# The {glue:text}`n_acronyms:d` acronyms used in this book. The paper's list also defines terms
+# for a surrogate model and a genetic optimiser that the study never uses; they are left out
+# (decision D-36).
+
+# %% tags=["hide-input"]
+glossary.set_index("acronym")
+
+# %% [markdown]
+# ## Decisions
+#
+# Where the paper is inconsistent or silent, the book follows a numbered decision (D-01,
+# D-02, …) of the project's specification, `spec/decisions.md`; the chapters cite the
+# decision where it applies, and every claim it touches is listed with its reason in the
+# {ref}`audit <ch-audit>`. How to rebuild every number from a clean checkout is described on
+# the reproducibility page.
+
+# %% tags=["hide-input"]
+report.headline(
+    {
+        "n_variants": len(variants.catalogue()),
+        "n_acronyms": len(glossary),
+    }
+)
+
+# %% tags=["remove-cell"]
+# Reference-value checks against the paper (skipped when a study overrides parameters).
+if check_reference:
+    failed = [
+        c.claim_id
+        for c in audit_narrative.claim_checks()
+        if c.status == "reproduced" and not c.within_tolerance
+    ]
+    assert not failed, f"claims no longer reproduced: {failed}"
