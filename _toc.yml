@@ -8,6 +8,9 @@ parts:
     chapters:
       - glob: notebooks/0*
       - glob: notebooks/1[01]_*
+  - caption: Higher-fidelity verification
+    chapters:
+      - glob: notebooks/1[2-9]_*
   - caption: Site atlas
     chapters:
       - file: book/atlas/index
