@@ -7,8 +7,8 @@ Every force, mass and stiffness is per metre of thickness, so the blade force ``
 out in N/m and a tool of width ``w`` draws ``F = F' w`` (plane strain: no side crescents).
 
 * Bed: disks of radius U[3.5, 5.0] mm (spec §24) dropped under gravity on a jittered grid
-  into a 0.30 m bin, levelled at 0.10 m. A random 2-D disk packing is denser than a 3-D one
-  (solid fraction ~0.8 instead of 0.61), so the grain density is set to
+  into a 0.24 m bin (spec 0.30 m), levelled at 0.10 m. A random 2-D disk packing is denser
+  than a 3-D one (solid fraction ~0.8 instead of 0.61), so the grain density is set to
   ``BULK_DENSITY / SOLID_FRACTION_2D`` to give the field bulk density of 1625 kg/m3: the bed's
   unit weight, which sets the draft, is then the field one.
 * Contacts: linear spring-dashpot in the normal direction (damping from the restitution
@@ -419,7 +419,6 @@ def collide_pair(
     x = np.array([0.1, 0.1 + 2 * radius_m + gap])
     z = np.array([0.5, 0.5 + offset * radius_m])
     sim = _Sim(x, z, np.array([radius_m, radius_m]), cfg, friction)
-    sim.cfg = replace(cfg, wall_friction=0.0)
     sim.vel[0, 0] = speed_m_per_s
     before = sim.vel.copy()
     contact_time = np.pi * np.sqrt(0.5 * sim.m[0] / sim.k)
