@@ -32,7 +32,7 @@ import logging
 
 import pandas as pd
 
-from ctlib import narrative, params, plotting, report, schematics, soil
+from ctlib import audit, narrative, params, plotting, report, schematics, soil
 from ctlib.audit import compaction as audit_compaction
 from ctlib.audit import narrative as audit_narrative
 from ctlib.energy import wind
@@ -75,6 +75,8 @@ report.glue_many(
         "speed_lever_pct": narrative.computed("lib_speed_lever"),
         "depth_lever_pct": narrative.computed("lib_depth_lever"),
         "planter_factor": narrative.computed("lib_planter_factor"),
+        "n_tools": len(library),
+        "paper_speed_lever": audit.ledger().loc["lib_speed_lever", "value"] + " %",
     }
 )
 
@@ -156,29 +158,29 @@ fig = schematics.coverage_comparison(
 # %% [markdown]
 # ## The co-designed implement library
 #
-# A conventional planter or disk harrow is built for a four-tonne tractor driving at 5–9 km/h;
-# pulled by a cable it would need a far bigger motor, battery and anchor. The study therefore
-# pairs the machine with ten tools sized for it, each derived from an entry of the ASABE
+# A conventional planter or disk harrow is built for a heavy tractor at tractor speed; pulled
+# by a cable it would need a far bigger motor, battery and anchor. The study therefore pairs
+# the machine with {glue:text}`n_tools:d` tools sized for it, each derived from an entry of the ASABE
 # D497.7 draft standard. Three levers lower the draft, all visible in the D497 equation
 # $D = F_i (A + B v + C v^2) W T$:
 #
-# * **Width** — strips of {glue:text}`strip_width_m:.1f` m, e.g. a 4-row planter instead of an
-#   8-row one (the planter's draft falls by a factor {glue:text}`planter_factor:.1f`);
+# * **Width** — strips of {glue:text}`strip_width_m:.1f` m, e.g. a planter with half the rows
+#   (its draft falls by a factor {glue:text}`planter_factor:.1f`);
 # * **Speed** — walking pace instead of tractor speed removes
-#   {glue:text}`speed_lever_pct:.0f` % of the speed-dependent draft term (see the
-#   {ref}`draft chapter <ch-soil>` for how this compares with the paper's ≈60 %);
+#   {glue:text}`speed_lever_pct:.0f` % of the speed-dependent draft term (the paper says
+#   {glue:text}`paper_speed_lever`; the {ref}`draft chapter <ch-soil>` explains the gap);
 # * **Depth** — tillage tools run {glue:text}`depth_lever_pct:.0f` % shallower, paid for with
 #   an extra pass.
 #
-# Over the ten operations the median P50 draft falls from {glue:text}`median_conv_kn:.1f` kN to
+# Over the operations the median P50 draft falls from {glue:text}`median_conv_kn:.1f` kN to
 # {glue:text}`median_codes_kn:.1f` kN, a median ratio of {glue:text}`median_ratio:.2f`
 # ({glue:text}`median_reduction_pct:.0f` % less draft). Two of the levers are operating-point
 # choices, not new hardware, and a shallow narrow pass does not do every job a deep wide one
 # does; the {ref}`draft chapter <ch-soil>` lists the agronomic status of each pair.
 
 # %% tags=["hide-input"]
-table = library.reset_index()[
-    ["operation", "conventional", "conventional_p50_n", "codesigned", "p50_n", "ratio"]
+table = library.set_index("operation")[
+    ["conventional", "conventional_p50_n", "codesigned", "p50_n", "ratio"]
 ]
 report.format_table(
     table.rename(

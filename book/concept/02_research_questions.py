@@ -28,10 +28,12 @@ check_reference = True
 # %% tags=["hide-input"]
 import logging
 
+import numpy as np
 import pandas as pd
 
-from ctlib import params, report
+from ctlib import audit, economics, params, report
 from ctlib.audit import narrative as audit_narrative
+from ctlib.energy import battery
 
 # The field corpus repairs a few invalid outlines with a logged note (see the layout chapter).
 logging.getLogger("ctlib.fields_io").addHandler(logging.NullHandler())
@@ -40,11 +42,13 @@ pd.set_option("display.max_colwidth", None)
 p = params.reference(**overrides)
 check_reference = check_reference and not p.overrides()
 k = audit_narrative.key_numbers()
+# The hourly model's daily duty: the working draw in the hours it exceeds the idle draw.
+load_w = battery.duty_load_w(np.arange(24))
 report.glue_many(
     {
         "pv_area_m2": p.pv_area_m2,
         "battery_kwh": p.battery_wh / 1000,
-        "solar_hours_h": p.solar_hours_h,
+        "duty_h": int((load_w > load_w.min()).sum()),
         "farm_area": p.farm_area_ha_per_yr,
         "discount_pct": 100 * p.discount_rate,
         "area_reduction": k["area_reduction_median_pct"],
@@ -52,21 +56,25 @@ report.glue_many(
         "energy_wh_dec": k["energy_wh_dec"],
         "npv_ref_eur": k["npv_ref_eur"],
         "lca_ratio": k["lca_ratio"],
+        "c1_thresholds": audit.ledger().loc["C1_thresholds", "value"],
+        "farm_min": min(economics.FARM_SIZES_HA_PER_YR),
+        "farm_max": max(economics.FARM_SIZES_HA_PER_YR),
+        "rates": ", ".join(f"{100 * r:.0f} %" for r in economics.RATES),
     }
 )
 
 # %% [markdown]
 # ## The four claims
 #
-# **C1 Compaction.** On the same field as an 80 hp four-wheel-drive tractor, CableTract
-# compacts at least 90 % less of the field's area and lowers the contact-energy index
-# (pressure squared times contact area, summed over the running gear) at least twenty-fold,
-# because only the carriage runs inside the field. Answered in the
+# **C1 Compaction.** On the same field as the reference diesel tractor, CableTract compacts
+# much less of the field's area and lowers the contact-energy index (pressure squared times
+# contact area, summed over the running gear) many times over (the paper's thresholds:
+# {glue:text}`c1_thresholds`), because only the carriage runs inside the field. Answered in the
 # {ref}`compaction chapter <ch-compaction>` (computed: {glue:text}`area_reduction:.1f` % and
 # {glue:text}`index_ratio:.0f`×).
 #
 # **C2 Energy.** With the co-designed tools and the regenerative default drivetrain, the
-# machine needs about 0.89 kWh of delivered electricity per decare — several times less
+# machine needs well under a kilowatt-hour of delivered electricity per decare — several times less
 # useful work than a diesel tractor on the same job, and far less primary energy. Answered in
 # the {ref}`reference-design chapter <ch-reference>` (computed:
 # {glue:text}`energy_wh_dec:.0f` Wh/dec), with the tools in the {ref}`draft chapter <ch-soil>`
@@ -75,14 +83,14 @@ report.glue_many(
 # **C3 Off-grid.** With {glue:text}`pv_area_m2:.0f` m² of PV and a
 # {glue:text}`battery_kwh:.0f` kWh battery, off-grid work is possible in sunny climates,
 # conditional in Mediterranean ones and out of reach in the north of France, under a duty of
-# {glue:text}`solar_hours_h:.0f` h a day. The claim is conditional on climate by construction.
+# {glue:text}`duty_h:d` working hours a day. The claim is conditional on climate by construction.
 # Answered in the {ref}`energy chapter <ch-energy>` and the
 # {ref}`envelope chapter <ch-envelope>`; the results chapter separates the three different
 # things "off-grid" can mean.
 #
 # **C4 Economics and CO₂.** Replacing a used diesel tractor, CableTract has a positive NPV at
-# every farm size from 1 to 100 ha a year and at discount rates of 5, 8 and 12 %, pays back
-# fast, and emits about half the life-cycle CO₂ per hectare of the diesel machine without
+# every farm size from {glue:text}`farm_min:.0f` to {glue:text}`farm_max:.0f` ha a year and at
+# discount rates of {glue:text}`rates`, pays back fast, and emits well under the life-cycle CO₂ per hectare of the diesel machine without
 # counting on a cleaner grid. Answered in the {ref}`economics chapter <ch-economics>`
 # (computed at {glue:text}`farm_area:.0f` ha/yr and {glue:text}`discount_pct:.0f` %:
 # {glue:text}`npv_ref_eur:,.0f` EUR; CO₂ ratio {glue:text}`lca_ratio:.2f`), with its
