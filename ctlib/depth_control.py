@@ -21,10 +21,10 @@ with a unilateral gauge-wheel contact ``N = max(0, k_g (delta0 - z) - c_g z')`` 
 a first-order, rate- and range-limited actuator, ``u_a' = 2 pi f_bw (u_cmd - u_a)``. The light
 carriage has the cable stiffness ``k_c`` and no hitch; the heavy-tractor benchmark has a stiff
 three-point hitch ``k_h`` and no actuator. :func:`simulate` integrates it explicitly
-(semi-implicit Euler, dt = 1e-4 s) under a PID, an offset-free MPC (box-constrained QP solved exactly as a
-bounded least-squares problem, ``scipy.optimize.lsq_linear``) or no controller. Every plant constant may be an array:
-the cells of a design grid are integrated together in one time loop, which is how
-:func:`envelope` computes fig:f24.
+(semi-implicit Euler, dt = 1e-4 s) under a PID, an offset-free MPC (box-constrained QP
+solved by accelerated projected gradient, cross-checked against exact bounded least squares)
+or no controller. Every plant constant may be an array: the cells of a design grid are
+integrated together in one time loop, which is how :func:`envelope` computes fig:f24.
 
 All constants are the spec's (models §22, decision D-40, tag [chosen] unless the paper gives
 them); the paper states only 1.5 kN, ±2 cm, 5.6 mm, 0.4 mm, 5.7 kN, <= 0.15 s, 1.75 kN / 5 Hz.
@@ -594,9 +594,12 @@ class PIDGains:
 @dataclass(frozen=True)
 class MPCSettings:
     """Offset-free MPC (models §22): sample time [s], horizon [steps], weights of
-    ``Σ q z_k² + r (u_k - u_{k-1})²`` (z in m, u in N), and the design noises of the estimator of
-    (z, z', u_a, d): disturbance random-walk step per sample [N], depth and actuator-force
-    measurement noise [m], [N]."""
+    ``Σ q z_k² + r (u_k - u_{k-1})²`` (z in m, u in N), the design noises of the estimator of
+    (z, z', u_a, d) (disturbance random-walk step per sample [N], depth and actuator-force
+    measurement noise [m], [N]) and the QP solver: ``"fista"``, accelerated projected gradient
+    warm-started, at most ``max_iterations`` (the spec's), or ``"bvls"``, the exact bounded
+    least-squares solution of ``scipy.optimize.lsq_linear`` (a cross-check). q and r were
+    chosen so that the stone-strike peak stays below the PID's with the commands in the box."""
 
     sample_s: float = 5e-3
     horizon: int = 40
@@ -605,6 +608,8 @@ class MPCSettings:
     disturbance_step_n: float = 1000.0
     depth_noise_m: float = 1e-5
     actuator_noise_n: float = 1.0
+    solver: str = "fista"
+    max_iterations: int = 200
 
 
 @dataclass(frozen=True)
@@ -687,10 +692,32 @@ class _MPC:
         self.phi, self.gamma = phi, gamma
         self.q, self.r = s.q_per_m2, s.r_per_n2
         self.ls_matrix = np.vstack([np.sqrt(s.q_per_m2) * gamma, np.sqrt(s.r_per_n2) * diff])
+        self.hess = self.ls_matrix.T @ self.ls_matrix
+        self.step = 1.0 / np.linalg.eigvalsh(self.hess)[-1]
+        if s.solver not in ("fista", "bvls"):
+            raise ParameterError(f"mpc.solver: got {s.solver!r}; allowed are ['fista', 'bvls']")
+        self.solver, self.iterations = s.solver, s.max_iterations
         self.u_max = pl["actuator_max_n"]
         self.x_hat = np.zeros(4)
         self.plan = np.zeros(h)
         self.u_prev = 0.0
+
+    def _projected_gradient(self, target: NDArray[np.float64]) -> NDArray[np.float64]:
+        """Accelerated projected gradient (FISTA) on the least-squares QP, warm-started from
+        the shifted previous plan, at most ``max_iterations`` steps of 1 / L."""
+        grad_lin = self.ls_matrix.T @ target
+        u = np.clip(np.r_[self.plan[1:], self.plan[-1]], 0.0, self.u_max)
+        w, t_k = u.copy(), 1.0
+        for _ in range(self.iterations):
+            u_new = np.clip(w - self.step * (self.hess @ w - grad_lin), 0.0, self.u_max)
+            t_next = 0.5 * (1 + np.sqrt(1 + 4 * t_k * t_k))
+            w = u_new + (t_k - 1) / t_next * (u_new - u)
+            # stop once a step moves no command by more than 1 mN
+            done = np.max(np.abs(u_new - u)) < 1e-3
+            u, t_k = u_new, t_next
+            if done:
+                break
+        return u
 
     def control(self, z: float, u_a: float) -> float:
         """One MPC step from the measured (z, u_a); returns the command held for Ts."""
@@ -698,12 +725,16 @@ class _MPC:
         x_hat = self.x_hat
         # current-estimate correction, then the QP, then the time update
         x_hat = x_hat + self.gain @ (y - self.c @ x_hat)
-        # box-constrained least squares: || sqrt(q) (phi x + gamma u) ||² + || sqrt(r) D u - ... ||²
+        # QP in the commands u over the horizon: || sqrt(q) (phi x + gamma u) ||² +
+        # || sqrt(r) (D u - e1 u_prev) ||², i.e. a box-constrained least-squares problem
         target = np.r_[-np.sqrt(self.q) * (self.phi @ x_hat), np.zeros(len(self.plan))]
         target[len(self.plan)] = np.sqrt(self.r) * self.u_prev
-        u = scipy.optimize.lsq_linear(
-            self.ls_matrix, target, bounds=(0.0, self.u_max), method="bvls"
-        ).x
+        if self.solver == "bvls":
+            u = scipy.optimize.lsq_linear(
+                self.ls_matrix, target, bounds=(0.0, self.u_max), method="bvls"
+            ).x
+        else:
+            u = self._projected_gradient(target)
         self.plan = u
         self.u_prev = float(u[0])
         self.x_hat = self.ad @ x_hat + self.bd * u[0]

@@ -203,8 +203,9 @@ report.format_table(
 # * an **offset-free MPC**: every 5 ms it predicts 40 steps ahead with the linear in-contact
 #   model and minimises $\sum q z_k^2 + r (u_k-u_{k-1})^2$ over commands bounded to [0, 3] kN;
 #   an estimator of the state and of a constant unknown force (a steady-state Kalman gain)
-#   removes the offset a sustained disturbance would leave. The QP is solved exactly as a
-#   bounded least-squares problem.
+#   removes the offset a sustained disturbance would leave. The QP is solved by an
+#   accelerated projected gradient (at most 200 iterations, started from the previous plan),
+#   which agrees with an exact bounded least-squares solution to a fraction of a micrometre.
 #
 # The **heavy tractor** is the same equation with 4 t on a $3.5\times10^6$ N/m hitch in
 # parallel with the gauge wheel (damping ratio 0.5), a 5.7 kN wheel load and no controller.

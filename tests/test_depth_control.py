@@ -119,6 +119,16 @@ def test_mpc_stone_no_worse_than_pid_and_within_box():
     assert abs(mpc.depth_error_m[-1]) < 1e-5  # stable: back to zero after the stone
 
 
+def test_mpc_projected_gradient_matches_exact_qp():
+    """The spec's FISTA solver (200 iterations, warm start) against the exact BVLS solution."""
+    fista = dc.simulate(dc.carriage_plant(), "stone", "mpc", duration_s=1.2)
+    exact = dc.simulate(
+        dc.carriage_plant(), "stone", "mpc", duration_s=1.2, mpc=dc.MPCSettings(solver="bvls")
+    )
+    assert float(fista.peak_error_m) == pytest.approx(float(exact.peak_error_m), abs=1e-6)
+    assert np.max(np.abs(fista.depth_error_m - exact.depth_error_m)) < 1e-6
+
+
 def test_actuator_rate_limit_respected():
     res = dc.simulate(dc.carriage_plant(bandwidth_hz=20.0), "stone", "pid", record_every=1)
     rate = np.abs(np.diff(res.actuator_n)) / 1e-4
@@ -182,5 +192,7 @@ def test_bad_input():
         dc.simulate(dc.carriage_plant(reserve_n=np.array([1500.0, 1600.0])), controller="mpc")
     with pytest.raises(ParameterError, match="do not broadcast"):
         dc.simulate(dc.carriage_plant(np.ones(3) * 1600, np.ones(2) * 2.0))
+    with pytest.raises(ParameterError, match=r"mpc\.solver"):
+        dc.simulate(dc.carriage_plant(), controller="mpc", mpc=dc.MPCSettings(solver="osqp"))
     with pytest.raises(ParameterError, match="min_bandwidth_hz"):
         dc.minimum_reserve_n(dc.envelope([1600.0], [2.0], duration_s=1.0), 50.0)
