@@ -10,13 +10,15 @@ use, decision D-36).
 
 from __future__ import annotations
 
+import importlib
 from functools import cache
+from types import ModuleType
 
 import numpy as np
 import pandas as pd
 
 from ctlib import economics, params, soil, variants
-from ctlib.audit import ClaimCheck, chapter_modules, owned_ids
+from ctlib.audit import ClaimCheck, owned_ids
 from ctlib.errors import ParameterError
 from ctlib.physics import anchor
 
@@ -24,6 +26,7 @@ __all__ = [
     "ACRONYMS",
     "HEAVY_CODESIGNED",
     "SETUP_STEPS_S",
+    "SOURCE_AUDITS",
     "acronym_table",
     "computed",
     "loose_sand_heavy_augers",
@@ -84,18 +87,41 @@ HEAVY_CODESIGNED = (
 )
 
 
+#: Audit modules the narrative borrows values from (model chapters and the S4 study); a
+#: fixed list, so an unfinished module elsewhere in ``ctlib.audit`` cannot break the pages.
+SOURCE_AUDITS = (
+    "reference",
+    "physics",
+    "soil",
+    "energy",
+    "economics",
+    "layout",
+    "compaction",
+    "uncertainty",
+    "variants",
+    "envelope",
+    "competitors",
+    "codesign_robustness",
+)
+
+
+@cache
+def _audit_module(name: str) -> ModuleType:
+    return importlib.import_module(f"ctlib.audit.{name}")
+
+
 @cache
 def _owner(claim_id: str) -> str | None:
-    # The model chapter whose audit module owns the id (never this one: it calls computed()).
-    for name, module in chapter_modules().items():
-        if name != "narrative" and claim_id in owned_ids(module):
+    # The chapter whose audit module owns the id (never this one: it calls computed()).
+    for name in SOURCE_AUDITS:
+        if claim_id in owned_ids(_audit_module(name)):
             return name
     return None
 
 
 @cache
 def _module_checks(name: str) -> dict[str, ClaimCheck]:
-    return {c.claim_id: c for c in chapter_modules()[name].claim_checks()}
+    return {c.claim_id: c for c in _audit_module(name).claim_checks()}
 
 
 def computed(claim_id: str) -> float:
