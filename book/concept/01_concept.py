@@ -196,11 +196,20 @@ report.format_table(
 # %% [markdown]
 # ## Where it sits among other machines
 #
-# CableTract is not the only attempt to take weight off the field. Battery-electric tractors
-# remove the diesel but keep the heavy body; small solar weeding and spraying robots are light
-# and off-grid but cannot till. The {ref}`competitor chapter <ch-competitors>` puts the
-# machine's computed row beside these classes. The claims of the study, and the questions
-# they are broken into, are on the next page.
+# Pulling a tool across a field on a cable is an old idea, and the study does not claim it.
+# What it evaluates is one particular arrangement, which differs from the closest patent in
+# three ways: the two modules are unequal (one powered, one passive); the passive one holds
+# the pull with screw piles rather than its own weight; and the tools are designed for the
+# cable instead of being taken from a tractor's shed.
+#
+# The machine also competes with other ways of taking the diesel or the weight out of
+# fieldwork. Battery-electric tractors drop the fuel but keep the heavy body on the soil and
+# usually charge from the grid. Small solar robots for sowing, spraying and weeding are light
+# and off-grid, but cannot till. CableTract aims at the gap between them: tillage included,
+# off-grid where the climate allows, with only a light carriage on the field. The
+# {ref}`competitor chapter <ch-competitors>` puts the machine's computed row beside these
+# classes. The claims of the study, and the questions they are broken into, are on the next
+# page.
 
 # %% tags=["hide-input"]
 report.headline(
