@@ -174,8 +174,9 @@ _ = plotting.label(ax, "Energy per hectare [kWh/ha]", "")
 #
 # On harvested energy alone the median site-day covers {glue:text}`offgrid_p50_min:.1f` to
 # {glue:text}`offgrid_p50_max:.1f` decares. The paper's classes (sunny sites off-grid,
-# Mediterranean conditional, Beauce not) are shown beside the computed evidence; they match
-# claim 3's ordering at the sunny and the northern end, not an outright "off-grid" verdict.
+# Mediterranean conditional, Beauce not) are shown beside the computed evidence. They follow
+# the ranking of the fewest grid hours reachable with larger hardware (last numeric column),
+# but at the reference hardware no site, sunny or not, runs a whole year without the grid.
 
 # %% tags=["hide-input"]
 paper_class = {
