@@ -148,6 +148,8 @@ colors = [plotting.COLORS["diesel"]] * 2 + [plotting.COLORS["cabletract"]] * 2
 fig, ax = plotting.figure("single")
 ax.barh(bars.index, bars.to_numpy(), color=colors, alpha=0.85)
 ax.set_xscale("log")
+# Bars on a log axis need a common left end; 1 kWh/ha is below every bar.
+ax.set_xlim(1.0, 2.0 * bars.max())
 for y, v in enumerate(bars.to_numpy()):
     plotting.annotate_value(ax, v, y, f"{v:.1f}", xytext=(4, -3))
 ax.invert_yaxis()
