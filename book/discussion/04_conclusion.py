@@ -90,7 +90,7 @@ report.glue_many(
 # The study's own recommendation is a first Main Unit with a {glue:text}`motor_kw:.0f` kW PMSM,
 # a {glue:text}`battery_kwh:.0f` kWh pack, a {glue:text}`anchor_augers:d`-auger Anchor and the
 # narrow ripper as first tool, run for one season on a {glue:text}`farm_area:.0f` ha
-# rectangular field at a sunny Mediterranean-type site such as Konya
+# rectangular field at a sunny, dry site such as Konya
 # ({glue:text}`konya_ghi:,.0f` kWh/m²) or Palencia ({glue:text}`palencia_ghi:,.0f` kWh/m²). Our
 # models add one caution to that choice: with the reference PV and battery both sites would
 # still draw on the grid ({glue:text}`konya_grid_h:,.0f` and {glue:text}`palencia_grid_h:,.0f`

@@ -73,7 +73,7 @@ glossary.set_index("acronym")
 # D-02, …) of the project's specification, `spec/decisions.md`; the chapters cite the
 # decision where it applies, and every claim it touches is listed with its reason in the
 # {ref}`audit <ch-audit>`. How to rebuild every number from a clean checkout is described on
-# the reproducibility page.
+# {ref}`reproducibility page <ch-reproducibility>`.
 
 # %% tags=["hide-input"]
 report.headline(
