@@ -4,6 +4,9 @@
 format: jb-book
 root: book/intro
 parts:
+  - caption: The concept
+    chapters:
+      - glob: book/concept/*
   - caption: Model chapters
     chapters:
       - glob: notebooks/0*
@@ -11,6 +14,9 @@ parts:
   - caption: Higher-fidelity verification
     chapters:
       - glob: notebooks/1[2-9]_*
+  - caption: Results and discussion
+    chapters:
+      - glob: book/discussion/*
   - caption: Site atlas
     chapters:
       - file: book/atlas/index

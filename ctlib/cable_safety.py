@@ -313,7 +313,7 @@ class WaveCheck:
     measured_m_s : float
         Distance between the probes over the difference of the pulse-peak arrival times. [m/s]
     error_pct : float
-        |measured / analytic - 1| x 100. [%]
+        abs(measured / analytic - 1) x 100. [%]
     n_cells, n_steps : int
         Grid cells and time steps of the run.
     distance_m, dx_m, pulse_width_m : float
@@ -697,7 +697,7 @@ def galloping_onset_m_s(
     den_hartog_coeff: float = DEN_HARTOG_COEFF,
     air_density_kg_m3: float = AIR_DENSITY_KG_M3,
 ) -> NDArray[np.float64] | float:
-    """Den Hartog galloping onset speed of the iced rope, U_c = 4 m_i omega_1 zeta / (rho D_i |H|).
+    """Den Hartog galloping onset speed of the iced rope, U_c = 4 m_i omega_1 zeta / (rho D_i abs(H)).
 
     Implements the Den Hartog criterion of paper sec:v-s2 with the constants of D-41;
     omega_1 = 2 pi f_1 is the fundamental of the taut iced rope (T / m_i). Winds above U_c

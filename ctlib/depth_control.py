@@ -623,7 +623,7 @@ class DepthResult:
     depth_error_m, contact_n, actuator_n, lift_n : numpy.ndarray
         z, gauge-wheel force N, actuator force u_a, disturbance F_lift. [m], [N], [N], [N]
     peak_error_m : numpy.ndarray
-        max |z| over the run (every integration step). [m]
+        max abs(z) over the run (every integration step). [m]
     liftoff_s : numpy.ndarray
         Total time with N = 0 (gauge wheel unloaded). [s]
     min_contact_n, max_contact_n : numpy.ndarray
