@@ -31,7 +31,7 @@ check_reference = True
 import numpy as np
 import pandas as pd
 
-from ctlib import params, plotting, report, screening
+from ctlib import audit, params, plotting, report, screening
 from ctlib.audit import reference as audit_reference
 
 plotting.apply_style()
@@ -90,6 +90,12 @@ report.glue_many(
         "uni_surplus_w": uni["surplus_power_w"],
         "binding": r["binding_constraint"],
         "n_params": len(params.specs()),
+        "sales_margin_pct": p.sales_margin_pct,
+        # the paper's own values, from the claims ledger (data/paper_claims.csv)
+        "paper_reposition_kj": audit.ledger_number("pass_FsW"),
+        "paper_tp_table": audit.ledger_number("var_base_throughput"),
+        "paper_tp_text": audit.ledger_number("pvw_det_offgrid_tp"),
+        "paper_tp_figure": audit.ledger_number("uq_mc_star", -1),
     }
 )
 
@@ -147,7 +153,8 @@ parameter_table("economic")
 # The heavy modules thus take only {glue:text}`share_reposition_pct:.1f` % of the work; the
 # {glue:text}`share_infield_pct:.1f` % spent in the field goes into the soil and the light
 # carriage. The repositioning term uses a {glue:text}`lateral_travel_m:.1f` m headland travel
-# per round, not the 1.5 m strip width: only that reading reproduces the paper's 4.4 kJ and its
+# per round, not the {glue:text}`strip_width_m:.1f` m strip width: only that reading reproduces the
+# paper's {glue:text}`paper_reposition_kj:.1f` kJ and its
 # energy figures (spec decision D-04).
 #
 # Dividing by the drivetrain efficiency turns work into battery energy. The energy budget uses
@@ -259,7 +266,7 @@ _ = ax.legend(loc="upper right")
 # The table below is the first two rows of the paper's variant comparison
 # (tab:variants-numbers), evaluated here by the same call. The unidirectional design drops the
 # {glue:text}`regen_drive_eur:,.0f` EUR four-quadrant drive and runs at the one-way efficiency. The
-# simple payback divides the capex with a 33 % sales margin by the diesel the reference tractor
+# simple payback divides the capex with a {glue:text}`sales_margin_pct:.0f` % sales margin by the diesel the reference tractor
 # would burn on the energy-limited area: {glue:text}`payback_months:.1f` months for the
 # reference against {glue:text}`uni_payback_months:.1f` without regeneration. It is a
 # deliberately harsh frame (no maintenance saving, no discounting, the whole capex at risk);
@@ -295,8 +302,8 @@ report.format_table(
 #
 # ## Comparison with the paper
 #
-# The paper prints the off-grid throughput in three places with three values (11.6, 11.8 and
-# 11.5 decares a day). Being one function, the model gives one value,
+# The paper prints the off-grid throughput in three places with three values ({glue:text}`paper_tp_table:.1f`,
+# {glue:text}`paper_tp_text:.1f` and {glue:text}`paper_tp_figure:.1f` decares a day). Being one function, the model gives one value,
 # {glue:text}`dec_offgrid:.2f`, and the book uses it everywhere. Every claim of this chapter is
 # checked in the {ref}`audit <ch-audit>`.
 

@@ -91,3 +91,9 @@ def test_audit_frame_has_one_row_per_check():
     frame = audit.audit_frame()
     assert len(frame) == len(CHECKS)
     assert set(frame["status"]) <= set(audit.STATUSES)
+
+
+def test_ledger_number_reads_the_papers_wording():
+    assert audit.ledger_number("pass_FsW") == 4.4
+    assert audit.ledger_number("uq_mc_star", -1) == 11.5
+    assert audit.ledger_number("var_plus_capex") == 81784

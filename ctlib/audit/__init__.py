@@ -42,6 +42,7 @@ __all__ = [
     "chapter_modules",
     "diverges",
     "ledger",
+    "ledger_number",
     "not_numeric",
     "reproduced",
 ]
@@ -188,6 +189,21 @@ def chapter_modules() -> dict[str, ModuleType]:
             continue
         out[info.name] = importlib.import_module(f"{__name__}.{info.name}")
     return out
+
+
+def ledger_number(claim_id: str, index: int = 0) -> float:
+    """The ``index``-th number printed in the ledger's value text of a claim.
+
+    The ledger keeps the paper's wording (``"4.4 (4%)"``, ``"(1800, 11.5)"``); prose that quotes
+    the paper's own number glues it from here rather than typing it. ``index=-1`` is the last.
+    """
+    import re
+
+    text = str(ledger().loc[claim_id, "value"])
+    numbers = re.findall(r"[-+]?\d[\d,]*(?:\.\d+)?", text)
+    if not numbers:
+        raise ValueError(f"{claim_id}: the ledger value {text!r} holds no number")
+    return float(numbers[index].replace(",", ""))
 
 
 def owned_ids(module: ModuleType) -> list[str]:
