@@ -17,7 +17,7 @@
 #
 # CableTract is a proposal for a field robot that leaves its heavy parts at the edge of the
 # field. A stationary *Main Unit* on one headland and a helical-pile *Anchor* on the other hold
-# a cable across a strip; a carriage of about 250 kg, carrying the implement, is pulled along
+# a cable across a strip; a carriage of about {glue:text}`intro_carriage_kg:.0f` kg, carrying the implement, is pulled along
 # the cable, and after each strip both modules step sideways to the next one. Because the
 # tonnes of battery, motor and frame never roll over the crop land, soil compaction falls and
 # the energy of a pass goes into the soil rather than into moving a tractor.
@@ -32,7 +32,7 @@
 # %% tags=["hide-input", "remove-stderr"]
 import pandas as pd
 
-from ctlib import audit, report
+from ctlib import audit, params, report
 
 pd.set_option("display.max_colwidth", None)
 frame = audit.audit_frame().set_index("claim_id")
@@ -42,6 +42,7 @@ report.glue_many(
         "intro_n_checked": len(frame),
         "intro_n_reproduced": int(counts.get("reproduced", 0)),
         "intro_n_diverges": int(counts.get("diverges", 0)),
+        "intro_carriage_kg": params.reference().carriage_mass_kg,
     }
 )
 
