@@ -36,6 +36,7 @@ import pandas as pd
 
 from ctlib import compaction, fields_io, params, plotting, report
 from ctlib.audit import compaction as audit_compaction
+from ctlib.audit import ledger_number
 
 # the five corpus repairs are reported in the layout chapter, not as log lines here
 logging.getLogger("ctlib.fields_io").addHandler(logging.NullHandler())
@@ -103,6 +104,15 @@ report.glue_many(
         "param_carriage_kg": p.carriage_mass_kg,
         "carriage_250_kpa": carriage_250.mean_pressure_kpa,
         "index_ratio_250": structural["index_ratio"].iloc[0],
+        "tractor_pct_ex": ex["tractor_pct"].max(),
+        "n_fields": len(fields),
+        "paper_pressure_ratio": ledger_number("cmp_pressure_ratio"),
+        "paper_pressure_sq": ledger_number("cmp_pressure_sq"),
+        "paper_area_ratio": ledger_number("cmp_area_ratio"),
+        "paper_index_ratio": ledger_number("cmp_index_ratio"),
+        "paper_tractor_pct": ledger_number("cmp_field001_tractor"),
+        "c1_area_pct": ledger_number("C1_thresholds", 0),
+        "c1_index_x": ledger_number("C1_thresholds", 1),
     }
 )
 
@@ -168,7 +178,7 @@ report.format_table(
 #
 # On the three example fields of the planner chapter the carriage traffics
 # {glue:text}`carr_min_ex:.2f` – {glue:text}`carr_max_ex:.2f` % of the soil against the
-# tractor's 50 %: a reduction of compacted area of **{glue:text}`red_min_ex:.1f` –
+# tractor's {glue:text}`tractor_pct_ex:.0f` %: a reduction of compacted area of **{glue:text}`red_min_ex:.1f` –
 # {glue:text}`red_max_ex:.1f` %**. Over the whole corpus the smallest reduction is
 # {glue:text}`red_min_corpus:.1f` %, on {glue:text}`red_min_field`, a
 # {glue:text}`red_min_ha:.2f` ha {glue:text}`red_min_class` field: on small irregular fields
@@ -226,7 +236,7 @@ for ax, fid in zip(axes, examples, strict=True):
 # %% [markdown]
 # ## How much the accounting matters
 #
-# The carriage path of the paper, one line per 50 m band, is the most favourable reading. In
+# The carriage path of the paper, one line per {glue:text}`span_m:.0f` m band, is the most favourable reading. In
 # the reference design the carriage works one {glue:text}`strip_width_m:.1f` m strip per round
 # and therefore crosses the field once per strip. Charged that way, the carriage traffics
 # {glue:text}`strip_carriage_pct:.1f` % of the soil, and the reduction of compacted area on
@@ -281,14 +291,18 @@ report.format_table(
 # Every number of tab:vehicle-pressures and tab:compaction is reproduced: the pressures
 # ({glue:text}`tractor_mean_kpa:.1f` / {glue:text}`tractor_max_kpa:.0f` and
 # {glue:text}`carriage_mean_kpa:.2f` kPa), the pressure ratio {glue:text}`pressure_ratio:.2f`
-# (paper 4.6), its square {glue:text}`pressure_ratio_sq:.1f` (≈21), the contact-area ratio
-# {glue:text}`area_ratio:.1f` (≈3.5), the index reduction {glue:text}`index_ratio:.1f` (≈73)
-# and the compacted fractions and reductions of the three fields. The paper's 50 % for the
-# tractor is a coverage fraction of 0.5 per pass (two wheel tracks over the gauge), not the
+# (paper {glue:text}`paper_pressure_ratio:.1f`), its square {glue:text}`pressure_ratio_sq:.1f`
+# (≈{glue:text}`paper_pressure_sq:.0f`), the contact-area ratio {glue:text}`area_ratio:.1f`
+# (≈{glue:text}`paper_area_ratio:.1f`), the index reduction {glue:text}`index_ratio:.1f`
+# (≈{glue:text}`paper_index_ratio:.0f`)
+# and the compacted fractions and reductions of the three fields. The paper's
+# {glue:text}`paper_tractor_pct:.0f` % for the tractor is a coverage fraction of
+# {glue:text}`tractor_coverage:.1f` per pass (two wheel tracks over the gauge), not the
 # "whole field every pass" of its figure caption; with full coverage the tractor's fraction
-# doubles and the reduction rises further. Both C1 thresholds of the paper (at least 90 % less
-# compacted area and 20 times less contact energy) hold on all 50 fields, under the paper's
-# accounting. Under the per-strip accounting the area claim falls short of the 90 %
+# doubles and the reduction rises further. Both C1 thresholds of the paper (at least {glue:text}`c1_area_pct:.0f` % less
+# compacted area and {glue:text}`c1_index_x:.0f` times less contact energy) hold on all
+# {glue:text}`n_fields` fields, under the paper's
+# accounting. Under the per-strip accounting the area claim falls short of the {glue:text}`c1_area_pct:.0f` %
 # threshold, while the pressure claim does not depend on it. A depth-resolved stress model
 # (Söhne's kernel) would refine the index but is not needed for any number of the paper.
 # All claims are listed in the {ref}`audit <ch-audit>`.
