@@ -16,10 +16,10 @@
 # # Anchor lateral capacity from a nonlinear p–y model
 #
 # The physics chapter sized the Anchor with two per-auger capacities taken from the
-# literature, a pessimistic 400 N and a nominal 2 kN, and left open which one a real field
+# literature, a pessimistic {glue:text}`khand_n:.0f` N and a nominal {glue:text}`magnum_kn:.0f` kN, and left open which one a real field
 # would deliver. This chapter asks the question directly: what horizontal load can one of the
 # Anchor's helical augers carry before its head moves one inch, and what working value per
-# auger follows for a 3 × 3 cluster? We answer it with a laterally loaded pile model of the
+# auger follows for a {glue:text}`group_rows` × {glue:text}`group_cols` cluster? We answer it with a laterally loaded pile model of the
 # kind geotechnical designers use — a steel shaft on nonlinear soil springs — and compare the
 # result with the paper's verification study S7.
 
@@ -33,7 +33,7 @@ check_reference = True
 import numpy as np
 import pandas as pd
 
-from ctlib import pile, plotting, report
+from ctlib import audit, pile, plotting, report
 from ctlib.audit import pile as audit_pile
 from ctlib.physics import anchor
 from ctlib.physics.motor import REFERENCE_P50_DRAFT_N, REFERENCE_P90_DRAFT_N
@@ -86,7 +86,11 @@ h400 = pile.head_capacity_n("loose", pile=shaft, n_elements=400)
 
 p90_counts = pile.auger_counts(REFERENCE_P90_DRAFT_N, derived_n=derived_loose_n)
 p50_counts = pile.auger_counts(REFERENCE_P50_DRAFT_N, derived_n=derived_loose_n)
-c1, c2, c3 = pile.api_sand_coefficients([30.0, 35.0])
+phi_deg = [pile.soil(s).friction_angle_deg for s in pile.SOILS]
+c1, c2, c3 = pile.api_sand_coefficients(phi_deg)
+fm_lead, fm_mid, fm_trail = pile.GROUP_ROW_MULTIPLIERS
+paper_loose_free_kn = audit.ledger_number("s7_single_loose_free")
+paper_md_fixed_kn = audit.ledger_number("s7_single_md_fixed")
 
 report.glue_many(
     {
@@ -118,6 +122,7 @@ report.glue_many(
         "fixed_working_loose_kn": working_n[("loose", True)] / 1e3,
         "fixed_working_md_kn": working_n[("medium_dense", True)] / 1e3,
         "khand_kn": khand_n / 1e3,
+        "khand_n": khand_n,
         "magnum_kn": magnum_n / 1e3,
         "derived_over_khand": derived_loose_n / khand_n,
         "het_free_err_pct": het_free["error_pct"],
@@ -143,9 +148,19 @@ report.glue_many(
         "free_moment_depth_m": free_moment_depth_m,
         "trailing_keep_pct": 100 * trailing_keep,
         "het_kh_mn": 5.4,
-        "dev_loose_pct": 100 * (single_n[("loose", False)] / 4800 - 1),
-        "dev_md_fixed_pct": 100 * (single_n[("medium_dense", True)] / 16800 - 1),
-        "paper_fixed_working_kn": 16.8 * eta_g / pile.WORKING_SAFETY_FACTOR,
+        "dev_loose_pct": 100 * (single_n[("loose", False)] / 1e3 / paper_loose_free_kn - 1),
+        "dev_md_fixed_pct": 100 * (single_n[("medium_dense", True)] / 1e3 / paper_md_fixed_kn - 1),
+        "paper_fixed_working_kn": paper_md_fixed_kn * eta_g / pile.WORKING_SAFETY_FACTOR,
+        "paper_loose_free_kn": paper_loose_free_kn,
+        "paper_md_fixed_kn": paper_md_fixed_kn,
+        "paper_nominal_lo_kn": audit.ledger_number("s7_working_nominal", index=0),
+        "paper_nominal_hi_kn": abs(audit.ledger_number("s7_working_nominal", index=-1)),
+        "paper_hetenyi_pct": audit.ledger_number("s7_hetenyi"),
+        "paper_augers_p90": audit.ledger_number("s7_augers_p90"),
+        "group_rows": len(pile.GROUP_ROW_MULTIPLIERS),
+        "group_cols": anchor.ANCHOR_AUGERS // len(pile.GROUP_ROW_MULTIPLIERS),
+        "fm_lead": fm_lead,
+        "fm_mid": fm_mid,
     }
 )
 
@@ -169,8 +184,8 @@ report.glue_many(
 # p_u = \min\big[(C_1 z + C_2 D)\,\gamma' z,\; C_3 D\,\gamma' z\big].$$
 #
 # Near the surface a wedge of sand is pushed up and out ($C_1$, $C_2$); deeper down the sand
-# flows round the shaft ($C_3$, which is {glue:text}`c3_loose:.0f` at 30° and
-# {glue:text}`c3_md:.0f` at 35°). The initial slope $kz$ grows linearly with depth, the
+# flows round the shaft ($C_3$, which is {glue:text}`c3_loose:.0f` at {glue:text}`phi_loose:.0f`° and
+# {glue:text}`c3_md:.0f` at {glue:text}`phi_md:.0f`°). The initial slope $kz$ grows linearly with depth, the
 # asymptote $A p_u$ caps what the sand can give, and the tanh joins the two smoothly.
 #
 # At the head the bending moment is zero (*free head*, the auger may rotate) or the rotation
@@ -183,9 +198,9 @@ report.glue_many(
 # returns the serviceability capacity — the load at the IBC 2021 limit of
 # {glue:text}`limit_mm:.1f` mm (one inch) — in one solve.
 #
-# A 3 × 3 cluster does not carry nine times one pile: the trailing rows stand in soil already
+# A {glue:text}`group_rows` × {glue:text}`group_cols` cluster does not carry nine times one pile: the trailing rows stand in soil already
 # loaded by the leading ones. The usual design allowance scales the springs of each row by a
-# p-multiplier, here 0.8, 0.4 and 0.3 for the leading, middle and trailing rows at three
+# p-multiplier, here {glue:text}`fm_lead:.1f`, {glue:text}`fm_mid:.1f` and {glue:text}`trailing_fm:.1f` for the leading, middle and trailing rows at three
 # diameters spacing. Their mean, {glue:text}`eta_g:.2f`, is the group efficiency, and the
 # working capacity per auger is
 #
@@ -221,7 +236,7 @@ report.format_table(
 # springs ($k_h$ = {glue:text}`het_kh_mn:.1f` MN/m², $\beta$ = {glue:text}`het_beta:.2f` m⁻¹) on a pile
 # {glue:text}`het_length_m:.1f` m long (12/$\beta$, long enough to count as infinite) reproduces
 # the closed form to {glue:text}`het_free_err_pct:.4f` % (free head) and
-# {glue:text}`het_fixed_err_pct:.4f` % (fixed head). On the real 2 m auger, refining the mesh
+# {glue:text}`het_fixed_err_pct:.4f` % (fixed head). On the real {glue:text}`embedment_m:.0f` m auger, refining the mesh
 # fourfold changes the loose-sand capacity by {glue:text}`mesh_change_pct:.3f` %.
 
 # %% tags=["hide-input"]
@@ -368,8 +383,8 @@ report.format_table(
 # {glue:text}`stress_free_loose_mpa:.0f`–{glue:text}`stress_free_md_mpa:.0f` MPa for the free
 # head, whose largest moment lies {glue:text}`free_moment_depth_m:.1f` m down (loose sand).
 #
-# The derived range sits close to the 2 kN the physics chapter took as nominal and
-# {glue:text}`derived_over_khand:.1f` times above the 400 N worst case, which now reads as what
+# The derived range sits close to the {glue:text}`magnum_kn:.0f` kN the physics chapter took as nominal and
+# {glue:text}`derived_over_khand:.1f` times above the {glue:text}`khand_n:.0f` N worst case, which now reads as what
 # it is: a pessimistic floor from small-scale tests, not an equal alternative. At the
 # co-designed P90 draft of {glue:text}`p90_kn:.1f` kN the loose-sand value asks for
 # {glue:text}`augers_p90_derived` augers (the Khand floor asks for {glue:text}`augers_p90_khand`,
@@ -388,18 +403,20 @@ report.format_table(
 #
 # ## Comparison with the paper
 #
-# The paper (sec:v-s7) reports 4.8 kN for the loose free-head pile and 16.8 kN for the
+# The paper (sec:v-s7) reports {glue:text}`paper_loose_free_kn:.1f` kN for the loose free-head pile and
+# {glue:text}`paper_md_fixed_kn:.1f` kN for the
 # medium-dense fixed-head pile; ours are {glue:text}`h_loose_free_kn:.2f` and
 # {glue:text}`h_md_fixed_kn:.2f` kN ({glue:text}`dev_loose_pct:+.1f` % and
 # {glue:text}`dev_md_fixed_pct:+.1f` %). The paper does not give its soil constants;
 # ours were chosen within the API ranges so that these two cases land near its values, so
 # the agreement confirms a consistent method rather than an independent prediction. Its
-# working nominal of 1.6–2.3 kN we reproduce as {glue:text}`derived_loose_kn:.2f`–{glue:text}`derived_md_kn:.2f` kN,
-# but only by taking the *free-head* capacity in both sands: applying the same 0.5/1.5 to the
-# paper's own 16.8 kN would give {glue:text}`paper_fixed_working_kn:.1f` kN, not 2.3 kN, so the upper end of its band cannot come
+# working nominal of {glue:text}`paper_nominal_lo_kn:.1f`–{glue:text}`paper_nominal_hi_kn:.1f` kN we reproduce as {glue:text}`derived_loose_kn:.2f`–{glue:text}`derived_md_kn:.2f` kN,
+# but only by taking the *free-head* capacity in both sands: applying the same {glue:text}`eta_g:.1f`/{glue:text}`sf:.1f` to the
+# paper's own {glue:text}`paper_md_fixed_kn:.1f` kN would give {glue:text}`paper_fixed_working_kn:.1f` kN,
+# not {glue:text}`paper_nominal_hi_kn:.1f` kN, so the upper end of its band cannot come
 # from the fixed-head case it quotes (spec decision D-20). The Hetényi check (paper: within
-# 0.03 %) gives {glue:text}`het_free_err_pct:.4f` %, and the auger count at the P90 draft is the
-# paper's ≈3. Every claim is listed in the {ref}`audit <ch-audit>`.
+# {glue:text}`paper_hetenyi_pct:.2f` %) gives {glue:text}`het_free_err_pct:.4f` %, and the auger count at the P90 draft is the
+# paper's ≈{glue:text}`paper_augers_p90:.0f`. Every claim is listed in the {ref}`audit <ch-audit>`.
 
 # %% tags=["hide-input"]
 compare = pd.DataFrame(
