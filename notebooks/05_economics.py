@@ -200,6 +200,15 @@ report.glue_many(
         "co2_ev52": float(co2_ev52.total_kg_per_ha_yr),
         "ev_halfpack_cut": float(ev.embodied_kg_per_ha_yr - co2_half.embodied_kg_per_ha_yr),
         "ratio_ev_halfpack": float(co2_half.total_kg_per_ha_yr / ct.total_kg_per_ha_yr),
+        "paper_n_economic": audit.ledger_number("eco_econ_param_count"),
+        "paper_n_economic_printed": audit.ledger_number("eco_econ_param_count", index=1),
+        "paper_install_pct": audit.ledger_number("eco_capex_install", index=1),
+        "paper_ev_grid": audit.ledger_number("lca_ev_grid"),
+        "paper_dyneema_npv": audit.ledger_number("cf_npv_with_cable"),
+        "paper_breakeven_add": audit.ledger_number("C4_additive_breakeven"),
+        "paper_payback_1yr_ha": audit.ledger_number("dis_farm_min", index=2),
+        "paper_small_payback_lo": abs(audit.ledger_number("dis_small_farm_payback")),
+        "paper_small_payback_hi": abs(audit.ledger_number("dis_small_farm_payback", index=1)),
     }
 )
 
@@ -209,7 +218,8 @@ report.glue_many(
 # The economic part of the reference parameter set has {glue:text}`n_economic` entries, listed
 # below with their symbol, unit, provenance tag and source. Together with the battery capacity
 # and the PV area of the technical set, they are every input the cash flow uses. The paper
-# says its economic set has 23 entries but prints 15; we state the count of the file the code
+# says its economic set has {glue:text}`paper_n_economic:.0f` entries but prints
+# {glue:text}`paper_n_economic_printed:.0f`; we state the count of the file the code
 # actually reads (decision D-35). The sales margin of the screening model's simple payback
 # and the price of the electric tractor, which enters no NPV, are kept for other chapters.
 #
@@ -217,7 +227,7 @@ report.glue_many(
 # ({glue:text}`main_unit_eur:,.0f` EUR), the Anchor ({glue:text}`anchor_eur:,.0f` EUR,
 # {glue:text}`anchor_share_pct:.1f` % of the Main Unit), a {glue:text}`battery_pack_eur:,.0f` EUR
 # battery pack, PV, a small wind turbine and installation (which is
-# {glue:text}`install_share_pct:.1f` % of the hardware, where the paper rounds to 12 %). That is
+# {glue:text}`install_share_pct:.1f` % of the hardware, where the paper rounds to {glue:text}`paper_install_pct:.0f` %). That is
 # within {glue:text}`delta_eur:,.0f` EUR of the {glue:text}`tractor_eur:,.0f` EUR used 80 hp
 # tractor it is compared with. The economics therefore do not rest on a cheaper purchase but on
 # what happens after it.
@@ -371,7 +381,7 @@ _ = ax.legend(loc="lower right")
 # at the paper's six sizes and three rates in one call. All {glue:text}`n_positive` cells are
 # positive; the smallest, {glue:text}`npv_min_cell:,.0f` EUR, is the smallest farm at the highest
 # rate. The payback
-# at 8 % shortens from {glue:text}`payback_1ha:.2f` years at 1 ha/yr to
+# at {glue:text}`rate_pct:.0f` % shortens from {glue:text}`payback_1ha:.2f` years at 1 ha/yr to
 # {glue:text}`payback_100ha:.2f` years at 100 ha/yr and falls below one year from
 # {glue:text}`area_payback_1yr:.1f` ha/yr. The last two columns are the levelised cost per
 # hectare of the CableTract and of the diesel tractor, which the paper does not report: at the
@@ -605,7 +615,7 @@ _ = ax.legend(loc="upper left")
 # {glue:text}`ratio_ev_halfpack:.2f`. Three further assumptions deserve the reader's attention
 # (decisions D-29 and D-30):
 #
-# * the {glue:text}`ev_grid_kwh:.0f` kWh/ha of the electric tractor is what the paper's 6.1
+# * the {glue:text}`ev_grid_kwh:.0f` kWh/ha of the electric tractor is what the paper's {glue:text}`paper_ev_grid:.1f`
 #   kg/ha-yr implies; the
 #   manufacturer's {glue:text}`ev_grid_kwh_52:.0f` kWh/ha of the competitor table would raise its
 #   total to {glue:text}`co2_ev52:.1f` kg;
@@ -639,11 +649,12 @@ _ = ax.legend(loc="upper left")
 # states and its count of sign-changing drivers, with {glue:text}`n_chosen_drivers` bounds of our
 # own. Where the paper
 # only approximates, we print the exact value: the NPV with the Dyneema line is
-# {glue:text}`dyneema_npv_eur:,.0f` EUR (paper "about +2000"), the additive break-even
-# {glue:text}`breakeven_add_ha:.1f` ha/yr (paper "about 240"). Two of the paper's statements
+# {glue:text}`dyneema_npv_eur:,.0f` EUR (paper "about {glue:text}`paper_dyneema_npv:+.0f`"), the additive break-even
+# {glue:text}`breakeven_add_ha:.1f` ha/yr (paper "about {glue:text}`paper_breakeven_add:.0f`"). Two of the paper's statements
 # differ from its own table and we follow the table (decision D-34): the payback drops below one
-# year from {glue:text}`area_payback_1yr:.1f` ha/yr, not at 25 ha, and lies between
-# {glue:text}`payback_10ha:.2f` and {glue:text}`payback_1ha:.2f` years below 10 ha, not 1.2 to 1.9.
+# year from {glue:text}`area_payback_1yr:.1f` ha/yr, not at {glue:text}`paper_payback_1yr_ha:.0f` ha, and lies between
+# {glue:text}`payback_10ha:.2f` and {glue:text}`payback_1ha:.2f` years below 10 ha, not {glue:text}`paper_small_payback_lo:.1f` to
+# {glue:text}`paper_small_payback_hi:.1f`.
 # The battery is replaced in year {glue:text}`battery_year:.0f` as the paper assumes, although the
 # paper's own cycle-life argument points to a later year (decision D-28). Every claim of the chapter is checked in the
 # {ref}`audit <ch-audit>`; the selection below sets ours beside the paper's.
