@@ -20,9 +20,9 @@
 # along it while the carriage works strip after strip, and have to be set up again wherever the
 # band is interrupted. The shape of a field is therefore not a small correction of the area a
 # CableTract can work in a day; every extra fragment of a band costs one more Anchor placement.
-# Screening studies usually fold this into one constant, a "shape efficiency" of 0.85. This
+# Screening studies usually fold this into one constant, a "shape efficiency" of {glue:text}`default_eta:.2f`. This
 # chapter replaces the constant by a planner that cuts each field into Anchor placements, runs
-# it over a corpus of 50 deliberately awkward fields, and asks two questions: what shape
+# it over a corpus of {glue:text}`n_fields` deliberately awkward fields, and asks two questions: what shape
 # efficiency does the corpus really give, and is a multi-field day dominated by pulling the
 # implement or by moving the modules?
 
@@ -38,7 +38,7 @@ import logging
 import numpy as np
 import pandas as pd
 
-from ctlib import fields_io, layout, params, plotting, report, screening
+from ctlib import audit, fields_io, layout, params, plotting, report, screening
 from ctlib.audit import layout as audit_layout
 from ctlib.data import data_path
 
@@ -104,6 +104,18 @@ report.glue_many(
         "loss_real": loss_pts["real_shape"],
         "median_L30": median_by_span[30.0],
         "median_L100": median_by_span[100.0],
+        "span_lo_m": spans_m[0],
+        "span_hi_m": spans_m[-1],
+        "angle_first_deg": layout.ANGLES_DEG[0],
+        "angle_last_deg": layout.ANGLES_DEG[-1],
+        "angle_step_deg": layout.ANGLES_DEG[1] - layout.ANGLES_DEG[0],
+        "paper_median_eta": audit.ledger_number("lay_eta_corpus_median"),
+        "paper_fixed_loss_lo": abs(audit.ledger_number("lay_fixed_orientation_loss")),
+        "paper_fixed_loss_hi": abs(audit.ledger_number("lay_fixed_orientation_loss", index=1)),
+        "paper_tp_loss_pct": audit.ledger_number("lay_eta_gap", index=1),
+        "paper_op_h": audit.ledger_number("lay_tb_operating"),
+        "paper_setup_h": audit.ledger_number("lay_tb_setup"),
+        "paper_travel_h": audit.ledger_number("lay_tb_travel"),
         "default_eta": default_eta,
         "eta_gap": default_eta - median_eta,
         "tp_one": tp[1.0],
@@ -206,7 +218,8 @@ report.format_table(
 #
 # $$\eta(\theta, L) = \min\left(\frac{A}{\sum_i L\,\ell_i},\ 1\right).$$
 #
-# The planner tries {glue:text}`n_angles` orientations, 0° to 165° in steps of 15°, and keeps
+# The planner tries {glue:text}`n_angles` orientations, {glue:text}`angle_first_deg:.0f`° to
+# {glue:text}`angle_last_deg:.0f`° in steps of {glue:text}`angle_step_deg:.0f`°, and keeps
 # the best, as an installer would line the modules up with the field's best edge. Each piece
 # then takes $\lceil \ell_i / w \rceil$ rounds of the $w$ = {glue:text}`strip_width_m:.1f` m
 # strip. A rectangle whose side is a multiple of the span is cut without loss; an obstacle
@@ -309,7 +322,8 @@ report.format_table(
 # {glue:text}`tp_loss_pct:.1f` % or {glue:text}`tp_loss_dec:.2f` decares a day less. The gap
 # of {glue:text}`eta_gap:.3f` in efficiency is first-order for throughput, and it depends on
 # the span: shorter spans fit irregular fields better (corpus median
-# {glue:text}`median_L30:.3f` at 30 m, {glue:text}`median_L100:.3f` at 100 m), at the price of
+# {glue:text}`median_L30:.3f` at {glue:text}`span_lo_m:.0f` m, {glue:text}`median_L100:.3f` at
+# {glue:text}`span_hi_m:.0f` m), at the price of
 # more rounds per decare.
 #
 # ## Three strip plans
@@ -443,14 +457,14 @@ _ = ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=3)
 #
 # Every class statistic of tab:eta-classes is reproduced to the printed digit, because the
 # corpus is regenerated with the original recipe and seed. The corpus median
-# ({glue:text}`median_eta:.3f` against 0.77), the one-corner penalty, the small extra loss of
-# the concave class and the 5–10 point loss of a fixed orientation all agree. The paper's
-# "≈10 % less throughput" at the corpus median is {glue:text}`tp_loss_pct:.1f` % here.
+# ({glue:text}`median_eta:.3f` against {glue:text}`paper_median_eta:.2f`), the one-corner penalty, the small extra loss of
+# the concave class and the {glue:text}`paper_fixed_loss_lo:.0f`–{glue:text}`paper_fixed_loss_hi:.0f` point loss of a fixed orientation all agree. The paper's
+# "≈{glue:text}`paper_tp_loss_pct:.0f` % less throughput" at the corpus median is {glue:text}`tp_loss_pct:.1f` % here.
 #
-# The operating ({glue:text}`op_h:.2f` h against 37.6) and setup time
-# ({glue:text}`setup_h:.2f` h against 3.85) are reproduced only with the paper's coarse
+# The operating ({glue:text}`op_h:.2f` h against {glue:text}`paper_op_h:.1f`) and setup time
+# ({glue:text}`setup_h:.2f` h against {glue:text}`paper_setup_h:.2f`) are reproduced only with the paper's coarse
 # accounting, which is not the reference design's pass model; the per-round figures are given
-# beside them. The inter-field travel of 0.22 h cannot be derived from the paper at all: the
+# beside them. The inter-field travel of {glue:text}`paper_travel_h:.2f` h cannot be derived from the paper at all: the
 # farm's layout is not stated, and the original study's fields all share one origin, which
 # gives a tour of about {glue:text}`orig_tour_h:.3f` h. Our {glue:text}`travel_h:.2f` h comes
 # from a road layout chosen to match the paper's number; whatever the layout, travel stays
