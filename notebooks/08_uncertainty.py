@@ -31,10 +31,13 @@ check_reference = True
 sobol_problem = "A"  # "A": lumped drivetrain efficiency; "B": its six components (D-32)
 
 # %% tags=["hide-input"]
+import inspect
+
 import numpy as np
 import pandas as pd
 
 from ctlib import params, plotting, report, screening, uncertainty
+from ctlib.audit import ledger_number
 from ctlib.audit import uncertainty as audit_uq
 
 plotting.apply_style()
@@ -122,6 +125,19 @@ report.glue_many(
         "b_eta_lo": float(np.prod(problem_b.table.set_index("name").loc[comp, "lower"])),
         "b_eta_hi": float(np.prod(problem_b.table.set_index("name").loc[comp, "upper"])),
         "regen_credit_factor": p.regen_credit_factor,
+        "n_mc_large": inspect.signature(uncertainty.convergence).parameters["n_large"].default,
+        "paper_shift_p50_pct": ledger_number("uq_mc_convergence", 0),
+        "paper_shift_outer_pct": ledger_number("uq_mc_convergence", 1),
+        "draft_bin_n": float(np.diff(uncertainty.DRAFT_BIN_EDGES_N)[0]),
+        "sobol_conf_pct": 100
+        * inspect.signature(uncertainty.sobol_analysis).parameters["conf_level"].default,
+        "sobol_resamples": inspect.signature(uncertainty.sobol_analysis)
+        .parameters["num_resamples"]
+        .default,
+        "paper_ref_tp": ledger_number("uq_mc_star", 1),
+        "paper_ref_tp_other": ledger_number("var_base_throughput"),
+        "paper_top5_share_pct": ledger_number("uq_sobol_top5_share"),
+        "paper_sobol_evals": f"{ledger_number('uq_sobol_evals'):,.0f}".replace(",", " "),
     }
 )
 
@@ -138,7 +154,7 @@ report.glue_many(
 # co-designed value lies inside each band (0 % = lower bound).
 #
 # The paper also says that the drivetrain is sampled as its six separate components. A lumped
-# efficiency and its six factors cannot both be in a 20-parameter problem, so the book carries
+# efficiency and its six factors cannot both be in a {glue:text}`n_params`-parameter problem, so the book carries
 # a second problem, *B*, in which the six component efficiencies replace the lumped one
 # (their product, times the regeneration credit {glue:text}`regen_credit_factor:.3f`, is the
 # effective efficiency; it spans {glue:text}`b_eta_lo:.3f`–{glue:text}`b_eta_hi:.3f` before
@@ -163,13 +179,15 @@ report.format_table(
 # {glue:text}`n_mc` parameter sets are drawn with the seed {glue:text}`mc_seed`, one column
 # after another in the table's order, and evaluated as one array-valued parameter set. The
 # daily off-grid area then has P10 / P50 / P90 of {glue:text}`mc_p10:.2f` /
-# {glue:text}`mc_p50:.2f` / {glue:text}`mc_p90:.2f` decares a day. Doubling the sample to 2000
+# {glue:text}`mc_p50:.2f` / {glue:text}`mc_p90:.2f` decares a day. Doubling the sample to
+# {glue:text}`n_mc_large`
 # (same seed) gives {glue:text}`mc_p10_2000:.2f` / {glue:text}`mc_p50_2000:.2f` /
 # {glue:text}`mc_p90_2000:.2f`: the median moves by {glue:text}`shift_p50_pct:+.2f` %, the
 # outer percentiles by {glue:text}`shift_p10_pct:+.2f` % and {glue:text}`shift_p90_pct:+.2f` %,
-# inside the paper's 1 % and 3 % — a thousand samples are enough for these three numbers.
+# inside the paper's {glue:text}`paper_shift_p50_pct:.0f` % and
+# {glue:text}`paper_shift_outer_pct:.0f` % — a thousand samples are enough for these three numbers.
 #
-# The figure sorts the samples by draft. Within each 300 N bin the band spans P10 to P90 and
+# The figure sorts the samples by draft. Within each {glue:text}`draft_bin_n:.0f` N bin the band spans P10 to P90 and
 # the line is the median.
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Monte Carlo of the daily off-grid area against the implement draft (1000 samples of the 20-parameter problem, grey dots). The shaded band is the P10–P90 range within each 300 N draft bin, the line its median; the star is the co-designed reference, which lies below the median line at its own draft but well inside the band.", "name": "fig-uq-mc-envelope"}}
@@ -240,7 +258,8 @@ _ = ax.legend(loc="upper right")
 # They are estimated with SALib from a scrambled Sobol design of base size
 # {glue:text}`n_base` with second-order terms on, {glue:text}`n_base` × (2 × {glue:text}`n_params` + 2) =
 # {glue:text}`n_sobol` evaluations (seed {glue:text}`sobol_seed`), again one screening call.
-# The whiskers are bootstrap 95 % confidence intervals (100 resamples). Four outputs are
+# The whiskers are bootstrap {glue:text}`sobol_conf_pct:.0f` % confidence intervals
+# ({glue:text}`sobol_resamples` resamples). Four outputs are
 # analysed: off-grid throughput, energy per decare, simple payback and surplus power.
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "First-order (S1) and total-order (ST) Sobol indices of the twelve inputs with the largest total-order index over the four outputs, with bootstrap 95 % confidence intervals. The dashed line marks ST = 0.25: on throughput no input goes far beyond it. Energy per decare depends on only a few inputs; the surplus power is dominated by interactions (ST far above S1).", "name": "fig-uq-sobol"}}
@@ -351,14 +370,16 @@ pd.DataFrame(rows, columns=["quantity", "paper", "ours"]).set_index("quantity")
 
 # %% [markdown]
 # Every number the paper gives is reproduced within its stated band. Three remarks. The paper
-# prints the reference point as 11.5 decares a day here and 11.6 elsewhere; the model has one
-# value, {glue:text}`ref_tp:.2f` (decision D-21). The "top five explain ≈80 %" is read here as
+# prints the reference point as {glue:text}`paper_ref_tp:.1f` decares a day here and
+# {glue:text}`paper_ref_tp_other:.1f` elsewhere; the model has one
+# value, {glue:text}`ref_tp:.2f` (decision D-21). The "top five explain ≈{glue:text}`paper_top5_share_pct:.0f` %" is read here as
 # the first-order indices of the top five over the sum of all first-order indices
 # ({glue:text}`top5_share_pct:.0f` %); measured against the whole variance instead, the five
 # alone explain {glue:text}`top5_s1_total_pct:.0f` %, the other inputs and the interactions
 # sharing the rest, so the paper's figure holds in the first reading only. The
 # paper's own implementation computed first-order indices only, unseeded; this book runs the
-# full second-order design with a fixed seed, which is what 10 752 evaluations imply. Every
+# full second-order design with a fixed seed, which is what {glue:text}`paper_sobol_evals` evaluations
+# imply. Every
 # claim is checked in the {ref}`audit <ch-audit>`.
 
 # %% tags=["hide-input"]
