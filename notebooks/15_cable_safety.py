@@ -32,8 +32,8 @@ check_reference = True
 import numpy as np
 import pandas as pd
 
+from ctlib import audit, economics, params, plotting, report
 from ctlib import cable_safety as cs
-from ctlib import economics, params, plotting, report
 from ctlib.audit import cable_safety as audit_cable_safety
 from ctlib.physics import cables, catenary
 
@@ -61,7 +61,7 @@ npv_dy = cs.npv_with_cable_line("dyneema")
 npv_st = cs.npv_with_cable_line("steel")
 npv_ref = float(economics.npv_replacement_eur(p))
 gal_lo, gal_hi = cs.galloping_band()
-paper_gal_lo = 0.4  # paper sec:v-s2, lower end of its onset band [m/s]
+paper_gal_lo = audit.ledger_number("s2_galloping")  # paper sec:v-s2, lower end of its band [m/s]
 winds = cs.site_month_winds()
 viv = np.asarray(cs.viv_modes(winds["wind_m_s"].to_numpy(), float(p.draft_n), span_m=span_m))
 f1_hz = float(catenary.taut_string_frequency_hz(float(p.draft_n), design.mass_kg_per_m, span_m))
@@ -137,7 +137,7 @@ report.glue_many(
         "gal_t_lo": cs.GALLOPING_TENSIONS_N[0] / 1e3,
         "gal_t_hi": cs.GALLOPING_TENSIONS_N[1] / 1e3,
         "paper_gal_lo": paper_gal_lo,
-        "paper_wave_err": 0.03,
+        "paper_wave_err": audit.ledger_number("s2_wave_check"),
         # U_c grows as sqrt(T): the tension at which our band would reach the paper's bound
         "t_paper_lo_kn": cs.GALLOPING_TENSIONS_N[0] * (paper_gal_lo / gal_lo) ** 2 / 1e3,
     }
