@@ -18,8 +18,9 @@
 # The screening model of the reference chapter treats the harvest as two flat powers. That
 # hides the real difficulty of running a field machine off its own panels: the load comes
 # every day, the sun does not. This chapter asks, hour by hour over a whole year, how much
-# work the harvest of the reference hardware (a horizontal 15 m² PV array, a 600 W vertical-axis
-# turbine and a 9 kWh battery) can carry at six farming sites, how often the grid has to step
+# work the harvest of the reference hardware (a horizontal {glue:text}`area_m2:.0f` m² PV array, a
+# {glue:text}`rated_power_w:.0f` W vertical-axis turbine and a {glue:text}`battery_kwh:.0f` kWh
+# battery) can carry at six farming sites, how often the grid has to step
 # in, and how much bigger the hardware would need to be to avoid that. It also fits the
 # single coefficient α that the operating-envelope chapter uses to turn annual irradiation
 # into annual harvest.
@@ -30,13 +31,15 @@ overrides = {}
 check_reference = True
 
 # %% tags=["hide-input"]
+import inspect
+
 import numpy as np
 import pandas as pd
 from matplotlib.colors import Normalize
 
 from ctlib import audit, params, plotting, report, screening
 from ctlib.audit import energy as audit_energy
-from ctlib.energy import analysis, battery, figures, sites, weather, wind
+from ctlib.energy import analysis, battery, figures, pv, sites, weather, wind
 
 plotting.apply_style()
 p = params.reference(**overrides)
@@ -81,6 +84,8 @@ week_soc_low_pct = min(100 * week[s][0].soc_low_wh / battery_wh for s in ids)
 week_soc_high_pct = max(100 * week[s][0].soc_high_wh / battery_wh for s in ids)
 p50 = {s: pcts[s][1] for s in ids}
 paper_value = {c.claim_id: c.paper for c in audit_energy.claim_checks()}
+duty = inspect.signature(battery.duty_load_w).parameters  # model defaults, for the prose
+bat = inspect.signature(battery.dispatch).parameters
 
 report.glue_many(
     {
@@ -89,6 +94,28 @@ report.glue_many(
         "e_dec_wh": e_dec_wh,
         "n_sites": len(ids),
         "rated_speed": wind.rated_speed_m_s(),
+        "rated_power_w": wind.RATED_POWER_W,
+        "swept_m2": wind.SWEPT_AREA_M2,
+        "power_coeff": wind.POWER_COEFF,
+        "air_density": wind.AIR_DENSITY_KG_M3,
+        "cut_in": wind.CUT_IN_M_S,
+        "cut_out": wind.CUT_OUT_M_S,
+        "hours_per_year": f"{weather.HOURS_PER_YEAR:,}".replace(",", " "),
+        "other_weeks": weather.HOURS_PER_YEAR // (24 * 7) - 1,
+        "diurnal_k": weather.DIURNAL_AMPLITUDE_K,
+        "diurnal_peak_h": weather.DIURNAL_PEAK_HOUR,
+        "module_eff": pv.MODULE_EFF,
+        "soiling": pv.SOILING_FACTOR,
+        "inverter_eff": pv.INVERTER_EFF,
+        "alpha_ideal": pv.MODULE_EFF * pv.SOILING_FACTOR * pv.INVERTER_EFF,
+        "active_kw": duty["active_w"].default / 1e3,
+        "idle_w": duty["idle_w"].default,
+        "start_hour": float(duty["start_hour"].default),
+        "end_hour": float(duty["end_hour"].default),
+        "bat_max_kw": max(bat["max_charge_w"].default, bat["max_discharge_w"].default) / 1e3,
+        "bat_eta_pct": 100 * bat["eta_charge"].default,
+        "soc_min_pct": 100 * bat["soc_min_frac"].default,
+        "soc_max_pct": 100 * bat["soc_max_frac"].default,
         "load_day_kwh": load_day_w.sum() / 1e3,
         "annual_load_kwh": annual_load_kwh,
         "dev_max_five": max(abs(dev_pct[s]) for s in ids if s != "Ludhiana_IN"),
@@ -185,7 +212,7 @@ report.format_table(
 # ## An hourly year from twelve numbers a month
 #
 # The synthesiser (`ctlib.energy.weather.synthesise`) turns the monthly statistics into
-# 8 760 hours of a non-leap year. For day $n$ and clock hour $h$ the sun's position follows
+# {glue:text}`hours_per_year` hours of a non-leap year. For day $n$ and clock hour $h$ the sun's position follows
 # from Cooper's declination and the hour angle at mid-hour in local solar time,
 #
 # $$\delta = 23.45^\circ \sin\frac{2\pi(284+n)}{365},\qquad
@@ -200,8 +227,8 @@ report.format_table(
 # $$G = \min\!\left(K_t\, G_{ET}\, c,\; 1098\cos z\, e^{-0.057/\cos z}\right).$$
 #
 # Wind is drawn hour by hour from a Weibull distribution of shape 2 whose mean is the month's
-# mean speed, and the air temperature swings 5 K either side of the monthly mean, warmest at
-# 14:00. The random draws come from one generator per site, seeded with the CRC-32 of the
+# mean speed, and the air temperature swings {glue:text}`diurnal_k:.0f` K either side of the
+# monthly mean, warmest at {glue:text}`diurnal_peak_h:02.0f`:00. The random draws come from one generator per site, seeded with the CRC-32 of the
 # site id, so every run of the book produces the same year (spec decisions D-17, D-18). The
 # same hourly model also runs on a real typical-year file, EPW or PVGIS
 # (`ctlib.energy.tmy.read_typical_year`).
@@ -213,12 +240,14 @@ report.format_table(
 # $$P_{PV} = G\,A\;0.20\,[1 - 0.004\,(T_\text{cell} - 25)]\;0.95\cdot 0.96,
 # \qquad T_\text{cell} = T_\text{air} + 25\ \text{K},$$
 #
-# with soiling and inverter factors of 0.95 and 0.96. The turbine gives
-# $P_w = \min(\tfrac12\rho A_s v^3 C_p,\ 600\ \text{W})$ with $A_s$ = 2 m², $C_p$ = 0.30 and
-# $\rho$ = 1.225 kg/m³, between 2.5 and 25 m/s; it reaches its nameplate at
+# with soiling and inverter factors of {glue:text}`soiling:.2f` and {glue:text}`inverter_eff:.2f`. The turbine gives
+# $P_w = \min(\tfrac12\rho A_s v^3 C_p,\ 600\ \text{W})$ with $A_s$ = {glue:text}`swept_m2:.0f` m²,
+# $C_p$ = {glue:text}`power_coeff:.2f` and $\rho$ = {glue:text}`air_density:.3f` kg/m³, between
+# {glue:text}`cut_in:.1f` and {glue:text}`cut_out:.0f` m/s; it reaches its nameplate at
 # {glue:text}`rated_speed:.1f` m/s.
 #
-# The load is the duty cycle of the co-designed machine: 2 kW from 09:00 to 15:00 and 50 W of
+# The load is the duty cycle of the co-designed machine: {glue:text}`active_kw:.0f` kW from
+# {glue:text}`start_hour:02.0f`:00 to {glue:text}`end_hour:02.0f`:00 and {glue:text}`idle_w:.0f` W of
 # housekeeping at all other hours, {glue:text}`load_day_kwh:.1f` kWh a day. It runs every day
 # of the year (decision D-16), {glue:text}`annual_load_kwh:,.0f` kWh in all; at Konya the
 # reference hardware harvests {glue:text}`harvest_konya_kwh:,.0f` kWh a year and at Beauce
@@ -226,8 +255,9 @@ report.format_table(
 # load, and some grid hours are unavoidable whatever the battery.
 #
 # Each hour the battery (`ctlib.energy.battery.dispatch`) takes the surplus or covers the
-# deficit: at most 5 kW either way, 96 % efficient in each direction, its state of charge
-# held between 10 % and 95 % of capacity, starting the year half full. A surplus that does not
+# deficit: at most {glue:text}`bat_max_kw:.0f` kW either way, {glue:text}`bat_eta_pct:.0f` %
+# efficient in each direction, its state of charge held between {glue:text}`soc_min_pct:.0f` % and
+# {glue:text}`soc_max_pct:.0f` % of capacity, starting the year half full. A surplus that does not
 # fit is curtailed, a deficit it cannot cover is imported; an hour with any import is a *grid
 # hour*. The dispatch carries all scenarios along at once (sites × PV areas × battery sizes
 # as array axes), so the whole sweep of the last figure is one pass through the year.
@@ -297,7 +327,7 @@ _ = fig.legend(handles, labels, loc="outside lower center", ncol=5)
 # %% [markdown]
 # ## A whole year of grid backup
 #
-# The other 51 weeks decide whether the machine can do without the grid. The maps below
+# The other {glue:text}`other_weeks` weeks decide whether the machine can do without the grid. The maps below
 # count the grid hours of a full year for PV areas from {glue:text}`area_min:.0f` to
 # {glue:text}`area_max:.0f` m² and batteries from {glue:text}`cap_min_kwh:.0f` to
 # {glue:text}`cap_max_kwh:.0f` kWh, at all six sites (the paper shows three).
@@ -347,10 +377,11 @@ report.format_table(
 #
 # The operating envelope replaces the hourly model by one line, annual PV harvest
 # $= \alpha\,A\,\text{GHI}$ (the paper's eq:harvest). Fitted per site as the year's raw PV
-# energy of the 15 m² array divided by $A$ times the synthesised annual GHI (decision D-44),
+# energy of the {glue:text}`area_m2:.0f` m² array divided by $A$ times the synthesised annual GHI (decision D-44),
 # α ranges from {glue:text}`alpha_min:.4f` to {glue:text}`alpha_max:.4f`; the median,
 # **α = {glue:text}`alpha:.4f`**, is what `ctlib.energy.harvest_alpha()` returns to the envelope
-# chapter. It is a little below $0.20\cdot0.95\cdot0.96 = 0.182$ because the cells run warmer
+# chapter. It is a little below {glue:text}`module_eff:.2f` · {glue:text}`soiling:.2f` ·
+# {glue:text}`inverter_eff:.2f` = {glue:text}`alpha_ideal:.3f` because the cells run warmer
 # than 25 °C; Ludhiana's heat gives it the lowest value.
 
 # %% tags=["hide-input"]
@@ -384,7 +415,7 @@ report.format_table(tab_alpha, {"α [-]": "{:.4f}"})
 # not: the paper reads fewer than {glue:text}`paper_star_saopaulo:.0f` grid hours for São Paulo
 # and about {glue:text}`paper_star_konya:.0f` for Konya at the reference hardware, where its own model, rebuilt here, gives {glue:text}`star_saopaulo` and
 # {glue:text}`star_konya` h (decision D-15). The arithmetic above shows why: no site harvests
-# its annual load at 15 m². For the same reason one more panel module
+# its annual load at {glue:text}`area_m2:.0f` m². For the same reason one more panel module
 # ({glue:text}`module_m2:.0f` m²) only takes Konya to {glue:text}`konya_plus` h, not to
 # off-grid. The paper also calls São Paulo the best site, while Ludhiana has the highest
 # published irradiation. Every claim of the chapter is listed in the {ref}`audit <ch-audit>`.
