@@ -37,7 +37,7 @@ from dataclasses import replace
 import numpy as np
 import pandas as pd
 
-from ctlib import dem, params, plotting, report, wedge
+from ctlib import audit, dem, params, plotting, report, wedge
 from ctlib.audit import dem as audit_dem
 
 plotting.apply_style()
@@ -57,14 +57,16 @@ C_FIELD = wedge.FIELD_COHESION_PA
 depth_field_m = np.linspace(0.0, 0.45, 91)
 field_lower_n = wedge.draft_n(depth_field_m, W_FIELD)
 field_cohesive_n = wedge.draft_n(depth_field_m, W_FIELD, cohesion_pa=C_FIELD)
-wedge_40_n = float(wedge.draft_n(0.40, W_FIELD, cohesion_pa=C_FIELD))
-wedge_40_lower_n = float(wedge.draft_n(0.40, W_FIELD))
+DEPTH_40_M = 0.40  # the paper's field-depth extrapolation of the wedge
+wedge_40_n = float(wedge.draft_n(DEPTH_40_M, W_FIELD, cohesion_pa=C_FIELD))
+wedge_40_lower_n = float(wedge.draft_n(DEPTH_40_M, W_FIELD))
 crossing_m = float(np.interp(D497_N, field_cohesive_n, depth_field_m))
 
 base = sweep[np.isclose(sweep["friction"], cfg.friction)].reset_index(drop=True)
 over_lower = base["dem_draft_n"] / base["wedge_draft_n"]
 over_field = base["dem_draft_n"] / base["wedge_field_draft_n"]
-mid = sweep[np.isclose(sweep["depth_m"], 0.04) & np.isclose(sweep["width_m"], 0.03)]
+MID_W_M, MID_D_M = dem.LAB_WIDTHS_M[1], dem.LAB_DEPTHS_M[1]  # the 3 x 4 cm tool
+mid = sweep[np.isclose(sweep["depth_m"], MID_D_M) & np.isclose(sweep["width_m"], MID_W_M)]
 mid = mid.set_index("friction")["dem_draft_n"].sort_index()
 sn = base[np.isclose(base["width_m"], 0.015) & np.isclose(base["depth_m"], 0.02)].iloc[0]
 dw = base[np.isclose(base["width_m"], 0.045) & np.isclose(base["depth_m"], 0.06)].iloc[0]
@@ -110,6 +112,17 @@ report.glue_many(
         "wedge_40_kn": wedge_40_n / 1e3,
         "wedge_40_lower_kn": wedge_40_lower_n / 1e3,
         "paper_wedge_40_kn": PAPER["wedge_40_kn"],
+        "depth_40_cm": 100 * DEPTH_40_M,
+        "paper_bulk_density": audit.ledger_number("s3_bulk_density"),
+        "sn_width_cm": 100 * sn["width_m"],
+        "sn_depth_cm": 100 * sn["depth_m"],
+        "dw_width_cm": 100 * dw["width_m"],
+        "dw_depth_cm": 100 * dw["depth_m"],
+        "mid_width_cm": 100 * MID_W_M,
+        "mid_depth_cm": 100 * MID_D_M,
+        "scale": dw["width_m"] / sn["width_m"],
+        "scale_sq": (dw["width_m"] / sn["width_m"]) ** 2,
+        "scale_cube": (dw["width_m"] / sn["width_m"]) ** 3,
         "d497_kn": D497_N / 1e3,
         "crossing_cm": 100 * crossing_m,
         "dem_area_ratio": tilth["dem_area_ratio"],
@@ -151,7 +164,8 @@ report.glue_many(
 # minimised over $\beta$. We use $\phi = 30°$, $\delta = 20°$, $\alpha = \rho = 45°$ and the
 # bed's unit weight; with $c = 0$ the wedge is a **lower bound**, and a **field cohesion** of
 # {glue:text}`cohesion_kpa:.2f` kPa is the value at which the {glue:text}`field_width_cm:.0f` cm
-# field tine needs the paper's 2.3 kN at 40 cm (decision D-39). The transverse section the
+# field tine needs the paper's {glue:text}`paper_wedge_40_kn:.1f` kN at
+# {glue:text}`depth_40_cm:.0f` cm (decision D-39). The transverse section the
 # wedge disturbs is the tool's own $w d$ plus the two crescents.
 #
 # **The DEM.** The paper used a 3-D soft-sphere model with about
@@ -311,16 +325,19 @@ _ = ax_b.legend(fontsize=7.5, loc="lower right")
 # {glue:text}`n_below_field` of the {glue:text}`n_tools` tools fall below it, all
 # {glue:text}`below_field_widths` wide, where the wedge's side crescents add the most and the
 # plane-strain DEM has none. The draft rises with depth (from {glue:text}`draft_sn_n:.1f` N for the
-# 1.5 × 2 cm tool to {glue:text}`draft_dw_n:.1f` N for the 4.5 × 6 cm tool) and with grain
+# {glue:text}`sn_width_cm:.1f` × {glue:text}`sn_depth_cm:.0f` cm tool to
+# {glue:text}`draft_dw_n:.1f` N for the {glue:text}`dw_width_cm:.1f` ×
+# {glue:text}`dw_depth_cm:.0f` cm tool) and with grain
 # friction ({glue:text}`draft_mu_lo_n:.1f`, {glue:text}`draft_mid_n:.1f` and
 # {glue:text}`draft_mu_hi_n:.1f` N for μp = {glue:text}`mu_lo:.1f`, {glue:text}`friction:.1f`,
-# {glue:text}`mu_hi:.1f` on the 3 × 4 cm tool). Width enters the DEM only as the
+# {glue:text}`mu_hi:.1f` on the {glue:text}`mid_width_cm:.0f` × {glue:text}`mid_depth_cm:.0f` cm
+# tool). Width enters the DEM only as the
 # plane-strain factor, so its trend is by construction; in the wedge it is a real result
 # because of the crescents. {glue:text}`n_gates_ok` of the {glue:text}`n_gates` trend gates
 # of decision D-39 hold.
 #
-# Scaled to field depth, the cohesionless wedge gives the 5-cm tine only
-# {glue:text}`wedge_40_lower_kn:.2f` kN at 40 cm; the field cohesion lifts that to
+# Scaled to field depth, the cohesionless wedge gives the {glue:text}`field_width_cm:.0f`-cm
+# tine only {glue:text}`wedge_40_lower_kn:.2f` kN at {glue:text}`depth_40_cm:.0f` cm; the field cohesion lifts that to
 # {glue:text}`wedge_40_kn:.2f` kN, and that curve crosses the D497 co-designed reference of
 # {glue:text}`d497_kn:.1f` kN at {glue:text}`crossing_cm:.0f` cm.
 
@@ -371,11 +388,12 @@ _ = ax_d.legend()
 # shallow-narrow one in the DEM ({glue:text}`wedge_area_ratio:.1f` times in the wedge) and
 # the shallow-narrow tool needs {glue:text}`dem_draft_ratio:.3f` of its draft
 # ({glue:text}`wedge_draft_ratio:.3f` in the wedge). The two tools are geometrically
-# similar, three times apart in every dimension, so the areas must scale roughly as 3² = 9
-# and the drafts as 3³ = 27; the DEM's smaller area ratio comes from grains disturbed below
+# similar, three times apart in every dimension, so the areas must scale roughly as
+# {glue:text}`scale:.0f`² = {glue:text}`scale_sq:.0f` and the drafts as {glue:text}`scale:.0f`³
+# = {glue:text}`scale_cube:.0f`; the DEM's smaller area ratio comes from grains disturbed below
 # the tip, which weighs more for the shallow tool (its disturbed depth is
-# {glue:text}`h_sn_cm:.1f` cm for 2 cm of working depth, against {glue:text}`h_dw_cm:.1f` cm
-# for 6 cm). Per square metre of soil loosened the small tool is the *cheaper* one: the
+# {glue:text}`h_sn_cm:.1f` cm for {glue:text}`sn_depth_cm:.0f` cm of working depth, against
+# {glue:text}`h_dw_cm:.1f` cm for {glue:text}`dw_depth_cm:.0f` cm). Per square metre of soil loosened the small tool is the *cheaper* one: the
 # ratio of draft per disturbed section is {glue:text}`dem_per_area_ratio:.2f` (DEM) and
 # {glue:text}`wedge_per_area_ratio:.2f` (wedge).
 #
@@ -387,7 +405,8 @@ _ = ax_d.legend()
 # at every size, so the two models bound the force from both sides, and with a field
 # cohesion the wedge reaches the size of the D497 number at subsoiling depth. The
 # absolute DEM draft is not a field prediction: the slice lets no soil escape sideways and
-# the grains are far coarser than soil aggregates relative to a 2-cm tool.
+# the grains are far coarser than soil aggregates relative to a {glue:text}`sn_depth_cm:.0f`-cm
+# tool.
 #
 # ## Comparison with the paper
 
@@ -425,16 +444,18 @@ comparison
 
 # %% [markdown]
 # * **Bed and wedge.** The bulk density of the paper is reproduced
-#   ({glue:text}`bulk_density:,.0f` against 1625 kg/m³) and so is the 2.3 kN at 40 cm
+#   ({glue:text}`bulk_density:,.0f` against {glue:text}`paper_bulk_density:.0f` kg/m³) and so is
+#   the {glue:text}`paper_wedge_40_kn:.1f` kN at {glue:text}`depth_40_cm:.0f` cm
 #   ({glue:text}`wedge_40_kn:.2f` kN), the latter by construction: the paper does not give its
 #   cohesion, and {glue:text}`cohesion_kpa:.2f` kPa is the value that yields it. Our DEM is a
 #   2-D slice of {glue:text}`n_particles` grains, not the paper's 3-D bed of
 #   {glue:text}`paper_particles:,.0f`.
 # * **Trends.** The paper's trends (draft up with depth, width and friction; DEM above the
 #   cohesionless wedge) are reproduced; they are what decision D-39 gates on.
-# * **Tilth ratios (D-39).** The paper's "about 13 times less soil at about half the draft"
+# * **Tilth ratios (D-39).** The paper's "about {glue:text}`paper_area_ratio:.0f` times less
+#   soil at about half the draft"
 #   is not reproduced: for tools three times apart in every dimension the disturbed section
-#   grows about ninefold and the draft about 27-fold in any model in which force scales with
+#   grows about ninefold and the draft about {glue:text}`scale_cube:.0f`-fold in any model in which force scales with
 #   soil weight, which is what both of ours do ({glue:text}`dem_area_ratio:.1f`× at
 #   {glue:text}`dem_draft_ratio:.3f` in the DEM). The paper's ratios would need tools that
 #   are not geometrically similar, or cohesion dominating weight, and it gives neither the
@@ -444,9 +465,10 @@ comparison
 #   Its practical conclusion survives either way: the shallow-narrow pass is worth it because
 #   only a small loosened zone is needed, not because loosening is cheap per square metre.
 # * **The bracket and D497.** Like the paper we find the blunt DEM blade above and the
-#   cohesionless slender wedge below. The paper's phrase that the 40-cm wedge is "consistent
-#   with" the D497 P50 of 1.8 kN compares a subsoiling depth with the 15-cm reference
-#   operation (D-39); the field-cohesion curve meets 1.8 kN at {glue:text}`crossing_cm:.0f` cm,
+#   cohesionless slender wedge below. The paper's phrase that the
+#   {glue:text}`depth_40_cm:.0f`-cm wedge is "consistent with" the D497 P50 of
+#   {glue:text}`d497_kn:.1f` kN compares a subsoiling depth with the 15-cm reference
+#   operation (D-39); the field-cohesion curve meets {glue:text}`d497_kn:.1f` kN at {glue:text}`crossing_cm:.0f` cm,
 #   which says the two are of the same order, not that they describe the same pass.
 #
 # Every claim of the chapter is listed in the {ref}`audit <ch-audit>`.
