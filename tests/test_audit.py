@@ -97,3 +97,4 @@ def test_ledger_number_reads_the_papers_wording():
     assert audit.ledger_number("pass_FsW") == 4.4
     assert audit.ledger_number("uq_mc_star", -1) == 11.5
     assert audit.ledger_number("var_plus_capex") == 81784
+    assert audit.ledger_number("dis_small_farm_payback", 1) == 1.9  # "1.2-1.9": a range

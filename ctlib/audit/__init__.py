@@ -200,7 +200,8 @@ def ledger_number(claim_id: str, index: int = 0) -> float:
     import re
 
     text = str(ledger().loc[claim_id, "value"])
-    numbers = re.findall(r"[-+]?\d[\d,]*(?:\.\d+)?", text)
+    # a sign only where it cannot be a range dash ("1.2-1.9" holds 1.2 and 1.9)
+    numbers = re.findall(r"(?<![\d.])[-+]?\d[\d,]*(?:\.\d+)?", text)
     if not numbers:
         raise ValueError(f"{claim_id}: the ledger value {text!r} holds no number")
     return float(numbers[index].replace(",", ""))
