@@ -35,6 +35,7 @@ import numpy as np
 import pandas as pd
 
 from ctlib import economics, params, plotting, report, variants
+from ctlib.audit import ledger_number
 from ctlib.audit import variants as audit_variants
 
 plotting.apply_style()
@@ -109,6 +110,15 @@ report.glue_many(
         * (table_all.loc["drone_alignment", "throughput_dec_per_day_ratio"] - 1),
         "pulley_angle": variants.PULLEY_MAX_ANGLE_DEG,
         "sales_margin_pct": p.sales_margin_pct,
+        "n_rows": len(table),
+        "pulley_setup_factor": variants.PULLEY_SETUP_FACTOR,
+        "pulley_extra_eur": variants.PULLEY_EXTRA_EUR,
+        "drone_saving_s": variants.DRONE_SETUP_SAVING_S,
+        "drone_extra_eur": variants.DRONE_EXTRA_EUR,
+        "paper_plus_tp_ratio": ledger_number("var_plus_throughput", 1),
+        "paper_payback_alt": ledger_number("var_base_simple_payback_alt"),
+        "paper_base_payback": ledger_number("var_base_payback"),
+        "paper_plus_energy": ledger_number("var_plus_energy"),
     }
 )
 
@@ -239,10 +249,10 @@ for ax, (column, title) in zip(axes, metrics.items(), strict=True):
 # {glue:text}`plus_speed:.2f` km/h, inside the {glue:text}`speed_max_kmh:.1f` km/h window, but
 # at the nominal {glue:text}`speed_ref_kmh:.1f` km/h the time budget of eq:time would allow
 # only {glue:text}`plus_tp_min:.1f` decares a day ({glue:text}`plus_tp_min_ratio:.2f`×). The
-# 2.61× of the paper therefore assumes that the robot pulls faster than nominal all day.
+# {glue:text}`paper_plus_tp_ratio:.2f`× of the paper therefore assumes that the robot pulls faster than nominal all day.
 #
 # **None of the three dominates another.** On throughput, energy per decare, capex and simple
-# payback, {glue:text}`n_front` of 3 rows are Pareto non-dominated: CableTract+ wins the first
+# payback, {glue:text}`n_front` of {glue:text}`n_rows` rows are Pareto non-dominated: CableTract+ wins the first
 # two and loses the last two, the unidirectional drive is cheaper but worse on the rest. This
 # is the whole answer the study gives to its question about Pareto-optimal designs (spec
 # decision D-36); no surrogate model or multi-objective search is run.
@@ -329,8 +339,10 @@ _ = ax.axis("off")
 # The paper names seven members of the family. Two setup-side variants are implemented as
 # transformations but kept out of the comparison, because setup is a small part of the daily
 # time budget (see the layout chapter): a swivelling output pulley (the cable may leave the
-# drum at up to ±{glue:text}`pulley_angle:.0f`°, setup × 0.55, +600 EUR) and drone-placed
-# alignment markers (setup − 10.2 s, +1200 EUR), both constants of the original study. For
+# drum at up to ±{glue:text}`pulley_angle:.0f`°, setup ×
+# {glue:text}`pulley_setup_factor:.2f`, +{glue:text}`pulley_extra_eur:.0f` EUR) and drone-placed
+# alignment markers (setup − {glue:text}`drone_saving_s:.1f` s,
+# +{glue:text}`drone_extra_eur:.0f` EUR), both constants of the original study. For
 # completeness their screening results are in the last column: they raise the off-grid area by
 # {glue:text}`pulley_tp_pct:.1f` % and {glue:text}`drone_tp_pct:.1f` % — through the time
 # budget, a shorter setup lowers the implied speed and the pulling draw, leaving more of the
@@ -359,11 +371,11 @@ status
 #
 # Every cell of tab:variants-numbers is reproduced within half a percent, with the ratios to
 # their printed precision. Two inconsistencies of the paper are resolved rather than copied.
-# Its reconciliation paragraph quotes a 103.7-month baseline payback against the table's
-# 121.3; only the table's value follows from one formula for all three rows (a 33 % sales
-# margin), and 103.7 would need a 13.7 % margin (spec decision D-05). It also says that
-# CableTract+ "roughly doubles" the area per pass while the model multiplies the width by 1.5,
-# which is what the 467 Wh per decare requires (D-22). And the paper's remark that the
+# Its reconciliation paragraph quotes a {glue:text}`paper_payback_alt:.1f`-month baseline payback against the
+# table's {glue:text}`paper_base_payback:.1f`; only the table's value follows from one formula for all three rows (a {glue:text}`sales_margin_pct:.0f` % sales
+# margin), and {glue:text}`paper_payback_alt:.1f` would need a 13.7 % margin (spec decision D-05). It also says that
+# CableTract+ "roughly doubles" the area per pass while the model multiplies the width by {glue:text}`width_multiplier:.1f`,
+# which is what the {glue:text}`paper_plus_energy:.0f` Wh per decare requires (D-22). And the paper's remark that the
 # unidirectional throughput "barely moves because it is bound by the soil-draft envelope" does
 # not describe the model: the throughput moves little because it is energy-limited and the
 # energy per decare changes by only {glue:text}`uni_energy_pct:.1f` %. Every claim of the
