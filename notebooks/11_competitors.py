@@ -30,7 +30,7 @@ check_reference = True
 # %% tags=["hide-input"]
 import pandas as pd
 
-from ctlib import competitors, params, report
+from ctlib import audit, competitors, params, report
 from ctlib.audit import competitors as audit_competitors
 
 p = params.reference(**overrides)
@@ -60,6 +60,12 @@ report.glue_many(
         "lowest_name": lowest,
         "lowest_energy": table.loc[lowest, "energy_kwh_per_ha"],
         "n_rows": len(table),
+        "paper_ct_energy": audit.ledger_number("comp_cabletract", index=2),
+        "paper_ct_capex": f"{audit.ledger_number('comp_cabletract', index=3):,.0f}".replace(
+            ",", " "
+        ),
+        "paper_ct_payback": audit.ledger_number("comp_cabletract", index=4),
+        "paper_diesel_useful": audit.ledger_number("comp_diesel_useful"),
     }
 )
 
@@ -121,8 +127,10 @@ shown
 #
 # The six bundled rows are the paper's table. The computed CableTract row gives
 # {glue:text}`ct_energy:.3f` kWh/ha, {glue:text}`ct_capex:,.0f` EUR and
-# {glue:text}`ct_payback:.3f` years against the paper's 8.89 kWh/ha, 35 870 EUR and 1.3 years,
-# and the diesel tractor's useful work {glue:text}`diesel_useful:.1f` kWh/ha against its ≈36.
+# {glue:text}`ct_payback:.3f` years against the paper's {glue:text}`paper_ct_energy:.2f` kWh/ha,
+# {glue:text}`paper_ct_capex` EUR and {glue:text}`paper_ct_payback:.1f` years, and the diesel
+# tractor's useful work {glue:text}`diesel_useful:.1f` kWh/ha against its
+# ≈{glue:text}`paper_diesel_useful:.0f`.
 # Every claim is checked in the {ref}`audit <ch-audit>`.
 
 # %% tags=["hide-input"]
