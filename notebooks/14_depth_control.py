@@ -35,12 +35,15 @@ reserve_n = 1600.0
 bandwidth_hz = 2.0
 
 # %% tags=["hide-input"]
+import inspect
+
 import numpy as np
 import pandas as pd
 
 from ctlib import depth_control as dc
 from ctlib import params, plotting, report
 from ctlib.audit import depth_control as audit_depth
+from ctlib.audit import ledger_number
 
 plotting.apply_style()
 pd.set_option("display.max_colwidth", None)
@@ -73,13 +76,23 @@ runs = {
     for kind in dc.DISTURBANCES
 }
 env = dc.envelope()
-n0_5hz = dc.minimum_reserve_n(env, 5.0)
-n0_3hz = dc.minimum_reserve_n(env, 3.0)
+fast_hz, mid_hz = 5.0, 3.0  # bandwidths at which the envelope is read
+n0_5hz = dc.minimum_reserve_n(env, fast_hz)
+n0_3hz = dc.minimum_reserve_n(env, mid_hz)
 pid_stone = runs["carriage PID", "stone"]
 mpc_stone = runs["carriage MPC", "stone"]
 tr_stone = runs["heavy tractor", "stone"]
 worst_mm = 1e3 * max(float(r.peak_error_m) for r in runs.values())
 plant_c = carriage.arrays()
+plant_t = tractor.arrays()
+mpc_set = dc.MPCSettings()
+
+
+def defaults(func) -> dict:
+    """Default arguments of a model function (the inputs the prose quotes)."""
+    return {k: v.default for k, v in inspect.signature(func).parameters.items()}
+
+
 report.glue_many(
     {
         "span_m": dc.CABLE_SPAN_M,
@@ -120,6 +133,32 @@ report.glue_many(
         "n0_3hz_kn": n0_3hz / 1e3,
         "env_max_mm": 1e3 * float(env.peak_error_m.max()),
         "env_cells": env.liftoff_s.size,
+        "amp_cm": 1e2 * defaults(dc.cable_energy_check)["amplitude_m"],
+        "energy_dur_s": defaults(dc.cable_energy_check)["duration_s"],
+        "energy_dt_us": 1e6 * energy["dt_s"],
+        "load_n": defaults(dc.cable_point_stiffness)["load_n"],
+        "zeta_c": defaults(dc.carriage_plant)["damping_ratio"],
+        "rate_kn_s": dc.ACTUATOR_RATE_N_PER_S / 1e3,
+        "umax_kn": dc.ACTUATOR_MAX_N / 1e3,
+        "mpc_dt_ms": 1e3 * mpc_set.sample_s,
+        "mpc_horizon": mpc_set.horizon,
+        "mpc_iter": mpc_set.max_iterations,
+        "tr_mass_t": float(plant_t["mass_kg"]) / 1e3,
+        "zeta_t": defaults(dc.tractor_plant)["damping_ratio"],
+        "tr_load_kn": float(plant_t["reserve_n"]) / 1e3,
+        "onset_s": dc._ONSET_S,
+        "stone_kn": dc._STONE_PEAK_N / 1e3,
+        "stone_s": dc._STONE_DURATION_S,
+        "hardpan_kn": dc._HARDPAN_N / 1e3,
+        "ramp_kn": dc._RAMP_N / 1e3,
+        "ramp_s": dc._RAMP_DURATION_S,
+        "sim_dt_ms": 1e3 * defaults(dc.simulate)["dt_s"],
+        "tol_mm": 1e3 * dc.DEPTH_TOLERANCE_M,
+        "fast_hz": fast_hz,
+        "mid_hz": mid_hz,
+        "paper_liftoff_s": ledger_number("s1_liftoff_duration"),
+        "paper_n0_kn": ledger_number("s1_reserve_spec", index=0),
+        "paper_bw_hz": ledger_number("s1_reserve_spec", index=-1),
     }
 )
 
@@ -141,10 +180,10 @@ report.glue_many(
 #   with its sag the in-plane mode rises to {glue:text}`f_sag_hz:.3f` Hz because stretching the
 #   hanging cable adds stiffness (Irvine parameter $\lambda^2$ = {glue:text}`irvine:.2f`), so that
 #   case is reported and not compared with the string formula;
-# * released from a 1 cm first-mode shape and integrated for 5 s with velocity Verlet at
-#   20 µs (the axial wave would allow {glue:text}`cfl_us:.0f` µs), the total energy wanders by
+# * released from a {glue:text}`amp_cm:.0f` cm first-mode shape and integrated for {glue:text}`energy_dur_s:.0f` s with velocity Verlet at
+#   {glue:text}`energy_dt_us:.0f` µs (the axial wave would allow {glue:text}`cfl_us:.0f` µs), the total energy wanders by
 #   {glue:text}`drift_pct:.1e` % of the vibration energy;
-# * a 1 N load at midspan deflects it by the amount of a spring of
+# * a {glue:text}`load_n:.0f` N load at midspan deflects it by the amount of a spring of
 #   {glue:text}`k_cable:.1f` N/m, the string value $4T/L$.
 #
 # The last number is the one that matters for depth. A gauge wheel on firm soil is a spring
@@ -192,26 +231,26 @@ report.format_table(
 # $$N = \max\bigl(0,\ k_g(\delta_0 - z) - c_g \dot z\bigr) \text{ while } z < \delta_0,
 # \qquad N = 0 \text{ otherwise,}$$
 #
-# with $c_g$ = {glue:text}`c_g:.0f` N s/m (damping ratio 0.25). When the tool rises by more than
+# with $c_g$ = {glue:text}`c_g:.0f` N s/m (damping ratio {glue:text}`zeta_c:.2f`). When the tool rises by more than
 # $\delta_0$ the wheel leaves the ground; that is *lift-off*. The controller adds down-pressure
 # $u_a \ge 0$ through an actuator that lags its command with a first-order response of
-# bandwidth $f_\text{bw}$ = {glue:text}`bw_hz:.1f` Hz, slews at most 20 kN/s and saturates at
-# 3 kN. Two controllers are compared:
+# bandwidth $f_\text{bw}$ = {glue:text}`bw_hz:.1f` Hz, slews at most {glue:text}`rate_kn_s:.0f` kN/s and saturates at
+# {glue:text}`umax_kn:.0f` kN. Two controllers are compared:
 #
 # * a **PID** on $z$, $u = \mathrm{clip}(K_p z + K_i\!\int\! z + K_d \dot z,\,0,\,3\,\text{kN})$
 #   with $K_p = 2\times10^5$ N/m, $K_i = 10^6$ N/(m s), $K_d = 10^3$ N s/m;
-# * an **offset-free MPC**: every 5 ms it predicts 40 steps ahead with the linear in-contact
-#   model and minimises $\sum q z_k^2 + r (u_k-u_{k-1})^2$ over commands bounded to [0, 3] kN;
+# * an **offset-free MPC**: every {glue:text}`mpc_dt_ms:.0f` ms it predicts {glue:text}`mpc_horizon` steps ahead with the linear in-contact
+#   model and minimises $\sum q z_k^2 + r (u_k-u_{k-1})^2$ over commands bounded to [0, {glue:text}`umax_kn:.0f`] kN;
 #   an estimator of the state and of a constant unknown force (a steady-state Kalman gain)
 #   removes the offset a sustained disturbance would leave. The QP is solved by an
-#   accelerated projected gradient (at most 200 iterations, started from the previous plan),
+#   accelerated projected gradient (at most {glue:text}`mpc_iter` iterations, started from the previous plan),
 #   which agrees with an exact bounded least-squares solution to a fraction of a micrometre.
 #
-# The **heavy tractor** is the same equation with 4 t on a $3.5\times10^6$ N/m hitch in
-# parallel with the gauge wheel (damping ratio 0.5), a 5.7 kN wheel load and no controller.
-# Three lifts are applied from $t$ = 0.5 s: a buried stone, a 1.5 kN half-sine lasting 0.15 s;
-# a hardpan, a sustained 0.8 kN step; a moisture change, 0.5 kN rising over 5 s. Every case is
-# integrated explicitly at 0.1 ms.
+# The **heavy tractor** is the same equation with {glue:text}`tr_mass_t:.0f` t on a $3.5\times10^6$ N/m hitch in
+# parallel with the gauge wheel (damping ratio {glue:text}`zeta_t:.1f`), a {glue:text}`tr_load_kn:.1f` kN wheel load and no controller.
+# Three lifts are applied from $t$ = {glue:text}`onset_s:.1f` s: a buried stone, a {glue:text}`stone_kn:.1f` kN half-sine lasting {glue:text}`stone_s:.2f` s;
+# a hardpan, a sustained {glue:text}`hardpan_kn:.1f` kN step; a moisture change, {glue:text}`ramp_kn:.1f` kN rising over {glue:text}`ramp_s:.0f` s. Every case is
+# integrated explicitly at {glue:text}`sim_dt_ms:.1f` ms.
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Depth error (top) and gauge-wheel contact force (bottom) of the light carriage under PID and MPC and of the heavy tractor, for the buried stone (left) and the hardpan step (right). The grey band is the ±20 mm agronomic tolerance; the shaded interval marks the PID carriage's gauge wheel off the ground. Every trace stays deep inside the band; only the light carriage's wheel unloads, briefly, during the stone.", "name": "fig-depth-control-f23"}}
 styles = {
@@ -264,7 +303,7 @@ _ = axes[1, 0].legend(loc="center right")
 # load stays between {glue:text}`tr_nmin_kn:.2f` and {glue:text}`tr_nmax_kn:.2f` kN. The
 # hardpan step costs the PID carriage {glue:text}`hp_pid_mm:.1f` mm before the integral action
 # takes the load over; the slow moisture ramp only {glue:text}`ramp_pid_mm:.2f` mm. The worst
-# of all nine runs is {glue:text}`worst_mm:.2f` mm, far inside ±20 mm.
+# of all nine runs is {glue:text}`worst_mm:.2f` mm, far inside ±{glue:text}`tol_mm:.0f` mm.
 
 # %% tags=["hide-input"]
 rows = []
@@ -329,8 +368,8 @@ _ = ax_a.set_xticks(env.bandwidth_hz, [f"{b:g}" for b in env.bandwidth_hz])
 _ = ax_b.set_xticks(env.bandwidth_hz, [f"{b:g}" for b in env.bandwidth_hz])
 
 # %% [markdown]
-# With an actuator of 5 Hz or faster a reserve of {glue:text}`n0_5hz_kn:.3f` kN is enough to
-# keep the wheel on the ground through the stone; at 3 Hz it takes
+# With an actuator of {glue:text}`fast_hz:.0f` Hz or faster a reserve of {glue:text}`n0_5hz_kn:.3f` kN is enough to
+# keep the wheel on the ground through the stone; at {glue:text}`mid_hz:.0f` Hz it takes
 # {glue:text}`n0_3hz_kn:.3f` kN; below that, reserve has to stand in for speed. Over the whole
 # map the depth error never exceeds {glue:text}`env_max_mm:.1f` mm.
 #
@@ -339,7 +378,7 @@ _ = ax_b.set_xticks(env.bandwidth_hz, [f"{b:g}" for b in env.bandwidth_hz])
 # Depth control is not the obstacle the study feared, but it does not come for free. The
 # light carriage holds depth to a few millimetres with either controller; what it lacks is the
 # tractor's inertia, so a sharp lift can unload its gauge wheel unless it carries a standing
-# down-pressure reserve of about 1.6-1.75 kN and an actuator of a few hertz. That reserve is
+# down-pressure reserve of about {glue:text}`n0_5hz_kn:.1f`-{glue:text}`n0_3hz_kn:.2f` kN and an actuator of a few hertz. That reserve is
 # extra load on the wheel, which works against the carriage's compaction advantage (see the
 # compaction chapter). The model is single-axis and its constants are chosen rather than
 # measured; a soil-bin rig remains the test that settles it.
@@ -347,10 +386,10 @@ _ = ax_b.set_xticks(env.bandwidth_hz, [f"{b:g}" for b in env.bandwidth_hz])
 # ## Comparison with the paper
 #
 # Our values sit next to the paper's below. Where the paper gives a bound (lift-off
-# ≤ 0.15 s, the check errors) we report our number against the bound. The frequency check
+# ≤ {glue:text}`paper_liftoff_s:.2f` s, the check errors) we report our number against the bound. The frequency check
 # uses the gravity-free cable (D-40): with its sag the cable's first in-plane mode is raised by
-# the Irvine effect and is not a taut-string frequency. The paper's 1.75 kN at ≥ 5 Hz is met
-# at {glue:text}`n0_5hz_kn:.3f` kN in our grid (and 1.75 kN at 3 Hz), inside its ±15 %. Every
+# the Irvine effect and is not a taut-string frequency. The paper's {glue:text}`paper_n0_kn:.2f` kN at ≥ {glue:text}`paper_bw_hz:.0f` Hz is met
+# at {glue:text}`n0_5hz_kn:.3f` kN in our grid (and {glue:text}`n0_3hz_kn:.2f` kN at {glue:text}`mid_hz:.0f` Hz), inside its ±15 %. Every
 # claim of the chapter is also listed in the {ref}`audit <ch-audit>`.
 
 # %% tags=["hide-input"]
