@@ -19,7 +19,7 @@
 # climates. A farmer elsewhere wants to know whether the answer carries over to a 2 ha market
 # garden under a grey sky or a 600 ha arable estate in the sun. This chapter sweeps the two
 # inputs that vary most between farms — the annual solar resource and the area worked per year
-# — over a 60 × 60 grid, and asks in each cell two separate questions: does the year's harvest
+# — over a {glue:text}`n_ghi_steps` × {glue:text}`n_area_steps` grid, and asks in each cell two separate questions: does the year's harvest
 # cover the year's demand, and does the purchase pay back against a diesel tractor?
 
 # %% tags=["parameters"]
@@ -53,9 +53,14 @@ s = env.summary()
 sites = envelope.site_points(p, **choices)
 fit = energy.harvest_alpha()
 capacity = envelope.single_unit_capacity_ha_per_yr(p)
-alt_idle = envelope.sweep(p, alpha=alpha, idle_kwh_per_yr=234.0).summary()
-alt_wind = envelope.sweep(p, alpha=alpha, idle_kwh_per_yr=234.0, wind_kwh_per_yr=876.0).summary()
-alt_sites = envelope.site_points(p, alpha=alpha, idle_kwh_per_yr=234.0)
+off_season_idle_kwh = 234.0  # idle load outside the working season only (D-33)
+flat_wind_kwh = 876.0  # flat yield of the wind turbine (D-33)
+alt_idle = envelope.sweep(p, alpha=alpha, idle_kwh_per_yr=off_season_idle_kwh).summary()
+alt_wind = envelope.sweep(
+    p, alpha=alpha, idle_kwh_per_yr=off_season_idle_kwh, wind_kwh_per_yr=flat_wind_kwh
+).summary()
+alt_sites = envelope.site_points(p, alpha=alpha, idle_kwh_per_yr=off_season_idle_kwh)
+alpha_check = next(c for c in audit_envelope.claim_checks() if c.claim_id == "site_alpha_fit")
 cash = economics.annual_cash_flow(p)
 delta = float(economics.capex_at_risk_eur(p))
 maint_saving = float(
@@ -119,6 +124,12 @@ report.glue_many(
         "saving_25": float(cash.net_saving_eur_per_yr),
         "maint_saving": maint_saving,
         "maint_years": delta / maint_saving,
+        "n_ghi_steps": len(env.ghi_kwh_m2),
+        "n_area_steps": len(env.area_ha_per_yr),
+        "alpha_tol": alpha_check.abs_tol,
+        "off_season_idle_kwh": off_season_idle_kwh,
+        "flat_wind_kwh": flat_wind_kwh,
+        "investor_yr": envelope.INVESTOR_THRESHOLD_YR,
     }
 )
 
@@ -126,8 +137,8 @@ report.glue_many(
 # ## The model of a cell
 #
 # The grid spans annual global horizontal irradiation from {glue:text}`ghi_lo:.0f` to
-# {glue:text}`ghi_hi:.0f` kWh/m² (60 linear steps) and worked area from {glue:text}`area_lo:.0f`
-# to {glue:text}`area_hi:,.0f` ha a year (60 logarithmic steps), {glue:text}`n_cells:,.0f`
+# {glue:text}`ghi_hi:.0f` kWh/m² ({glue:text}`n_ghi_steps` linear steps) and worked area from {glue:text}`area_lo:.0f`
+# to {glue:text}`area_hi:,.0f` ha a year ({glue:text}`n_area_steps` logarithmic steps), {glue:text}`n_cells:,.0f`
 # cells. To keep every cell a closed formula, the hourly energy model is replaced by a linear
 # fit of its annual PV yield (eq:harvest),
 #
@@ -136,7 +147,7 @@ report.glue_many(
 # with the {glue:text}`pv_area_m2:.0f` m² array of the reference; the energy chapter's fit, the
 # median over its six synthetic site-years of the hourly PV model, gives
 # {glue:text}`alpha_fit:.4f` (site range {glue:text}`alpha_fit_lo:.3f`–{glue:text}`alpha_fit_hi:.3f`),
-# and the tests keep the two within 0.005 (spec decision D-44). The harvest thus runs from
+# and the tests keep the two within {glue:text}`alpha_tol:.3f` (spec decision D-44). The harvest thus runs from
 # {glue:text}`harvest_lo:,.0f` to {glue:text}`harvest_hi:,.0f` kWh a year. Wind is left out,
 # as in eq:harvest. The demand is the screening model's {glue:text}`energy_kwh_per_ha:.2f` kWh
 # per hectare times the area, plus an idle load of {glue:text}`idle_w:.0f` W around the clock
@@ -288,10 +299,11 @@ report.format_table(
 # ## Choices that move the numbers
 #
 # Two inputs of the sweep are not fixed by the paper (spec decision D-33). The idle load is
-# charged all year; counting it only outside the working season (234 kWh) raises the
+# charged all year; counting it only outside the working season ({glue:text}`off_season_idle_kwh:.0f` kWh) raises the
 # energy-positive share to {glue:text}`alt_idle_energy_pos:.2f` %, and adding the wind
-# turbine's flat yield (876 kWh a year) on top raises it to
-# {glue:text}`alt_wind_energy_pos:.1f` %; with the smaller idle load the site surpluses at 25 ha
+# turbine's flat yield ({glue:text}`flat_wind_kwh:.0f` kWh a year) on top raises it to
+# {glue:text}`alt_wind_energy_pos:.1f` %; with the smaller idle load the site surpluses at
+# {glue:text}`site_area:.0f` ha
 # become {glue:text}`alt_beauce_surplus:+,.0f` kWh (Beauce) to {glue:text}`alt_ludhiana_surplus:+,.0f`
 # kWh (Ludhiana). Both are available as parameters of this chapter
 # (`idle_kwh_per_yr`, `wind_kwh_per_yr`). The money side barely moves: with both changes the
@@ -319,7 +331,7 @@ pd.DataFrame(rows, columns=["quantity", "paper", "ours"]).set_index("quantity")
 # %% [markdown]
 # All the paper's envelope statistics are reproduced. Two details of its figure caption deserve
 # a remark: it labels panel (a) as a PV and wind balance, while eq:harvest, which its numbers
-# need, has no wind term; and its "most cells within 2 years" is, precisely, two cells in
+# need, has no wind term; and its "most cells within {glue:text}`investor_yr:.0f` years" is, precisely, two cells in
 # three. Every claim is checked in the {ref}`audit <ch-audit>`.
 
 # %% tags=["hide-input"]
