@@ -75,7 +75,8 @@ spans_m = np.array([50.0, 75.0, 100.0])
 t_floor = cables.cable_table()["weight_n_per_m"].to_numpy()[:, None]
 t_floor = catenary.sag_floor_tension_n(t_floor, spans_m[None, :], sag_limit_m)
 t50 = catenary.sag_floor_tension_n(w_n_per_m, p.span_m, sag_limit_m)
-t100 = catenary.sag_floor_tension_n(w_n_per_m, 100.0, sag_limit_m)
+LONG_SPAN_M = 100.0  # the paper's long span (fig:f1)
+t100 = catenary.sag_floor_tension_n(w_n_per_m, LONG_SPAN_M, sag_limit_m)
 t50_exact = catenary.sag_floor_tension_n(w_n_per_m, p.span_m, sag_limit_m, exact=True)
 tight_sag_m = 0.02
 t2cm = catenary.sag_floor_tension_n(w_n_per_m, p.span_m, tight_sag_m)
@@ -182,6 +183,8 @@ report.glue_many(
         "t50_n": t50,
         "t50_exact_n": t50_exact,
         "t100_n": t100,
+        "long_span_m": LONG_SPAN_M,
+        "paper_t50_kn": audit.ledger_number("cat_T_50m"),
         "t2cm_kn": t2cm / 1e3,
         "steel_ratio": steel_ratio,
         "stretch_ref_mm": stretch_ref_mm,
@@ -304,9 +307,9 @@ report.format_table(eta_tab, {"baseline (low-cost)": "{:.4g}", "premium (best-of
 #
 # For the {glue:text}`rope_mass_kg_m:.3f` kg/m {glue:text}`rope_label` rope that floor is
 # only **{glue:text}`t50_n:.0f` N at the {glue:text}`span_m:.0f` m span** (the exact catenary
-# asks for {glue:text}`t50_exact_n:.1f` N) and {glue:text}`t100_n:.0f` N at 100 m, far below
-# the draft of any tillage tool. Steel wire of the same diameter weighs
-# {glue:text}`steel_mass_kg_m:.3f` kg/m and needs {glue:text}`steel_ratio:.2f` times the
+# asks for {glue:text}`t50_exact_n:.1f` N) and {glue:text}`t100_n:.0f` N at
+# {glue:text}`long_span_m:.0f` m, far below the draft of any tillage tool. Steel wire of the
+# same diameter weighs {glue:text}`steel_mass_kg_m:.3f` kg/m and needs {glue:text}`steel_ratio:.2f` times the
 # tension for the same clearance, the ratio of the self-weights, which is the case for
 # synthetic rope. Holding the cable to ±{glue:text}`tight_sag_cm:.0f` cm instead would take {glue:text}`t2cm_kn:.2f` kN,
 # a tolerance the depth wheel, not the cable, has to deliver. Under the reference pull the
@@ -674,7 +677,7 @@ _ = ax.legend(loc="upper left")
 # {glue:text}`rip90_ratio:.2f` and so {glue:text}`rip90_ours:.0f` augers, where the paper,
 # counting on the draft rounded to a tenth of a kilonewton, finds
 # {glue:text}`rip90_paper:.0f`. Neither changes a conclusion: both tools keep their zone. The
-# sag-floor pretension the paper quotes as about 0.3 kN is our {glue:text}`t50_n:.0f` N,
+# sag-floor pretension the paper quotes as about {glue:text}`paper_t50_kn:.1f` kN is our {glue:text}`t50_n:.0f` N,
 # rounded to one digit.
 
 # %% tags=["hide-input"]
