@@ -39,6 +39,7 @@ from ctlib import codesign_robustness as cr
 from ctlib import economics, plotting, report
 from ctlib import params as params_mod
 from ctlib.audit import codesign_robustness as audit_s4
+from ctlib.audit import ledger_number
 from ctlib.physics import anchor, drafts
 
 plotting.apply_style()
@@ -56,7 +57,8 @@ conv = cr.run_sweep([p.draft_n, conv_median_n], p).at(conv_median_n)
 alt_draft_n = cr.SHORTFALL_FRACTION * cr.DRAFT_MAX_N  # the other reading of "0.60x" (D-06)
 alt = cr.run_sweep([alt_draft_n], p).at(alt_draft_n)
 # the conventional chisel/sweep band of sec:codesign-sensitivity, far outside the sweep
-plough = cr.run_sweep([p.draft_n, 14e3, 15e3], p)
+plough_lo_n, plough_hi_n = 14e3, 15e3
+plough = cr.run_sweep([p.draft_n, plough_lo_n, plough_hi_n], p)
 khand_cap_n = sweep.capacities_n[anchor.WORST_CASE]
 # largest lateral load the installed 3 x 3 group holds on each capacity reference
 khand_limit_n = float(anchor.allowable_load_n(anchor.ANCHOR_AUGERS, khand_cap_n))
@@ -105,11 +107,19 @@ report.glue_many(
         "grid_ref_kwh": ref["grid_wh_per_day"] / 1e3,
         "grid_end_kwh": end["grid_wh_per_day"] / 1e3,
         "e_alt": alt["energy_wh_per_decare"],
-        "khand_14": plough.at(14e3)["augers_khand_2024"],
-        "khand_15": plough.at(15e3)["augers_khand_2024"],
-        "magnum_15": plough.at(15e3)["augers_magnum_2024"],
-        "t_15": plough.at(15e3)["decares_per_day_offgrid"],
-        "npv_grid_15": plough.at(15e3)["npv_grid_backed_eur"],
+        "khand_14": plough.at(plough_lo_n)["augers_khand_2024"],
+        "khand_15": plough.at(plough_hi_n)["augers_khand_2024"],
+        "magnum_15": plough.at(plough_hi_n)["augers_magnum_2024"],
+        "t_15": plough.at(plough_hi_n)["decares_per_day_offgrid"],
+        "npv_grid_15": plough.at(plough_hi_n)["npv_grid_backed_eur"],
+        "plough_lo_kn": plough_lo_n / 1e3,
+        "plough_hi_kn": plough_hi_n / 1e3,
+        "paper_e_mark": ledger_number("s4_energy_at_060"),
+        "paper_t_mark": ledger_number("s4_throughput_at_060"),
+        "paper_khand_lo": ledger_number("dis_conv_khand", index=0),
+        "paper_khand_hi": abs(ledger_number("dis_conv_khand", index=1)),  # "41-45": drop the dash
+        "paper_magnum": ledger_number("dis_conv_khand", index=2),
+        "paper_e_factor": ledger_number("dis_conv_energy"),
         "motor_cont_w": p.motor_continuous_w,
         "sf": anchor.AUGER_SAFETY_FACTOR,
         "n_installed": anchor.ANCHOR_AUGERS,
@@ -155,7 +165,7 @@ report.glue_many(
 # $$D(f) = D_\text{max} - f\,\left(D_\text{max} - D_\text{ref}\right),$$
 #
 # so $f = 1$ is the design as claimed and $f = 0$ is no co-design at all. The paper marks
-# a "0.60×" case without defining it; reading it as {glue:text}`f_mark_pct:.0f` % of the
+# a "{glue:text}`f_mark:.2f`×" case without defining it; reading it as {glue:text}`f_mark_pct:.0f` % of the
 # reduction delivered gives $D$ = {glue:text}`mark_draft_n:.0f` N, the only reading that
 # reproduces the paper's numbers (the other one, {glue:text}`f_mark:.2f` × $D_\text{max}$ =
 # {glue:text}`alt_draft_n:.0f` N, gives {glue:text}`e_alt:.0f` Wh/dec and misses them).
@@ -395,8 +405,8 @@ report.format_table(
 )
 
 # %% [markdown]
-# * **Energy and throughput at the 0.60× point** ({glue:text}`e_mark:.1f` Wh/dec and
-#   {glue:text}`t_mark:.2f` dec/day against the paper's ≈1383 and ≈8.0) agree once the
+# * **Energy and throughput at the {glue:text}`f_mark:.2f`× point** ({glue:text}`e_mark:.1f` Wh/dec and
+#   {glue:text}`t_mark:.2f` dec/day against the paper's ≈{glue:text}`paper_e_mark:.0f` and ≈{glue:text}`paper_t_mark:.1f`) agree once the
 #   shortfall is read as the fraction of the reduction delivered (spec decision D-06); the
 #   paper does not say so, and the other reading gives a draft of {glue:text}`alt_draft_n:.0f`
 #   N instead of {glue:text}`mark_draft_n:.0f` N.
@@ -405,15 +415,15 @@ report.format_table(
 #   suggests a small residual; the grid-backed variant, which the paper draws dashed, is our
 #   reconstruction of where such a residual would come from.
 # * **Auger counts**: {glue:text}`khand_end` loose-sand augers at the endpoint, as in the
-#   paper's panel. For the conventional chisel and sweep ploughs of its discussion (14–15 kN,
-#   41–45 augers on loose sand, 9 on medium-dense) the same formula gives
-#   {glue:text}`khand_14`–{glue:text}`khand_15` and {glue:text}`magnum_15`; at 15 kN the
+#   paper's panel. For the conventional chisel and sweep ploughs of its discussion ({glue:text}`plough_lo_kn:.0f`–{glue:text}`plough_hi_kn:.0f` kN,
+#   {glue:text}`paper_khand_lo:.0f`–{glue:text}`paper_khand_hi:.0f` augers on loose sand, {glue:text}`paper_magnum:.0f` on medium-dense) the same formula gives
+#   {glue:text}`khand_14`–{glue:text}`khand_15` and {glue:text}`magnum_15`; at {glue:text}`plough_hi_kn:.0f` kN the
 #   off-grid area is down to {glue:text}`t_15:.2f` decares a day, while the grid-backed NPV is
 #   still {glue:text}`npv_grid_15:,.0f` EUR.
-# * **"About 2× more energy" without co-design** (sec:codesign-sensitivity): the computed
+# * **"About {glue:text}`paper_e_factor:.0f`× more energy" without co-design** (sec:codesign-sensitivity): the computed
 #   factor at the S4 endpoint is ×{glue:text}`e_ratio_end:.2f` and at the library median
 #   ×{glue:text}`e_ratio_conv:.2f` (spec decision D-46); the book quotes these rather than the
-#   rounded 2×.
+#   rounded {glue:text}`paper_e_factor:.0f`×.
 # * **NPV stays positive in the degraded scenario**: yes, even when the extra energy is paid
 #   for, {glue:text}`npv_grid_end:,.0f` EUR at the endpoint.
 #
