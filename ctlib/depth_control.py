@@ -57,6 +57,12 @@ __all__ = [
     "DISTURBANCES",
     "ENVELOPE_BANDWIDTH_HZ",
     "ENVELOPE_RESERVE_N",
+    "HARDPAN_N",
+    "ONSET_S",
+    "RAMP_DURATION_S",
+    "RAMP_N",
+    "STONE_DURATION_S",
+    "STONE_PEAK_N",
     "CableEquilibrium",
     "DepthPlant",
     "DepthResult",
@@ -98,9 +104,14 @@ ENVELOPE_BANDWIDTH_HZ = np.array([0.5, 1, 2, 3, 5, 8, 12, 20], dtype=float)
 
 #: Programmed disturbances (models §22): upward lift force on the tool.
 DISTURBANCES = ("stone", "hardpan", "ramp")
-_STONE_PEAK_N, _STONE_DURATION_S, _ONSET_S = 1500.0, 0.15, 0.5
-_HARDPAN_N = 800.0
-_RAMP_N, _RAMP_DURATION_S = 500.0, 5.0
+#: Time of the disturbance onset in every run. [s]
+ONSET_S = 0.5
+#: Buried stone: half-sine lift of this peak and duration. [N], [s]
+STONE_PEAK_N, STONE_DURATION_S = 1500.0, 0.15
+#: Hardpan: step lift. [N]
+HARDPAN_N = 800.0
+#: Soil-moisture ramp: lift rising linearly to this value over this time. [N], [s]
+RAMP_N, RAMP_DURATION_S = 500.0, 5.0
 
 
 # ---------------------------------------------------------------------------------------------
@@ -571,14 +582,14 @@ def disturbance_n(kind: str, t_s: ArrayLike) -> NDArray[np.float64]:
         F_lift(t). [N]
     """
     t = check_nonnegative("t_s", t_s, unit="s")
-    tau = t - _ONSET_S
+    tau = t - ONSET_S
     if kind == "stone":
-        inside = (tau >= 0) & (tau <= _STONE_DURATION_S)
-        return np.where(inside, _STONE_PEAK_N * np.sin(np.pi * tau / _STONE_DURATION_S), 0.0)
+        inside = (tau >= 0) & (tau <= STONE_DURATION_S)
+        return np.where(inside, STONE_PEAK_N * np.sin(np.pi * tau / STONE_DURATION_S), 0.0)
     if kind == "hardpan":
-        return np.where(tau >= 0, _HARDPAN_N, 0.0)
+        return np.where(tau >= 0, HARDPAN_N, 0.0)
     if kind == "ramp":
-        return _RAMP_N * np.clip(tau / _RAMP_DURATION_S, 0.0, 1.0)
+        return RAMP_N * np.clip(tau / RAMP_DURATION_S, 0.0, 1.0)
     raise ParameterError(f"disturbance: got {kind!r}; allowed are {list(DISTURBANCES)}")
 
 
