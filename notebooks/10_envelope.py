@@ -353,9 +353,6 @@ report.headline(
 # %% tags=["remove-cell"]
 # Reference-value checks against the paper (skipped when a study overrides parameters).
 if check_reference:
-    failed = [
-        c.claim_id
-        for c in audit_envelope.claim_checks()
-        if c.status == "reproduced" and not c.within_tolerance
-    ]
-    assert not failed, f"claims no longer reproduced: {failed}"
+    from ctlib.audit import assert_reproduced
+
+    assert_reproduced(audit_envelope.claim_checks())

@@ -498,9 +498,6 @@ report.headline(
 # Reference-value checks against the paper (skipped when a study changes any setting).
 if check_reference:
     assert all(gates.values()), f"D-39 trend gates failed: {gates}"
-    failed = [
-        c.claim_id
-        for c in audit_dem.claim_checks()
-        if c.status == "reproduced" and not c.within_tolerance
-    ]
-    assert not failed, f"claims no longer reproduced: {failed}"
+    from ctlib.audit import assert_reproduced
+
+    assert_reproduced(audit_dem.claim_checks())

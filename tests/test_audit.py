@@ -98,3 +98,12 @@ def test_ledger_number_reads_the_papers_wording():
     assert audit.ledger_number("uq_mc_star", -1) == 11.5
     assert audit.ledger_number("var_plus_capex") == 81784
     assert audit.ledger_number("dis_small_farm_payback", 1) == 1.9  # "1.2-1.9": a range
+
+
+def test_assert_reproduced_names_the_failing_claims():
+    good = audit.reproduced("a", 1.0, 1.0, rel_tol=0.01)
+    bad = audit.reproduced("b", 2.0, 1.0, rel_tol=0.01)
+    gap = audit.diverges("c", 2.0, 1.0, rel_tol=0.01, reason="documented divergence for the test")
+    audit.assert_reproduced([good, gap])
+    with pytest.raises(AssertionError, match=r"\['b'\]"):
+        audit.assert_reproduced([good, bad, gap])

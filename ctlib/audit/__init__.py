@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import importlib
 import pkgutil
+from collections.abc import Iterable
 from dataclasses import dataclass
 from functools import cache
 from types import ModuleType
@@ -38,6 +39,7 @@ from ctlib.data import read_table
 __all__ = [
     "STATUSES",
     "ClaimCheck",
+    "assert_reproduced",
     "audit_frame",
     "chapter_modules",
     "diverges",
@@ -189,6 +191,17 @@ def chapter_modules() -> dict[str, ModuleType]:
             continue
         out[info.name] = importlib.import_module(f"{__name__}.{info.name}")
     return out
+
+
+def assert_reproduced(checks: Iterable[ClaimCheck]) -> None:
+    """Raise ``AssertionError`` naming every ``reproduced`` claim no longer within tolerance.
+
+    The last (hidden) cell of each chapter calls this on its own checks when it runs at the
+    reference, so a chapter cannot build while it contradicts one of its audited claims.
+    """
+    failed = [c.claim_id for c in checks if c.status == "reproduced" and not c.within_tolerance]
+    if failed:
+        raise AssertionError(f"claims no longer reproduced: {failed}")
 
 
 def ledger_number(claim_id: str, index: int = 0) -> float:
