@@ -81,16 +81,16 @@ book-check: env ## clean book build with -W in HTML (and PDF where xelatex is pr
 test: lint unit wheel-check scaffold-check book-check nbval ## everything CI runs: lint, unit tests, wheel smoke test, clean book build (-W), nbval
 
 studies: env ## papermill runs of the study matrices in studies/*.yaml -> _build/studies/
-	$(BIN)/python -m ctlib.studies studies/*.yaml --out _build/studies --force
+	$(BIN)/python -m ctlib studies studies/*.yaml --out _build/studies --force
 
 atlas: env ## execute the site atlas (studies/site_atlas.yaml) into book/atlas/generated/ for the book
-	$(BIN)/python -m ctlib.energy.atlas studies/site_atlas.yaml --out book/atlas/generated
+	$(BIN)/python -m ctlib atlas studies/site_atlas.yaml --out book/atlas/generated
 
 baseline: env ## re-execute notebooks (NB=...) and store their outputs as nbval baselines
-	$(BIN)/python -m ctlib.studies baseline $(NB)
+	$(BIN)/python -m ctlib studies baseline $(NB)
 
 nb: env ## execute notebooks (NB=notebooks/02_physics.py) into _build/nb/ without building the book
-	$(BIN)/python -m ctlib.studies execute $(NB) --out _build/nb
+	$(BIN)/python -m ctlib studies execute $(NB) --out _build/nb
 
 bench: env ## run every benchmark in benchmarks/ (see benchmarks/README.md)
 	@for b in benchmarks/bench_*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done

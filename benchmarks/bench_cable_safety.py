@@ -12,8 +12,8 @@ import time
 
 import numpy as np
 
-from ctlib import cable_safety as cs
 from ctlib.physics.cables import DESIGN_CABLE, cable
+from ctlib.verification.s2_cable import model as cs
 
 N_POINTS = 1_000_000
 

@@ -1,7 +1,7 @@
 """Benchmark of the S4 co-design sweep: the full chain on 10^6 achieved drafts.
 
 Run with ``.venv/bin/python benchmarks/bench_codesign_robustness.py``. One
-:func:`ctlib.codesign_robustness.run_sweep` call over a million evenly spaced drafts from the
+:func:`ctlib.verification.s4_codesign.model.run_sweep` call over a million evenly spaced drafts from the
 reference to the conventional draft (screening model, tension balance, four auger counts and
 two NPVs); the S7 capacities are solved once beforehand (cached) and excluded. The rate printed
 is drafts per second, best of the repeats.
@@ -13,7 +13,7 @@ import time
 
 import numpy as np
 
-from ctlib import codesign_robustness as cr
+from ctlib.verification.s4_codesign import model as cr
 
 N_DRAFTS = 1_000_000
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 import time
 from dataclasses import replace
 
-from ctlib import dem
+from ctlib.verification.s3_soil_tool import dem2d as dem
 
 
 def _sweep(cfg: dem.DemConfig, label: str) -> dict[str, float]:

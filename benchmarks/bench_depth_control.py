@@ -1,4 +1,4 @@
-"""Benchmark of the S1 depth-control models (ctlib.depth_control).
+"""Benchmark of the S1 depth-control models (ctlib.verification.s1_depth.model).
 
 Run with ``.venv/bin/python benchmarks/bench_depth_control.py``. Times the fig:f24 envelope
 (9 × 8 cells, 2 s of stone strike at dt = 1e-4 s) in one vectorised time loop against one
@@ -12,7 +12,7 @@ import time
 
 import numpy as np
 
-from ctlib import depth_control as dc
+from ctlib.verification.s1_depth import model as dc
 
 
 def _timed(func) -> tuple[float, object]:

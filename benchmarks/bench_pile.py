@@ -1,4 +1,4 @@
-"""Benchmark of the nonlinear p–y pile solver (ctlib.pile, chapter 13).
+"""Benchmark of the nonlinear p–y pile solver (ctlib.verification.s7_pile.model, chapter 13).
 
 Run with ``.venv/bin/python benchmarks/bench_pile.py``. Prints the wall time of one
 serviceability capacity (displacement-controlled Newton, N = 100 and N = 400), the rate of a
@@ -12,7 +12,7 @@ import time
 
 import numpy as np
 
-from ctlib import pile
+from ctlib.verification.s7_pile import model as pile
 
 
 def _best(func, repeats: int = 5) -> float:

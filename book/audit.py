@@ -36,7 +36,8 @@
 # (remove-stderr: the corpus loader logs its five known polygon repairs, see the layout chapter)
 import pandas as pd
 
-from ctlib import audit, report
+from ctlib import audit
+from ctlib.book import report
 
 frame = audit.audit_frame()
 ledger = audit.ledger()

@@ -32,7 +32,8 @@
 # %% tags=["hide-input", "remove-stderr"]
 import pandas as pd
 
-from ctlib import audit, params, report
+from ctlib import audit, params
+from ctlib.book import report
 
 pd.set_option("display.max_colwidth", None)
 frame = audit.audit_frame().set_index("claim_id")

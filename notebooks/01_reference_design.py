@@ -33,8 +33,9 @@ import numpy as np
 import pandas as pd
 from matplotlib.lines import Line2D
 
-from ctlib import audit, params, plotting, report, screening, variants
+from ctlib import audit, params, plotting, screening, variants
 from ctlib.audit import reference as audit_reference
+from ctlib.book import report
 
 plotting.apply_style()
 pd.set_option("display.max_colwidth", None)

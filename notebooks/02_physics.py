@@ -34,8 +34,9 @@ motor_speed_kmh = 1.5
 import numpy as np
 import pandas as pd
 
-from ctlib import audit, params, plotting, report, screening
+from ctlib import audit, params, plotting, screening
 from ctlib.audit import physics as audit_physics
+from ctlib.book import report
 from ctlib.physics import (
     anchor,
     cables,

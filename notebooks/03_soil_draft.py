@@ -41,8 +41,9 @@ import numpy as np
 import pandas as pd
 from matplotlib.patches import Patch
 
-from ctlib import params, plotting, report, soil
+from ctlib import params, plotting, soil
 from ctlib.audit import soil as audit_soil
+from ctlib.book import report
 from ctlib.physics import AUGER_SAFETY_FACTOR, augers_required
 
 plotting.apply_style()

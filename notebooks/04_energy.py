@@ -38,8 +38,9 @@ import numpy as np
 import pandas as pd
 from matplotlib.colors import Normalize
 
-from ctlib import audit, params, plotting, report, screening
+from ctlib import audit, params, plotting, screening
 from ctlib.audit import energy as audit_energy
+from ctlib.book import report
 from ctlib.energy import analysis, battery, figures, pv, sites, weather, wind
 
 plotting.apply_style()

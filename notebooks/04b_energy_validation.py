@@ -39,7 +39,8 @@ overrides = {}
 import numpy as np
 import pandas as pd
 
-from ctlib import plotting, report
+from ctlib import plotting
+from ctlib.book import report
 from ctlib.energy import pv, pvchain, sites, validation, weather
 
 plotting.apply_style()

@@ -32,8 +32,9 @@ check_reference = True
 import numpy as np
 import pandas as pd
 
-from ctlib import audit, economics, lca, params, plotting, report, screening
+from ctlib import audit, economics, lca, params, plotting, screening
 from ctlib.audit import economics as audit_economics
+from ctlib.book import report
 
 plotting.apply_style()
 p = economics.reference_with_itemised_capex(**overrides)

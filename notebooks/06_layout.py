@@ -38,8 +38,9 @@ import logging
 import numpy as np
 import pandas as pd
 
-from ctlib import audit, fields_io, layout, params, plotting, report, screening
+from ctlib import audit, fields_io, layout, params, plotting, screening
 from ctlib.audit import layout as audit_layout
+from ctlib.book import report
 from ctlib.data import data_path
 
 # the five corpus repairs are tabulated below rather than printed as log lines

@@ -34,9 +34,10 @@ import logging
 
 import pandas as pd
 
-from ctlib import compaction, fields_io, params, plotting, report
+from ctlib import compaction, fields_io, params, plotting
 from ctlib.audit import compaction as audit_compaction
 from ctlib.audit import ledger_number
+from ctlib.book import report
 
 # the five corpus repairs are reported in the layout chapter, not as log lines here
 logging.getLogger("ctlib.fields_io").addHandler(logging.NullHandler())

@@ -36,9 +36,10 @@ import inspect
 import numpy as np
 import pandas as pd
 
-from ctlib import params, plotting, report, screening, uncertainty
+from ctlib import params, plotting, screening, uncertainty
 from ctlib.audit import ledger_number
 from ctlib.audit import uncertainty as audit_uq
+from ctlib.book import report
 
 plotting.apply_style()
 p = params.reference(**overrides)

@@ -34,9 +34,10 @@ import matplotlib.patches as mpatches
 import numpy as np
 import pandas as pd
 
-from ctlib import economics, params, plotting, report, variants
+from ctlib import economics, params, plotting, variants
 from ctlib.audit import ledger_number
 from ctlib.audit import variants as audit_variants
+from ctlib.book import report
 
 plotting.apply_style()
 p = params.reference(**overrides)

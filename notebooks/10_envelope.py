@@ -35,8 +35,9 @@ import matplotlib.colors as mcolors
 import numpy as np
 import pandas as pd
 
-from ctlib import economics, energy, envelope, params, plotting, report
+from ctlib import economics, energy, envelope, params, plotting
 from ctlib.audit import envelope as audit_envelope
+from ctlib.book import report
 
 plotting.apply_style()
 p = params.reference(**overrides)

@@ -30,8 +30,9 @@ check_reference = True
 # %% tags=["hide-input"]
 import pandas as pd
 
-from ctlib import audit, competitors, params, report
+from ctlib import audit, competitors, params
 from ctlib.audit import competitors as audit_competitors
+from ctlib.book import report
 
 p = params.reference(**overrides)
 check_reference = check_reference and not p.overrides()

@@ -35,12 +35,13 @@ check_reference = True
 import numpy as np
 import pandas as pd
 
-from ctlib import codesign_robustness as cr
-from ctlib import economics, plotting, report
+from ctlib import economics, plotting
 from ctlib import params as params_mod
 from ctlib.audit import codesign_robustness as audit_s4
 from ctlib.audit import ledger_number
+from ctlib.book import report
 from ctlib.physics import anchor, drafts
+from ctlib.verification.s4_codesign import model as cr
 
 plotting.apply_style()
 pd.set_option("display.max_colwidth", None)
@@ -428,7 +429,7 @@ report.format_table(
 #   for, {glue:text}`npv_grid_end:,.0f` EUR at the endpoint.
 #
 # The S7-derived per-auger capacities are computed by the p–y pile model of the S7 chapter
-# (`ctlib.pile.derived_auger_capacity_n`), not copied from the spec. Every claim of this
+# (`ctlib.verification.s7_pile.model.derived_auger_capacity_n`), not copied from the spec. Every claim of this
 # chapter is checked in the {ref}`audit <ch-audit>`.
 
 # %% tags=["hide-input"]

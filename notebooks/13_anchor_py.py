@@ -24,7 +24,7 @@
 # result with the paper's verification study S7.
 
 # %% tags=["parameters"]
-# Study knobs (papermill): shaft overrides (fields of ctlib.pile.Pile, e.g. {"embedment_m": 2.5});
+# Study knobs (papermill): shaft overrides (fields of ctlib.verification.s7_pile.model.Pile, e.g. {"embedment_m": 2.5});
 # the paper checks run only without them.
 overrides = {}
 check_reference = True
@@ -33,10 +33,12 @@ check_reference = True
 import numpy as np
 import pandas as pd
 
-from ctlib import audit, pile, plotting, report
+from ctlib import audit, plotting
 from ctlib.audit import pile as audit_pile
+from ctlib.book import report
 from ctlib.physics import anchor
 from ctlib.physics.motor import REFERENCE_P50_DRAFT_N, REFERENCE_P90_DRAFT_N
+from ctlib.verification.s7_pile import model as pile
 
 plotting.apply_style()
 pd.set_option("display.max_colwidth", None)

@@ -19,7 +19,7 @@
 # hitch, and a stone under the share barely moves it. The CableTract carriage weighs a few
 # hundred kilograms and hangs on a long cable, so the question is whether it can hold the
 # working depth at all when the soil pushes back. The study names this loop its largest open
-# engineering risk. This chapter answers in two steps with `ctlib.depth_control`: first a
+# engineering risk. This chapter answers in two steps with `ctlib.verification.s1_depth.model`: first a
 # lumped-mass model of the cable, checked against textbook limits, tells how much the cable
 # contributes to holding depth; then a reduced vertical model of the carriage, its gauge wheel
 # and a down-pressure actuator is run under three soil disturbances with two controllers and
@@ -40,10 +40,11 @@ import inspect
 import numpy as np
 import pandas as pd
 
-from ctlib import depth_control as dc
-from ctlib import params, plotting, report
+from ctlib import params, plotting
 from ctlib.audit import depth_control as audit_depth
 from ctlib.audit import ledger_number
+from ctlib.book import report
+from ctlib.verification.s1_depth import model as dc
 
 plotting.apply_style()
 pd.set_option("display.max_colwidth", None)

@@ -20,7 +20,7 @@
 # it whip back and how far must people stay away? How long does it last when it bends over the
 # drum and the sheave several times a round, and what does replacing it cost the farm each
 # year? And can wind set it into vibration? This chapter answers each with a short model
-# (`ctlib.cable_safety`) applied to the three ropes the physics chapter compares, all of the
+# (`ctlib.verification.s2_cable.model`) applied to the three ropes the physics chapter compares, all of the
 # same nominal diameter.
 
 # %% tags=["parameters"]
@@ -32,10 +32,11 @@ check_reference = True
 import numpy as np
 import pandas as pd
 
-from ctlib import audit, economics, params, plotting, report
-from ctlib import cable_safety as cs
+from ctlib import audit, economics, params, plotting
 from ctlib.audit import cable_safety as audit_cable_safety
+from ctlib.book import report
 from ctlib.physics import cables, catenary
+from ctlib.verification.s2_cable import model as cs
 
 plotting.apply_style()
 pd.set_option("display.max_colwidth", None)

@@ -25,7 +25,7 @@
 # look for is whether their *trends* agree and whether they bracket the D497 number.
 
 # %% tags=["parameters"]
-# Study knobs (papermill): DEM constants overriding ctlib.dem.DemConfig, and the bed seed;
+# Study knobs (papermill): DEM constants overriding ctlib.verification.s3_soil_tool.dem2d.DemConfig, and the bed seed;
 # paper checks run only with the defaults.
 overrides = {}
 seed = 20260413
@@ -37,8 +37,11 @@ from dataclasses import replace
 import numpy as np
 import pandas as pd
 
-from ctlib import audit, dem, params, plotting, report, wedge
+from ctlib import audit, params, plotting
 from ctlib.audit import dem as audit_dem
+from ctlib.book import report
+from ctlib.verification.s3_soil_tool import dem2d as dem
+from ctlib.verification.s3_soil_tool import wedge
 
 plotting.apply_style()
 pd.set_option("display.max_colwidth", None)
@@ -169,7 +172,7 @@ report.glue_many(
 # wedge disturbs is the tool's own $w d$ plus the two crescents.
 #
 # **The DEM.** The paper used a 3-D soft-sphere model with about
-# {glue:text}`paper_particles:,.0f` grains. No lightweight Python DEM exists, so `ctlib.dem` is
+# {glue:text}`paper_particles:,.0f` grains. No lightweight Python DEM exists, so `ctlib.verification.s3_soil_tool.dem2d` is
 # our own minimal one, and it is two-dimensional: a vertical slice along the direction of
 # travel, one metre thick, holding {glue:text}`n_particles` disks of radius
 # {glue:text}`r_min_mm:.1f`–{glue:text}`r_max_mm:.1f` mm in a bin

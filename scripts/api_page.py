@@ -15,7 +15,7 @@ import pkgutil
 import sys
 from pathlib import Path
 
-from ctlib.studies import write_atomic
+from ctlib.book.studies import write_atomic
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "book" / "api.md"
@@ -36,17 +36,20 @@ SECTIONS: tuple[tuple[str, tuple[str, ...]], ...] = (
         "Higher-fidelity verification studies",
         (
             "ctlib.verification",
-            "ctlib.codesign_robustness",
-            "ctlib.pile",
-            "ctlib.depth_control",
-            "ctlib.cable_safety",
-            "ctlib.wedge",
-            "ctlib.dem",
+            "ctlib.verification.s4_codesign.model",
+            "ctlib.verification.s7_pile.model",
+            "ctlib.verification.s1_depth.model",
+            "ctlib.verification.s2_cable.model",
+            "ctlib.verification.s3_soil_tool.wedge",
+            "ctlib.verification.s3_soil_tool.dem2d",
         ),
     ),
     ("Narrative pages and schematics", ("ctlib.schematics", "ctlib.narrative")),
     ("The claims audit", ("ctlib.audit",)),
-    ("Command line, studies and the book layer", ("ctlib.cli", "ctlib.studies", "ctlib.report")),
+    (
+        "Command line, studies and the book layer",
+        ("ctlib.cli", "ctlib.book.studies", "ctlib.book.report"),
+    ),
     (
         "Shared infrastructure",
         ("ctlib.errors", "ctlib.validation", "ctlib.data", "ctlib.plotting"),

@@ -17,7 +17,7 @@ import shutil
 import sys
 from pathlib import Path
 
-from ctlib.studies import write_atomic
+from ctlib.book.studies import write_atomic
 
 ROOT = Path(__file__).resolve().parents[1]
 CACHED = (".jupyter_cache", "jupyter_execute")

@@ -22,7 +22,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from ctlib.studies import write_atomic
+from ctlib.book.studies import write_atomic
 
 ROOT = Path(__file__).resolve().parents[1]
 PARTS = {"models": "Model chapters", "verification": "Higher-fidelity verification"}
@@ -141,7 +141,8 @@ check_reference = True
 # %% tags=["hide-input"]
 import numpy as np
 
-from ctlib import params, plotting, report
+from ctlib import params, plotting
+from ctlib.book import report
 from ctlib import {name} as model
 
 p = params.reference(**overrides)
@@ -168,7 +169,7 @@ report.headline(numbers)
 AUDIT = '''\
 """Claim checks of the chapter {title} (ledger rows {prefixes}).
 
-Write one check per owned row (see DEVELOPING.md, "The claims audit"); tests/test_audit.py
+Write one check per owned row (see DEVELOPING.md, "The claims audit"); tests/audit/test_audit.py
 fails until every row has exactly one.
 """
 

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import yaml
 
-from ctlib.studies import write_atomic
+from ctlib.book.studies import write_atomic
 
 ROOT = Path(__file__).resolve().parents[1]
 CROSS_CHAPTER = ["ref.ref", "ref.doc", "ref.numref", "ref.eq", "myst.xref_missing"]

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import yaml
 
-from ctlib.studies import write_atomic
+from ctlib.book.studies import write_atomic
 
 ROOT = Path(__file__).resolve().parents[1]
 START, END = "<!-- parts:start -->", "<!-- parts:end -->"

@@ -35,7 +35,8 @@ import numpy as np
 import pandas as pd
 from matplotlib.colors import Normalize
 
-from ctlib import params, plotting, report, screening
+from ctlib import params, plotting, screening
+from ctlib.book import report
 from ctlib.data import data_dir
 from ctlib.energy import analysis, battery, figures, pv, sites, tmy, weather, wind
 

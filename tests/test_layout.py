@@ -300,7 +300,7 @@ def test_planner_rejects_bad_geometry():
 
 
 def test_cli_prints_fields_and_budget(capsys):
-    from ctlib.__main__ import main
+    from ctlib.cli import main
 
     assert main(["layout", str(ROOT / "data/fields/farm_5field.geojson")]) == 0
     out = capsys.readouterr().out
@@ -310,7 +310,7 @@ def test_cli_prints_fields_and_budget(capsys):
 
 
 def test_cli_wgs84_and_errors(tmp_path, capsys):
-    from ctlib.layout_cli import main
+    from ctlib.cli.layout import main
 
     path = tmp_path / "farm.geojson"
     ring = [[30.0, 38.0], [30.002, 38.0], [30.002, 38.001], [30.0, 38.001], [30.0, 38.0]]

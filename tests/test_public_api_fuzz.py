@@ -44,9 +44,9 @@ import pytest
 EXCLUDED = (
     "ctlib.fields_io",
     "ctlib.energy.tmy",
-    "ctlib.studies",
-    "ctlib.energy.atlas",
-    "ctlib.layout_cli",
+    "ctlib.book.studies",
+    "ctlib.book.atlas",
+    "ctlib.cli.layout",
     "ctlib.__main__",
 )
 CASE_TIMEOUT_S = 10
@@ -390,8 +390,8 @@ if __name__ == "__main__":
 
 
 def test_nan_pid_gains_refused():
-    from ctlib import depth_control
     from ctlib.errors import ParameterError
+    from ctlib.verification.s1_depth import model as depth_control
 
     with pytest.raises(ParameterError, match="kp_n_per_m: got NaN"):
         depth_control.PIDGains(kp_n_per_m=float("nan"))

@@ -210,7 +210,7 @@ def test_bad_mode_rejected():
 
 
 def test_cli_evaluate(capsys):
-    from ctlib.__main__ import main
+    from ctlib.cli import main
 
     assert main(["evaluate", "span_m=75"]) == 0
     out = capsys.readouterr().out
@@ -260,7 +260,7 @@ def test_flags_in_frame_and_count():
 
 
 def test_cli_prints_units_and_flag_block(capsys):
-    from ctlib.__main__ import main
+    from ctlib.cli import main
 
     assert main(["evaluate", "span_m=10"]) == 0
     out = capsys.readouterr().out
@@ -277,7 +277,7 @@ def test_cli_prints_units_and_flag_block(capsys):
 
 
 def test_cli_never_pays_back_and_derived(capsys):
-    from ctlib.__main__ import main
+    from ctlib.cli import main
 
     assert main(["evaluate", "diesel_l_per_decare=0", "main_unit_eur=20000"]) == 0
     out = capsys.readouterr().out

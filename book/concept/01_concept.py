@@ -32,9 +32,10 @@ import logging
 
 import pandas as pd
 
-from ctlib import audit, params, plotting, report, schematics, soil
+from ctlib import audit, params, plotting, schematics, soil
 from ctlib.audit import compaction as audit_compaction
 from ctlib.audit import narrative as audit_narrative
+from ctlib.book import report
 from ctlib.energy import wind
 from ctlib.physics import anchor
 

@@ -31,8 +31,9 @@ import logging
 import numpy as np
 import pandas as pd
 
-from ctlib import audit, economics, narrative, params, report
+from ctlib import audit, economics, narrative, params
 from ctlib.audit import narrative as audit_narrative
+from ctlib.book import report
 from ctlib.energy import battery
 
 # The field corpus repairs a few invalid outlines with a logged note (see the layout chapter).

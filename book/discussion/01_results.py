@@ -31,10 +31,11 @@ import logging
 import numpy as np
 import pandas as pd
 
-from ctlib import audit, economics, envelope, lca, narrative, params, plotting, report, variants
+from ctlib import audit, economics, envelope, lca, narrative, params, plotting, variants
 from ctlib.audit import compaction as audit_compaction
 from ctlib.audit import energy as audit_energy
 from ctlib.audit import narrative as audit_narrative
+from ctlib.book import report
 from ctlib.energy import sites
 
 # The field corpus repairs a few invalid outlines with a logged note (see the layout chapter).

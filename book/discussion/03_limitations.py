@@ -30,8 +30,9 @@ import logging
 
 import pandas as pd
 
-from ctlib import audit, competitors, envelope, fields_io, narrative, params, report, uncertainty
+from ctlib import audit, competitors, envelope, fields_io, narrative, params, uncertainty
 from ctlib.audit import narrative as audit_narrative
+from ctlib.book import report
 from ctlib.physics import anchor
 
 # The field corpus repairs a few invalid outlines with a logged note (see the layout chapter).

@@ -30,9 +30,10 @@ import logging
 
 import pandas as pd
 
-from ctlib import narrative, params, report, soil
+from ctlib import narrative, params, soil
 from ctlib.audit import energy as audit_energy
 from ctlib.audit import narrative as audit_narrative
+from ctlib.book import report
 from ctlib.energy import sites
 from ctlib.physics import anchor
 

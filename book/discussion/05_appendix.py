@@ -34,8 +34,9 @@ import logging
 
 import pandas as pd
 
-from ctlib import audit, narrative, params, report, variants
+from ctlib import audit, narrative, params, variants
 from ctlib.audit import narrative as audit_narrative
+from ctlib.book import report
 
 # The field corpus repairs a few invalid outlines with a logged note (see the layout chapter).
 logging.getLogger("ctlib.fields_io").addHandler(logging.NullHandler())

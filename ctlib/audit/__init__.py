@@ -29,7 +29,7 @@ Every claim ends in one of four states, each meaning one thing:
     The claim carries nothing to compare (a recommendation, a statement about the original
     pipeline, data not bundled); the note says why in one line.
 
-The book's audit page renders :func:`audit_frame`; ``tests/test_audit.py`` asserts every check
+The book's audit page renders :func:`audit_frame`; ``tests/audit/test_audit.py`` asserts every check
 and that each chapter covers every ledger row of its prefixes.
 """
 

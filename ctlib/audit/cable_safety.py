@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from ctlib import cable_safety as cs
 from ctlib.audit import (
     ClaimCheck,
     diverges,
@@ -18,6 +17,7 @@ from ctlib.audit import (
     reproduced,
 )
 from ctlib.physics.cables import DESIGN_CABLE, cable
+from ctlib.verification.s2_cable import model as cs
 
 PREFIXES = ("s2_",)
 

@@ -10,13 +10,13 @@ from functools import cache
 
 import numpy as np
 
-from ctlib import codesign_robustness as cr
 from ctlib.audit import (
     ClaimCheck,
     input_value,
     reproduced,
 )
 from ctlib.physics import anchor, drafts
+from ctlib.verification.s4_codesign import model as cr
 
 PREFIXES = ("s4_",)
 IDS = ("dis_conv_energy", "dis_degraded_npv")

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import functools
 
-from ctlib import dem, wedge
 from ctlib.audit import (
     ClaimCheck,
     diverges,
@@ -12,6 +11,8 @@ from ctlib.audit import (
     part,
     reproduced,
 )
+from ctlib.verification.s3_soil_tool import dem2d as dem
+from ctlib.verification.s3_soil_tool import wedge
 
 PREFIXES = ("s3_",)
 

@@ -9,12 +9,12 @@ from functools import cache
 
 import numpy as np
 
-from ctlib import depth_control as dc
 from ctlib.audit import (
     ClaimCheck,
     input_value,
     reproduced,
 )
+from ctlib.verification.s1_depth import model as dc
 
 PREFIXES = ("s1_",)
 

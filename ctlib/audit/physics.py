@@ -186,7 +186,7 @@ def claim_checks() -> list[ClaimCheck]:
             "phys_invariant_tests",
             f"a count of the original test file; ctlib.physics.invariants ships "
             f"{len(inv)} analytic invariants ({int(inv['holds'].sum())} hold), run by "
-            "tests/test_physics_invariants.py: the spec's list of 22 without the Hetényi "
+            "tests/physics/test_invariants.py: the spec's list of 22 without the Hetényi "
             "limit (it belongs to the p–y anchor model of sec:v-s7) plus six more",
             ours=float(inv["holds"].sum()),
         )

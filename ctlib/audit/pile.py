@@ -1,11 +1,10 @@
 """Audit of the anchor p–y chapter (S7): single-pile capacities, group, working nominal.
 
-Owns the ledger rows ``s7_*`` (paper sec:v-s7). Values come from :mod:`ctlib.pile`.
+Owns the ledger rows ``s7_*`` (paper sec:v-s7). Values come from :mod:`ctlib.verification.s7_pile.model`.
 """
 
 from __future__ import annotations
 
-from ctlib import pile
 from ctlib.audit import (
     ClaimCheck,
     input_value,
@@ -15,6 +14,7 @@ from ctlib.audit import (
 )
 from ctlib.physics.anchor import ANCHOR_AUGERS
 from ctlib.physics.motor import REFERENCE_P90_DRAFT_N
+from ctlib.verification.s7_pile import model as pile
 
 PREFIXES = ("s7_",)
 
@@ -33,7 +33,7 @@ def claim_checks() -> list[ClaimCheck]:
             "s7_shaft",
             None,
             note="inputs: 73.0 mm shaft (5.51 mm wall), 2.0 m embedment, 25.4 mm IBC 2021 limit "
-            "(ctlib.pile.REFERENCE_PILE, DEFLECTION_LIMIT_M)",
+            "(ctlib.verification.s7_pile.model.REFERENCE_PILE, DEFLECTION_LIMIT_M)",
         ),
         reproduced(
             "s7_single_loose_free",
@@ -69,7 +69,7 @@ def claim_checks() -> list[ClaimCheck]:
         input_value(
             "s7_sf",
             None,
-            note="input: working safety factor 1.5 (ctlib.pile.WORKING_SAFETY_FACTOR)",
+            note="input: working safety factor 1.5 (ctlib.verification.s7_pile.model.WORKING_SAFETY_FACTOR)",
         ),
         reproduced(
             "s7_hetenyi",

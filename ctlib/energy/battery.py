@@ -1,7 +1,7 @@
 """Duty-cycle load and hourly battery dispatch (paper sec:pvwindbat; spec models §9).
 
 The hour loop is compiled with numba (``_hour_loop``); ``_dispatch_loop_numpy`` is the
-reference it must match bit for bit (tests/test_battery_kernel.py).
+reference it must match bit for bit (tests/energy/test_battery_kernel.py).
 
 The dispatch is vectorised across scenarios: the hourly net power may carry any number of
 trailing scenario axes (sites, PV areas, battery sizes, ...) and the battery capacity

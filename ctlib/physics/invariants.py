@@ -3,7 +3,7 @@
 The paper verifies its cable and drivetrain models against 22 analytic invariants (sag
 monotonicity, Hooke's law, energy conservation on the regen leg, ...). Each invariant here
 is a function that evaluates the ctlib models on a grid of inputs and returns whether the
-invariant holds; ``tests/test_physics_invariants.py`` runs them all and the audit counts
+invariant holds; ``tests/physics/test_invariants.py`` runs them all and the audit counts
 them. The spec's list (models §25) is covered except the Hetényi beam-on-elastic-foundation
 limit, which belongs to the nonlinear p–y anchor model of sec:v-s7; a few invariants are
 added (catenary shape, arc-length quadrature, inverse solver, kinetic energy).

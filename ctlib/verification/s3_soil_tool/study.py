@@ -25,9 +25,10 @@ import numpy as np
 import pandas as pd
 from numpy.typing import NDArray
 
-from ctlib import dem, validation, wedge
+from ctlib import validation
 from ctlib.errors import ParameterError
-from ctlib.verification.s3_soil_tool import engine
+from ctlib.verification.s3_soil_tool import dem2d as dem
+from ctlib.verification.s3_soil_tool import engine, wedge
 
 __all__ = [
     "DEFAULT_SEED",

@@ -1,4 +1,4 @@
-"""Tests of the notebook helpers (ctlib.report)."""
+"""Tests of the notebook helpers (ctlib.book.report)."""
 
 from __future__ import annotations
 
@@ -6,7 +6,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from ctlib import report
+from ctlib.book import report
 
 
 def test_frame_to_markdown_escapes_markup_and_aligns_numbers():
@@ -35,7 +35,7 @@ def test_format_table_and_headline():
 
 
 def test_glued_floats_rounded_to_stated_precision():
-    from ctlib import report
+    from ctlib.book import report
 
     assert report.GLUE_SIGNIFICANT_DIGITS == 10
     assert report.round_significant(889.4608894608896) == 889.4608895
@@ -46,7 +46,7 @@ def test_glued_floats_rounded_to_stated_precision():
 def test_off_reference_table_fixed_precision():
     import pandas as pd
 
-    from ctlib import report
+    from ctlib.book import report
 
     t = report.off_reference_table(
         pd.DataFrame({"span_m": [30.0, 80.0], "name": ["a", "b"]}),

@@ -7,11 +7,11 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from ctlib import codesign_robustness as cr
 from ctlib import economics, params, screening
 from ctlib.audit import codesign_robustness as audit_s4
 from ctlib.errors import ParameterError
 from ctlib.physics import anchor
+from ctlib.verification.s4_codesign import model as cr
 
 
 @pytest.fixture(scope="module")

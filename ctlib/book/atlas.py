@@ -2,37 +2,34 @@
 
 ``studies/site_atlas.yaml`` lists the sites (a ``data/sites.csv`` row or a typical-year
 file each); ``studies/site_report.py`` is the page template. ``build_atlas`` runs the
-study matrix with papermill (through ``ctlib.studies``) and writes each executed notebook,
+study matrix with papermill (through ``ctlib.book.studies``) and writes each executed notebook,
 titled with its site's name and labelled ``atlas-<site>``, into the book's atlas folder
 (git-ignored, rebuilt by ``make atlas`` before every ``make book``). The book renders these
 notebooks without executing them again.
 
 Command line::
 
-    python -m ctlib.energy.atlas studies/site_atlas.yaml --out book/atlas/generated
+    python -m ctlib atlas studies/site_atlas.yaml --out book/atlas/generated
 """
 
 from __future__ import annotations
 
-import argparse
 import json
 import os
 import re
 import shutil
-import sys
 import tempfile
-from collections.abc import Sequence
 from datetime import UTC, datetime
 from pathlib import Path
 
+from ctlib.book.studies import RUN_MANIFEST, _nb_text, provenance, read_manifest, write_atomic
 from ctlib.errors import DataFileError
-from ctlib.studies import RUN_MANIFEST, _nb_text, provenance, read_manifest, write_atomic
 
 __all__ = ["ATLAS_STUDY", "build_atlas", "title_page"]
 
 ATLAS_STUDY = "studies/site_atlas.yaml"
 #: ``tool`` of the atlas's manifest in its output folder.
-TOOL = "ctlib.energy.atlas"
+TOOL = "ctlib.book.atlas"
 _TITLE = re.compile(r"^# Site report[ \t]*$", re.MULTILINE)
 
 
@@ -48,7 +45,7 @@ def title_page(executed: str | Path, out: str | Path) -> Path:
     """
     import nbformat
 
-    from ctlib.studies import glued_values
+    from ctlib.book.studies import glued_values
 
     values = glued_values(executed)
     if "site_id" not in values or "site_name" not in values:
@@ -105,7 +102,7 @@ def build_atlas(
 
     Nothing in ``out_dir`` changes until every page has executed and been titled: the pages
     are built in a staging folder beside it and then renamed into place. ``out_dir`` holds a
-    manifest (``run.json``, tool ``ctlib.energy.atlas``) listing the pages the atlas wrote; a
+    manifest (``run.json``, tool ``ctlib.book.atlas``) listing the pages the atlas wrote; a
     rerun replaces those and deletes those of sites no longer in the matrix, and never
     touches any other file. So rerunning into the atlas's own output (``make atlas``) needs
     no ``force``; ``force`` is needed only where a new page would overwrite a file the atlas
@@ -115,10 +112,10 @@ def build_atlas(
     ------
     DataFileError
         Bad study file, or a page name taken by a foreign file without ``force``.
-    ctlib.studies.StudyRunError
+    ctlib.book.studies.StudyRunError
         A site report failed (``out_dir`` is left as it was).
     """
-    from ctlib.studies import load_study_file, run_studies
+    from ctlib.book.studies import load_study_file, run_studies
 
     study_file = Path(study_file)
     out_dir, work_dir = Path(out_dir), Path(work_dir)
@@ -142,7 +139,7 @@ def build_atlas(
             f"--out {out_dir}: its {RUN_MANIFEST} is not an atlas manifest; pass --force or "
             "choose another --out"
         )
-    work_force = force or _owned(work_dir, "ctlib.studies", {study_file.stem, "headlines.csv"})
+    work_force = force or _owned(work_dir, "ctlib.book.studies", {study_file.stem, "headlines.csv"})
     run_studies([study_file], work_dir, force=work_force)
     executed_dir = work_dir / study_file.stem
     out_dir.parent.mkdir(parents=True, exist_ok=True)
@@ -172,25 +169,3 @@ def build_atlas(
     pages = [out_dir / n for n in names]
     print(f"[atlas] {len(pages)} site pages -> {out_dir}", flush=True)
     return pages
-
-
-def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of ``python -m ctlib.energy.atlas``; returns the exit status."""
-    parser = argparse.ArgumentParser(prog="python -m ctlib.energy.atlas")
-    parser.add_argument("study_file", nargs="?", default=ATLAS_STUDY)
-    parser.add_argument("--out", default="book/atlas/generated")
-    parser.add_argument("--work", default="_build/atlas")
-    parser.add_argument(
-        "--force",
-        action="store_true",
-        help="overwrite files in --out / --work that the atlas did not write",
-    )
-    args = parser.parse_args(sys.argv[1:] if argv is None else argv)
-    build_atlas(args.study_file, args.out, args.work, force=args.force)
-    return 0
-
-
-if __name__ == "__main__":
-    from ctlib.__main__ import run_cli
-
-    raise SystemExit(run_cli(main, "python -m ctlib.energy.atlas"))

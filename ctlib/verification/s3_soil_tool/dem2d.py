@@ -38,9 +38,10 @@ import pandas as pd
 from numpy.typing import NDArray
 from scipy.spatial import cKDTree
 
-from ctlib import validation, wedge
+from ctlib import validation
 from ctlib.constants import GRAVITY_M_S2
 from ctlib.errors import ParameterError
+from ctlib.verification.s3_soil_tool import wedge
 
 __all__ = [
     "DEEP_WIDE",
@@ -644,7 +645,7 @@ def lab_sweep(config: DemConfig | None = None, seed: int = DEFAULT_SEED) -> pd.D
 
     Five DEM passes (three depths at the configuration's friction, two more frictions at
     4 cm); each width is the plane-strain scaling of the pass at its depth. The wedge columns
-    are :func:`ctlib.wedge.draft_n` for the same tool, cohesionless and with the field
+    are :func:`ctlib.verification.s3_soil_tool.wedge.draft_n` for the same tool, cohesionless and with the field
     cohesion.
 
     Returns

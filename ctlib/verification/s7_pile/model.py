@@ -818,7 +818,7 @@ def derived_auger_capacity_n(soil: str = "loose") -> float:
 
     Examples
     --------
-    >>> from ctlib import pile
+    >>> from ctlib.verification.s7_pile import model as pile
     >>> round(pile.derived_auger_capacity_n("loose")), round(pile.derived_auger_capacity_n("medium_dense"))
     (1626, 2262)
     """

@@ -9,10 +9,10 @@ from pathlib import Path
 
 import pytest
 
-from ctlib.__main__ import main, one_line, run_cli
+from ctlib.cli import main, one_line, run_cli
 from ctlib.errors import DataFileError
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 FARM = ROOT / "data/fields/farm_5field.geojson"
 
 

@@ -7,8 +7,8 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from ctlib import dem
 from ctlib.errors import ParameterError
+from ctlib.verification.s3_soil_tool import dem2d as dem
 
 # A tiny, short bed keeps the tests fast; the chapter runs the default configuration.
 TINY = dem.DemConfig(

@@ -221,7 +221,7 @@ def test_bad_pv_model_raises(konya, bad):
 @pytest.mark.parametrize("fmt", ["epw", "pvgis_json"])
 def test_file_weather_uses_the_files_location(tmp_path, konya, fmt):
     """A year read by ctlib.energy.tmy gets pvlib's sun at the file's location."""
-    from test_energy_tmy import write_epw, write_pvgis_json
+    from weather_files import write_epw, write_pvgis_json
 
     from ctlib.energy import tmy
 

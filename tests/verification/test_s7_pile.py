@@ -1,4 +1,4 @@
-"""Nonlinear p–y model of the Anchor's helical augers (ctlib.pile; paper sec:v-s7, spec §21)."""
+"""Nonlinear p–y model of the Anchor's helical augers (ctlib.verification.s7_pile.model; paper sec:v-s7, spec §21)."""
 
 from __future__ import annotations
 
@@ -11,10 +11,10 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from ctlib import pile
 from ctlib.errors import DataFileError, ParameterError
 from ctlib.physics import anchor
 from ctlib.physics.motor import REFERENCE_P90_DRAFT_N
+from ctlib.verification.s7_pile import model as pile
 
 CACHED = (pile._soils, pile._single_capacities, pile._nonlinear_eff)
 

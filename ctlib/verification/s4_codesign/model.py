@@ -25,7 +25,7 @@ paper's "0.60x shortfall" is f = 0.60, i.e. 3180 N.
 
 The S7 per-auger working capacities (free-head p-y capacity at 25.4 mm x group efficiency 0.5 /
 SF 1.5; spec models §21, decision D-20) come from the S7 chapter,
-:func:`ctlib.pile.derived_auger_capacity_n`: about 1626 N in loose and 2262 N in medium-dense
+:func:`ctlib.verification.s7_pile.model.derived_auger_capacity_n`: about 1626 N in loose and 2262 N in medium-dense
 sand. They are solved once per process (cached, about 2 s).
 """
 
@@ -38,12 +38,13 @@ import numpy as np
 import pandas as pd
 from numpy.typing import ArrayLike, NDArray
 
-from ctlib import economics, pile, screening
+from ctlib import economics, screening
 from ctlib.constants import DECARES_PER_HA, WH_PER_KWH
 from ctlib.errors import ParameterError
 from ctlib.params import ReferenceParams, reference
 from ctlib.physics import anchor, cables, tension
 from ctlib.validation import as_scalar, check_in_range, check_positive, guard_params
+from ctlib.verification.s7_pile import model as pile
 
 __all__ = [
     "CAPACITY_COLORS",
@@ -104,7 +105,7 @@ def default_capacities_n() -> dict[str, float]:
 
     Khand (2024) 400 N loose sand and Magnum (2024) 2000 N medium-dense sand from
     ``data/anchor_capacity.csv``; the S7-derived capacities ``s7_loose`` (about 1626 N) and
-    ``s7_medium_dense`` (about 2262 N) from :func:`ctlib.pile.derived_auger_capacity_n`.
+    ``s7_medium_dense`` (about 2262 N) from :func:`ctlib.verification.s7_pile.model.derived_auger_capacity_n`.
     """
     return dict(_default_capacities_n())
 

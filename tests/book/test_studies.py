@@ -1,4 +1,4 @@
-"""Tests of the notebook/study runner (ctlib.studies)."""
+"""Tests of the notebook/study runner (ctlib.book.studies)."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ import textwrap
 import pandas as pd
 import pytest
 
-from ctlib import studies
+from ctlib.book import studies
 from ctlib.errors import DataFileError
 
 NOTEBOOK = textwrap.dedent(
@@ -17,7 +17,8 @@ NOTEBOOK = textwrap.dedent(
     check_reference = True
 
     # %%
-    from ctlib import params, report, screening
+    from ctlib import params, screening
+    from ctlib.book import report
 
     p = params.reference(**overrides)
     r = screening.evaluate(p)
@@ -57,7 +58,7 @@ def test_missing_notebook_is_a_clear_error(tmp_path):
 def test_bundled_study_files_are_valid():
     from pathlib import Path
 
-    files = sorted(Path(__file__).resolve().parents[1].glob("studies/*.yaml"))
+    files = sorted(Path(__file__).resolve().parents[2].glob("studies/*.yaml"))
     assert files
     for f in files:
         spec = studies.load_study_file(f)
@@ -106,7 +107,7 @@ SLEEPY = textwrap.dedent(
     import time
     from pathlib import Path
 
-    from ctlib import report
+    from ctlib.book import report
 
     if pid_file:
         Path(pid_file).write_text(str(os.getpid()))
@@ -152,7 +153,7 @@ def _start_run(tmp_path, out, *extra):
         f"- name: stuck\n  parameters: {{sleep_s: 300, pid_file: '{pid_file}'}}\n",
     )
     proc = subprocess.Popen(
-        [sys.executable, "-m", "ctlib.studies", str(matrix), "--out", str(out), *extra],
+        [sys.executable, "-m", "ctlib", "studies", str(matrix), "--out", str(out), *extra],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
@@ -188,7 +189,14 @@ def test_sigkill_midway_leaves_an_incomplete_folder_and_no_kernel(tmp_path):
     assert manifest["partials"] == ["matrix/.stuck.partial.ipynb"]
     # a rerun into the folder refuses, in one line, unless --force
     again = subprocess.run(
-        [sys.executable, "-m", "ctlib.studies", str(tmp_path / "matrix.yaml"), "--out", str(out)],
+        [
+            sys.executable,
+            "-m",
+            "ctlib.book.studies",
+            str(tmp_path / "matrix.yaml"),
+            "--out",
+            str(out),
+        ],
         capture_output=True,
         text=True,
         timeout=60,
@@ -207,7 +215,7 @@ def test_sigterm_and_sigint_mark_the_run_interrupted_and_stop_the_kernel(tmp_pat
     os.kill(proc.pid, sig)
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == code, err
-    assert err.strip().splitlines()[-1].startswith("python -m ctlib.studies: interrupted")
+    assert err.strip().splitlines()[-1].startswith("python -m ctlib studies: interrupted")
     assert "Traceback" not in err
     assert _wait(lambda: not _alive(kernel), 10), "kernel still running"
     manifest = json.loads((out / "run.json").read_text())
@@ -243,7 +251,7 @@ def test_rerun_refused_unless_force_and_force_keeps_foreign_files(tmp_path):
     assert manifest["outputs"] == ["matrix/a.ipynb", "matrix/b.ipynb", "headlines.csv"]
     assert manifest["parameters"]["study_files"] == [str(matrix)]
     assert manifest["started_utc"] <= manifest["ended_utc"]
-    with pytest.raises(DataFileError, match=r"holds a complete run of ctlib.studies.*--force"):
+    with pytest.raises(DataFileError, match=r"holds a complete run of ctlib.book.studies.*--force"):
         studies.run_studies([matrix], out)
     (out / "mine.txt").write_text("my notes")
     (out / "matrix" / "mine.ipynb").write_text("{}")
@@ -290,14 +298,14 @@ def test_bad_study_files_are_one_line_errors(tmp_path, text, match):
         studies.load_study_file(path)
     assert "\n" not in str(info.value)
     cli = subprocess.run(
-        [sys.executable, "-m", "ctlib.studies", str(path), "--out", str(tmp_path / "o")],
+        [sys.executable, "-m", "ctlib", "studies", str(path), "--out", str(tmp_path / "o")],
         capture_output=True,
         text=True,
         timeout=60,
     )
     assert cli.returncode == 1 and cli.stderr.count("\n") == 1 and "Traceback" not in cli.stderr
     debug = subprocess.run(
-        [sys.executable, "-m", "ctlib.studies", str(path), "--debug"],
+        [sys.executable, "-m", "ctlib", "studies", str(path), "--debug"],
         capture_output=True,
         text=True,
         timeout=60,

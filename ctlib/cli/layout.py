@@ -18,8 +18,8 @@ import numpy as np
 import pandas as pd
 
 from ctlib import fields_io, layout, params
+from ctlib.book.studies import write_atomic
 from ctlib.errors import DataFileError, ParameterError
-from ctlib.studies import write_atomic
 
 
 def _legs(text: str | None) -> list[float] | None:

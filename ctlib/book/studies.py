@@ -2,9 +2,9 @@
 
 Command line (used by the Makefile)::
 
-    python -m ctlib.studies execute notebooks/01_reference_design.py --out _build/nb
-    python -m ctlib.studies baseline notebooks/01_reference_design.py
-    python -m ctlib.studies studies/reference_design.yaml --out _build/studies [--force]
+    python -m ctlib studies execute notebooks/01_reference_design.py --out _build/nb
+    python -m ctlib studies baseline notebooks/01_reference_design.py
+    python -m ctlib studies studies/reference_design.yaml --out _build/studies [--force]
 
 A study file declares a notebook and a list of named parameter sets::
 
@@ -44,7 +44,6 @@ A run loses nothing and leaves nothing that looks complete when it is not:
 
 from __future__ import annotations
 
-import argparse
 import ast
 import contextlib
 import json
@@ -55,7 +54,7 @@ import subprocess
 import sys
 import tempfile
 import time
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable
 from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
@@ -535,10 +534,13 @@ def run_studies(
     out_dir = Path(out_dir)
     files = [Path(f) for f in files]
     plan = _plan(files)
-    prepare_run_folder(out_dir, force, "ctlib.studies")
+    prepare_run_folder(out_dir, force, "ctlib.book.studies")
     out_dir.mkdir(parents=True, exist_ok=True)
     manifest = _Manifest(
-        out_dir, "ctlib.studies", {"study_files": [str(f) for f in files], "force": force}, plan
+        out_dir,
+        "ctlib.book.studies",
+        {"study_files": [str(f) for f in files], "force": force},
+        plan,
     )
     rows, failures = [], []
 
@@ -631,35 +633,3 @@ def _main_thread() -> bool:
     import threading
 
     return threading.current_thread() is threading.main_thread()
-
-
-def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of ``python -m ctlib.studies``; returns the exit status."""
-    argv = list(sys.argv[1:] if argv is None else argv)
-    if argv and argv[0] in ("execute", "baseline"):
-        cmd, rest = argv[0], argv[1:]
-        parser = argparse.ArgumentParser(prog=f"python -m ctlib.studies {cmd}")
-        parser.add_argument("notebooks", nargs="+")
-        parser.add_argument("--out", default="_build/nb")
-        args = parser.parse_args(rest)
-        for nb in args.notebooks:
-            done = baseline(nb) if cmd == "baseline" else execute(nb, args.out)
-            print(f"[{cmd}] {nb} -> {done}", flush=True)
-        return 0
-    parser = argparse.ArgumentParser(prog="python -m ctlib.studies")
-    parser.add_argument("files", nargs="+", help="study matrices (YAML)")
-    parser.add_argument("--out", default="_build/studies")
-    parser.add_argument(
-        "--force",
-        action="store_true",
-        help="rerun into an --out folder that already holds a run (replaces that run's files)",
-    )
-    args = parser.parse_args(argv)
-    run_studies(args.files, args.out, force=args.force)
-    return 0
-
-
-if __name__ == "__main__":
-    from ctlib.__main__ import run_cli
-
-    raise SystemExit(run_cli(main, "python -m ctlib.studies"))

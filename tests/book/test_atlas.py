@@ -7,11 +7,11 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from ctlib import studies
-from ctlib.energy import atlas, sites
+from ctlib.book import atlas, studies
+from ctlib.energy import sites
 from ctlib.errors import DataFileError
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def test_atlas_matrix_lists_every_bundled_site():
@@ -66,7 +66,7 @@ def test_title_page_rejects_other_notebooks(tmp_path):
 @pytest.mark.slow
 def test_site_report_runs_on_a_typical_year_file(tmp_path):
     """A user's own site: the template executed on an EPW file the test writes."""
-    from test_energy_tmy import write_epw
+    from weather_files import write_epw
 
     from ctlib.energy import weather
 
@@ -100,7 +100,7 @@ site = "x"
 fail = False
 
 # %%
-from ctlib import report
+from ctlib.book import report
 
 if fail:
     raise RuntimeError("site report failed on purpose")
@@ -161,13 +161,13 @@ def test_atlas_cli_failure_is_one_line(tmp_path):
     bad = tmp_path / "atlas.yaml"
     bad.write_text("notebook: nope.py\nstudies:\n  - name: ../x\n")
     run = subprocess.run(
-        [sys.executable, "-m", "ctlib.energy.atlas", str(bad), "--out", str(tmp_path / "o")],
+        [sys.executable, "-m", "ctlib", "atlas", str(bad), "--out", str(tmp_path / "o")],
         capture_output=True,
         text=True,
         timeout=60,
     )
     assert run.returncode == 1 and "Traceback" not in run.stderr
-    assert run.stderr.startswith("python -m ctlib.energy.atlas: error: ")
+    assert run.stderr.startswith("ctlib atlas: error: ")
     assert "not a safe file name" in run.stderr and run.stderr.count("\n") == 1
 
 

@@ -1,4 +1,4 @@
-"""Tests of ctlib.cable_safety (S2: snap-back, fatigue, replacement, aeroelastic checks)."""
+"""Tests of ctlib.verification.s2_cable.model (S2: snap-back, fatigue, replacement, aeroelastic checks)."""
 
 from __future__ import annotations
 
@@ -7,10 +7,10 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from ctlib import cable_safety as cs
 from ctlib import economics
 from ctlib.errors import ParameterError
 from ctlib.physics.cables import DESIGN_CABLE, GRAVITY_M_S2, cable, cable_ids
+from ctlib.verification.s2_cable import model as cs
 
 STEEL = "steel_6x19_iwrc_8mm"
 SPECTRA = "uhmwpe_spectra_8mm"

@@ -7,8 +7,8 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from ctlib import wedge
 from ctlib.errors import ParameterError
+from ctlib.verification.s3_soil_tool import wedge
 
 
 def test_zero_depth_gives_zero_draft() -> None:

@@ -1,4 +1,4 @@
-"""Tests of ctlib.depth_control (S1, paper sec:v-s1, spec models §22)."""
+"""Tests of ctlib.verification.s1_depth.model (S1, paper sec:v-s1, spec models §22)."""
 
 from __future__ import annotations
 
@@ -7,8 +7,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from ctlib import depth_control as dc
 from ctlib.errors import ParameterError
+from ctlib.verification.s1_depth import model as dc
 
 # --- cable checks -------------------------------------------------------------------------
 

@@ -1,0 +1,1 @@
+"""S2: cable safety, fatigue and replacement economics (the model is in ``model``)."""

@@ -1,0 +1,1 @@
+"""S7: helical-pile anchor capacity (the model is in ``model``)."""
