@@ -72,7 +72,13 @@ from numpy.typing import ArrayLike, NDArray
 from ctlib.constants import HA_PER_DECARE, WH_PER_KWH
 from ctlib.data import read_table
 from ctlib.errors import DataFileError, ParameterError
-from ctlib.params import DERIVED, ReferenceParams, reference, specs
+from ctlib.params import (
+    DERIVED,
+    ReferenceParams,
+    diesel_fuel_eur_per_decare,
+    reference,
+    specs,
+)
 from ctlib.validation import (
     as_float_array,
     check_finite,
@@ -423,7 +429,7 @@ def annual_cash_flow(
     frame = _frame(frame)  # type: ignore[assignment]
     p = params
     grid = _grid(grid_kwh_per_yr)
-    fuel = p.diesel_l_per_decare / HA_PER_DECARE * p.farm_area_ha_per_yr * p.diesel_price_eur_l
+    fuel = diesel_fuel_eur_per_decare(p) / HA_PER_DECARE * p.farm_area_ha_per_yr
     maint_d = p.diesel_maintenance_frac * p.diesel_tractor_eur
     if frame == "additive" and not additive_keeps_diesel_maintenance:
         maint_d = 0.0 * maint_d
@@ -565,9 +571,8 @@ def breakeven_farm_area_ha_per_yr(
         additive_keeps_diesel_maintenance=additive_keeps_diesel_maintenance,
     )
     slope = (
-        p.diesel_l_per_decare
+        diesel_fuel_eur_per_decare(p)
         / HA_PER_DECARE
-        * p.diesel_price_eur_l
         * annuity_factor(p.discount_rate, p.horizon_yr)
     )
     slope, npv, area = np.broadcast_arrays(slope, npv, np.asarray(p.farm_area_ha_per_yr, float))
@@ -628,7 +633,7 @@ def farm_area_for_payback_ha_per_yr(
         frame=frame,
         additive_keeps_diesel_maintenance=additive_keeps_diesel_maintenance,
     )
-    per_ha = p.diesel_l_per_decare / HA_PER_DECARE * p.diesel_price_eur_l
+    per_ha = diesel_fuel_eur_per_decare(p) / HA_PER_DECARE
     per_ha, saving_needed, net, area = np.broadcast_arrays(
         np.asarray(per_ha, dtype=float),
         saving_needed,
@@ -668,7 +673,7 @@ def diesel_lcoe_eur_per_ha(params: ReferenceParams) -> Array:
     ``(C_D CRF + f_D C_D + L_ha A p_d) / A`` = 250.4 EUR/ha at the reference (D-52). [EUR/ha]"""
     p = params
     crf = capital_recovery_factor(p.discount_rate, p.horizon_yr)
-    fuel = p.diesel_l_per_decare / HA_PER_DECARE * p.farm_area_ha_per_yr * p.diesel_price_eur_l
+    fuel = diesel_fuel_eur_per_decare(p) / HA_PER_DECARE * p.farm_area_ha_per_yr
     annual = p.diesel_tractor_eur * crf + p.diesel_maintenance_frac * p.diesel_tractor_eur + fuel
     return np.broadcast_to(annual / p.farm_area_ha_per_yr, p.shape)
 

@@ -56,6 +56,7 @@ __all__ = [
     "ParamSpec",
     "ReferenceParams",
     "derived_names",
+    "diesel_fuel_eur_per_decare",
     "reference",
     "spec_table",
     "specs",
@@ -583,6 +584,18 @@ def reference(*, pin: Iterable[str] = (), **overrides: Any) -> ReferenceParams:
     """
     values: dict[str, Any] = {k: s.value for k, s in _load_specs().items()}
     return _build(values, overrides, _check_pin(pin))
+
+
+def diesel_fuel_eur_per_decare(p: ReferenceParams) -> FloatLike:
+    """Fuel cost of the diesel tractor per decare worked, the one definition of it.
+
+    .. math:: c_f = q_d \\, p_d
+
+    with :math:`q_d` = ``diesel_l_per_decare`` [L/dec] and :math:`p_d` = ``diesel_price_eur_l``
+    [EUR/L]. Returns EUR/dec (arrays broadcast). The screening saving, the cash flow, the
+    break-even area and the conventional cost per hectare all start from it.
+    """
+    return p.diesel_l_per_decare * p.diesel_price_eur_l
 
 
 def spec_table(group: str | None = None) -> pd.DataFrame:

@@ -36,7 +36,7 @@ from numpy.typing import NDArray
 
 from ctlib.constants import KMH_PER_MS, M2_PER_DECARE, SECONDS_PER_HOUR
 from ctlib.errors import ParameterError
-from ctlib.params import ReferenceParams
+from ctlib.params import ReferenceParams, diesel_fuel_eur_per_decare
 from ctlib.physics import cables, tension
 from ctlib.validation import check_params
 
@@ -388,7 +388,7 @@ def evaluate(
     time_feasible = time_ok & (v_op * KMH_PER_MS <= p.speed_max_kmh)
 
     dec_year = dec_energy * p.op_days_per_year
-    fuel_per_dec_eur = p.diesel_l_per_decare * p.diesel_price_eur_l
+    fuel_per_dec_eur = diesel_fuel_eur_per_decare(p)
     with np.errstate(invalid="ignore"):
         fuel_sav = np.where(fuel_per_dec_eur > 0.0, dec_year * fuel_per_dec_eur, 0.0)
     to_recover_eur = p.capex_eur * (1.0 + p.sales_margin_pct / 100.0)

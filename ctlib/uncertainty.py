@@ -38,6 +38,7 @@ from ctlib import params, screening
 from ctlib.data import read_table
 from ctlib.errors import DataFileError, ParameterError
 from ctlib.params import ReferenceParams
+from ctlib.rng import generator
 from ctlib.screening import ScreeningResult
 
 __all__ = [
@@ -125,17 +126,6 @@ def _target(key: str) -> Target:
     if key not in TARGETS:
         raise ParameterError(f"target: got {key!r}; allowed values are {sorted(TARGETS)}")
     return TARGETS[key]
-
-
-def _rng(seed: Seed) -> np.random.Generator:
-    """A Generator from an int seed (fresh) or the Generator itself (consumed)."""
-    if isinstance(seed, np.random.Generator):
-        return seed
-    if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or seed < 0:
-        raise ParameterError(
-            f"seed: got {seed!r}; expected a non-negative int or a numpy.random.Generator"
-        )
-    return np.random.default_rng(int(seed))
 
 
 def _check_count(name: str, n: Any, minimum: int = 2) -> int:
@@ -256,7 +246,7 @@ class UncertainProblem:
         table's order (the spec's draw order, so the sample is bit-reproducible).
         """
         n = _check_count("n", n)
-        rng = _rng(seed)
+        rng = generator(seed)
         # D columns, each one vectorised draw of n values (the order fixes the stream).
         return np.column_stack(
             [rng.uniform(lo, hi, n) for lo, hi in zip(self.lower, self.upper, strict=True)]
@@ -562,7 +552,7 @@ def sobol_analysis(
     keys = [_target(t).key for t in targets]
     if not keys:
         raise ParameterError("targets: need at least one target")
-    _rng(seed)  # validates the seed
+    generator(seed)  # validates the seed
     x = sobol_sample.sample(pr.salib(), n_base, calc_second_order=True, scramble=True, seed=seed)
     res = pr.evaluate(x, base, throughput_mode)
     indices = {}
@@ -576,7 +566,7 @@ def sobol_analysis(
             calc_second_order=True,
             num_resamples=num_resamples,
             conf_level=conf_level,
-            seed=_rng(seed) if not isinstance(seed, np.random.Generator) else seed,
+            seed=generator(seed) if not isinstance(seed, np.random.Generator) else seed,
         )
         indices[key] = pd.DataFrame(
             {

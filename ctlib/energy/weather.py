@@ -20,6 +20,7 @@ from scipy.special import gamma
 
 from ctlib.energy.sites import Site, load_site
 from ctlib.errors import ParameterError
+from ctlib.rng import generator
 from ctlib.validation import check_in_range
 
 __all__ = [
@@ -139,14 +140,6 @@ def haurwitz_ghi_w_m2(cos_z: ArrayLike) -> NDArray[np.float64]:
     return np.where(cz > 0, 1098.0 * safe * np.exp(-0.057 / safe), 0.0)
 
 
-def _generator(seed: int | np.random.Generator) -> np.random.Generator:
-    if isinstance(seed, np.random.Generator):
-        return seed
-    if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or seed < 0:
-        raise ParameterError(f"seed: expected a non-negative int or a Generator, got {seed!r}")
-    return np.random.default_rng(int(seed))
-
-
 def synthesise(site: Site, seed: int | np.random.Generator | None = None) -> Weather:
     """Synthesise the hourly year of ``site`` (paper sec:synth; spec models §8).
 
@@ -163,7 +156,7 @@ def synthesise(site: Site, seed: int | np.random.Generator | None = None) -> Wea
         The 8 760-hour year. Draw order: the whole-year cloud vector first, then the wind
         vector (D-18), so a given seed gives bit-identical series.
     """
-    rng = _generator(site.seed if seed is None else seed)
+    rng = generator(site.seed if seed is None else seed)
     day, hour, month = calendar()
     cz = cos_zenith(site.lat_deg, day, hour)
     cloud = 2.0 * rng.beta(4.0, 4.0, size=HOURS_PER_YEAR)
@@ -213,7 +206,7 @@ def clear_sky_clipping_share(site: Site, seed: int | np.random.Generator | None 
     upper tail of the cloud factor, most where the clearness index is high, which is why the
     synthesised year falls below ``Σ Kt·G_ET`` at clear sites.
     """
-    rng = _generator(site.seed if seed is None else seed)
+    rng = generator(site.seed if seed is None else seed)
     day, hour, month = calendar()
     cz = cos_zenith(site.lat_deg, day, hour)
     cloud = 2.0 * rng.beta(4.0, 4.0, size=HOURS_PER_YEAR)

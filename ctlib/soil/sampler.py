@@ -27,6 +27,7 @@ import pandas as pd
 from numpy.typing import NDArray
 
 from ctlib.errors import ParameterError
+from ctlib.rng import generator
 from ctlib.soil.draft import MAX_SPEED_KMH, d497_draft_n, moisture_factor
 from ctlib.soil.library import LIBRARIES, codesigned, implement, pairs, texture_factor
 from ctlib.validation import check_in_range
@@ -155,16 +156,6 @@ class DraftSamples:
         )
 
 
-def _generator(seed: int | np.random.Generator) -> np.random.Generator:
-    if isinstance(seed, np.random.Generator):
-        return seed
-    if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or seed < 0:
-        raise ParameterError(
-            f"seed: expected a non-negative int or a numpy Generator, got {seed!r}"
-        )
-    return np.random.default_rng(int(seed))
-
-
 def _resolve(sampler: str | Mapping[str, SamplingRange]) -> dict[str, SamplingRange]:
     if isinstance(sampler, str):
         if sampler not in SAMPLERS:
@@ -218,7 +209,7 @@ def sample_drafts(
     if isinstance(n, bool) or not isinstance(n, int | np.integer) or n < 2:
         raise ParameterError(f"n: expected an integer number of samples >= 2, got {n!r}")
     n = int(n)
-    rng = _generator(seed)
+    rng = generator(seed)
     partner = pairs()["partner"]
     ids: list[str] = []
     libs: list[str] = []

@@ -41,6 +41,7 @@ from scipy.spatial import cKDTree
 from ctlib import validation
 from ctlib.constants import GRAVITY_M_S2
 from ctlib.errors import ParameterError
+from ctlib.rng import check_seed
 from ctlib.verification.s3_soil_tool import wedge
 
 __all__ = [
@@ -490,12 +491,6 @@ def collide_pair(
     return sim.m.copy(), before, sim.vel.copy()
 
 
-def _check_seed(seed: int) -> int:
-    if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or seed < 0:
-        raise ParameterError(f"seed: got {seed!r}; a non-negative integer is required")
-    return int(seed)
-
-
 @functools.cache
 def _packed(cfg: DemConfig, seed: int) -> Bed:
     rng = np.random.default_rng(seed)
@@ -544,7 +539,7 @@ def pack_bed(config: DemConfig | None = None, seed: int = DEFAULT_SEED) -> Bed:
     -------
     Bed
     """
-    return _packed(config or DemConfig(), _check_seed(seed))
+    return _packed(config or DemConfig(), check_seed(seed))
 
 
 @functools.cache
@@ -627,7 +622,7 @@ def cut(
             "friction", validation.check_in_range("friction", friction, 0.0, 2.0)
         )
     )
-    return _cut(cfg, _check_seed(seed), d, mu)
+    return _cut(cfg, check_seed(seed), d, mu)
 
 
 #: Lab-scale tool sizes of the sweep (spec §24) [m].

@@ -27,6 +27,7 @@ from numpy.typing import NDArray
 
 from ctlib import validation
 from ctlib.errors import ParameterError
+from ctlib.rng import check_seed
 from ctlib.verification.s3_soil_tool import dem2d as dem
 from ctlib.verification.s3_soil_tool import engine, wedge
 
@@ -214,12 +215,6 @@ class Config:
         return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
-def _check_seed(seed: int) -> int:
-    if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or seed < 0:
-        raise ParameterError(f"seed: got {seed!r}; a non-negative integer is required")
-    return int(seed)
-
-
 @dataclass(frozen=True)
 class Bed:
     """A packed, levelled bed (read-only arrays) and its statistics."""
@@ -343,7 +338,7 @@ def pack_bed(config: Config | None = None, seed: int = DEFAULT_SEED) -> Bed:
     cfg = config or Config()
     if not isinstance(cfg, Config):
         raise ParameterError(f"config: got {type(cfg).__name__}; a Config is required")
-    return _packed(cfg, _check_seed(seed))
+    return _packed(cfg, check_seed(seed))
 
 
 @dataclass(frozen=True)
@@ -442,7 +437,7 @@ def cut(
         if friction is None
         else float(validation.check_in_range("friction", friction, 0.0, 2.0))
     )
-    return _cut(cfg, _check_seed(seed), w, d, mu)
+    return _cut(cfg, check_seed(seed), w, d, mu)
 
 
 def cases(config: Config) -> list[tuple[float, float, float]]:
@@ -575,7 +570,7 @@ def run(
     cfg = config or Config()
     if not isinstance(cfg, Config):
         raise ParameterError(f"config: got {type(cfg).__name__}; a Config is required")
-    seed = _check_seed(seed)
+    seed = check_seed(seed)
     t0 = time.perf_counter()
     bed = pack_bed(cfg, seed)
     todo = cases(cfg)

@@ -33,6 +33,7 @@ import pandas as pd
 from tqdm import tqdm
 
 from ctlib.errors import ParameterError
+from ctlib.rng import check_seed
 from ctlib.verification.s3_soil_tool import engine, study
 
 FILES = ("runs.csv", "bed.csv", "manifest.json")
@@ -112,7 +113,7 @@ def main(argv: list[str] | None = None) -> int:
     out.mkdir(parents=True, exist_ok=True)
     cfg = study.Config.reduced() if args.reduced else study.Config()
     try:
-        seed = study._check_seed(args.seed)
+        seed = check_seed(args.seed)
     except ParameterError as exc:
         print(exc, file=sys.stderr)
         return 2
