@@ -48,7 +48,7 @@ from numpy.typing import NDArray
 from ctlib.constants import WH_PER_KWH
 from ctlib.data import read_table
 from ctlib.errors import DataFileError, ParameterError
-from ctlib.validation import broadcast_shapes_named, check_in_range
+from ctlib.validation import ParameterSet, broadcast_shapes_named, check_in_range
 
 __all__ = [
     "DERIVED",
@@ -276,7 +276,7 @@ def specs() -> dict[str, ParamSpec]:
 
 
 @dataclass(frozen=True, eq=False)
-class ReferenceParams:
+class ReferenceParams(ParameterSet):
     """Immutable parameter set of the screening and economic models.
 
     Build it with :func:`reference` (values from ``data/``) rather than directly. Every field

@@ -171,15 +171,20 @@ def broadcast_shapes_named(arrays: dict[str, NDArray[np.float64]]) -> tuple[int,
         ) from None
 
 
+class ParameterSet:
+    """Base of :class:`ctlib.params.ReferenceParams`, so that this module can recognise a
+    parameter set without importing :mod:`ctlib.params` (which imports this module)."""
+
+    __slots__ = ()
+
+
 def check_params(name: str, value: object) -> None:
     """Raise :class:`ParameterError` unless ``value`` is a :class:`ctlib.params.ReferenceParams`.
 
     Models read many fields of the parameter set; a dict, a DataFrame or ``None`` would fail deep
     inside with an ``AttributeError`` that does not name the argument.
     """
-    from ctlib.params import ReferenceParams  # imported here: params imports this module
-
-    if not isinstance(value, ReferenceParams):
+    if not isinstance(value, ParameterSet):
         raise ParameterError(
             f"{name}: expected a ctlib.params.ReferenceParams (build one with "
             f"ctlib.params.reference(**overrides)), got {type(value).__name__}"
