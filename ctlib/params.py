@@ -384,6 +384,7 @@ class ReferenceParams(ParameterSet):
     """Real discount rate (EU farm equipment loan rate). [1/yr]"""
 
     def __post_init__(self) -> None:
+        """Check every field against its row of ``data/reference_params.csv``."""
         table = _load_specs()
         names = {f.name for f in fields(self)}
         if names != set(table):
@@ -484,6 +485,7 @@ class ReferenceParams(ParameterSet):
         return pd.DataFrame(rows).set_index("name")
 
     def __repr__(self) -> str:
+        """The overridden fields only (the rest is the bundled reference)."""
         changed = self.overrides()
         if not changed:
             return "ReferenceParams(<reference>)"
@@ -587,9 +589,9 @@ def reference(*, pin: Iterable[str] = (), **overrides: Any) -> ReferenceParams:
 
 
 def diesel_fuel_eur_per_decare(p: ReferenceParams) -> FloatLike:
-    """Fuel cost of the diesel tractor per decare worked, the one definition of it.
+    r"""Fuel cost of the diesel tractor per decare worked, the one definition of it.
 
-    .. math:: c_f = q_d \\, p_d
+    .. math:: c_f = q_d \, p_d
 
     with :math:`q_d` = ``diesel_l_per_decare`` [L/dec] and :math:`p_d` = ``diesel_price_eur_l``
     [EUR/L]. Returns EUR/dec (arrays broadcast). The screening saving, the cash flow, the

@@ -172,8 +172,11 @@ def broadcast_shapes_named(arrays: dict[str, NDArray[np.float64]]) -> tuple[int,
 
 
 class ParameterSet:
-    """Base of :class:`ctlib.params.ReferenceParams`, so that this module can recognise a
-    parameter set without importing :mod:`ctlib.params` (which imports this module)."""
+    """Base of :class:`ctlib.params.ReferenceParams`.
+
+    This module recognises a parameter set by it without importing :mod:`ctlib.params`
+    (which imports this module).
+    """
 
     __slots__ = ()
 
@@ -240,9 +243,12 @@ def guard_params(namespace: dict[str, Any]) -> None:
 
 
 def as_scalar(name: str, value: ArrayLike) -> float:
-    """``value`` (already checked) as a Python float; a :class:`ParameterError` naming ``name``
-    when it is an array of another shape than a single number (a function that takes one
-    value must not fail inside numpy with "only 0-dimensional arrays can be converted")."""
+    """``value`` (already checked) as a Python float.
+
+    A :class:`ParameterError` naming ``name`` when it is an array of another shape than a
+    single number (a function that takes one value must not fail inside numpy with "only
+    0-dimensional arrays can be converted").
+    """
     arr = np.asarray(value)
     if arr.ndim != 0 and arr.size != 1:
         raise ParameterError(f"{name}: expected a single number, got an array of shape {arr.shape}")

@@ -38,9 +38,9 @@ def _label(site: str) -> str:
 
 
 def title_page(executed: str | Path, out: str | Path) -> Path:
-    """Copy an executed site report to ``out``, its title replaced by the site's name and its
-    parameter cells hidden.
+    """Copy an executed site report to ``out`` under the site's name, parameter cells hidden.
 
+    The title becomes the site's name.
     The site id and name are read from the notebook's glued ``site_id`` and ``site_name``.
     """
     import nbformat
@@ -67,8 +67,10 @@ def title_page(executed: str | Path, out: str | Path) -> Path:
 
 
 def _owned(folder: Path, tool: str, legacy: set[str] | frozenset[str] = frozenset()) -> bool:
-    """Whether ``folder`` is absent, empty, holds a manifest written by ``tool``, or holds
-    nothing but the ``legacy`` entries (what a run of an older ctlib, before manifests, left).
+    """Whether the atlas may write into ``folder``.
+
+    True when it is absent, empty, holds a manifest written by ``tool``, or holds nothing but
+    the ``legacy`` entries (what a run of an older ctlib, before manifests, left).
     """
     if not folder.exists():
         return True

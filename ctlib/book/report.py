@@ -84,8 +84,10 @@ def format_table(
 
 
 def headline(values: Mapping[str, float], digits: int = 4) -> pd.DataFrame:
-    """One-column table of a chapter's headline numbers, rounded to ``digits`` significant
-    figures: the notebook's last output, which the nbval baseline pins."""
+    """One-column table of a chapter's headline numbers at ``digits`` significant figures.
+
+    The notebook's last output, which the nbval baseline pins.
+    """
     rows = {k: float(f"{float(v):.{digits}g}") for k, v in values.items()}
     return pd.DataFrame({"value": rows.values()}, index=pd.Index(list(rows), name="quantity"))
 

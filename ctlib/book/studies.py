@@ -131,7 +131,7 @@ def check_name(name: Any, what: str = "study name") -> str:
 
 
 def provenance() -> dict[str, Any]:
-    """ctlib version and git revision of the working tree (``None`` outside a git checkout)."""
+    """Version of ctlib and git revision of the working tree (``None`` outside a git checkout)."""
     import ctlib
 
     root = Path(__file__).resolve().parents[1]
