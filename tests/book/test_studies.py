@@ -192,7 +192,8 @@ def test_sigkill_midway_leaves_an_incomplete_folder_and_no_kernel(tmp_path):
         [
             sys.executable,
             "-m",
-            "ctlib.book.studies",
+            "ctlib",
+            "studies",
             str(tmp_path / "matrix.yaml"),
             "--out",
             str(out),
@@ -215,7 +216,7 @@ def test_sigterm_and_sigint_mark_the_run_interrupted_and_stop_the_kernel(tmp_pat
     os.kill(proc.pid, sig)
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == code, err
-    assert err.strip().splitlines()[-1].startswith("python -m ctlib studies: interrupted")
+    assert err.strip().splitlines()[-1].startswith("ctlib studies: interrupted")
     assert "Traceback" not in err
     assert _wait(lambda: not _alive(kernel), 10), "kernel still running"
     manifest = json.loads((out / "run.json").read_text())
