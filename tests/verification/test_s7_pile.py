@@ -293,3 +293,98 @@ def test_missing_soil_rejected(data_copy):
     pd.read_csv(path).iloc[:1].to_csv(path, index=False)
     with pytest.raises(DataFileError, match=r"missing soil\(s\) \['medium_dense'\]"):
         pile.derived_auger_capacity_n("medium_dense")
+
+
+# --- the study face (Config / run / Result) ---------------------------------------------------
+
+from ctlib.audit import pile as audit_pile  # noqa: E402
+from ctlib.verification import s7_pile  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def study() -> s7_pile.Result:
+    return s7_pile.run()
+
+
+def test_config_defaults_are_the_spec():
+    c = s7_pile.Config()
+    assert c.pile == pile.REFERENCE_PILE
+    assert (c.deflection_limit_m, c.n_elements, c.row_multipliers) == (0.0254, 100, (0.8, 0.4, 0.3))
+    assert (c.working_safety_factor, c.auger_safety_factor) == (1.5, 1.15)
+    with pytest.raises(AttributeError):
+        c.n_elements = 10  # type: ignore[misc]
+
+
+def test_summary_equals_direct_calls(study):
+    s = study.summary()
+    assert s["h_loose_free_kn"] == pile.head_capacity_n("loose") / 1e3
+    assert s["h_md_fixed_kn"] == pile.head_capacity_n("medium_dense", fixed_head=True) / 1e3
+    assert s["derived_loose_kn"] == pytest.approx(pile.derived_auger_capacity_n("loose") / 1e3)
+    assert s["derived_md_kn"] == pytest.approx(pile.derived_auger_capacity_n("medium_dense") / 1e3)
+    assert s["eta_g_frac"] == pile.group_efficiency() == pytest.approx(0.5)
+    assert s["het_free_err_pct"] == pile.hetenyi_check()["error_pct"]
+    assert (
+        s["n_augers_p90_derived"] == int(pile.auger_counts(REFERENCE_P90_DRAFT_N)["derived"]) == 3
+    )
+    assert s["margin_ratio"] == 3.0
+    table = pile.capacity_table()
+    assert s["eta_nl_min_frac"] == pytest.approx(table["nonlinear_efficiency"].min())
+    assert s["ei_kn_m2"] == pytest.approx(pile.REFERENCE_PILE.bending_stiffness_n_m2 / 1e3)
+    assert s["n_group_rows"] * s["n_group_cols"] == anchor.ANCHOR_AUGERS
+    tokens = {"mm", "m", "m2", "deg", "m3", "kn", "n", "ratio", "frac", "pct", "mpa"}
+    assert all(k.startswith("n_") or tokens & set(k.split("_")) for k in s)
+
+
+def test_frames(study):
+    frame = study.frame()
+    assert frame.shape == (4, 5)
+    assert frame.index.names == ["soil", "head"]
+    assert frame["H at 25.4 mm [kN]"].iloc[0] == pytest.approx(study.summary()["h_loose_free_kn"])
+    het = study.hetenyi_frame()
+    assert het.index.name == "1 kN on linear springs"
+    assert (het["error [%]"] < 0.05).all()
+    assert list(s7_pile.soil_frame().index) == ["loose sand", "medium-dense sand"]
+
+
+def test_override_moves_dependent_keys(study):
+    deeper = s7_pile.run(s7_pile.Config(embedment_m=2.5)).summary()
+    base = study.summary()
+    assert deeper["embedment_m"] == 2.5
+    assert deeper["h_mm"] == pytest.approx(25.0)
+    assert deeper["h_loose_free_kn"] != base["h_loose_free_kn"]
+    assert deeper["het_free_err_pct"] == base["het_free_err_pct"]  # the linear check keeps its pile
+    safer = s7_pile.run(s7_pile.Config(working_safety_factor=3.0)).summary()
+    assert safer["derived_loose_kn"] == pytest.approx(base["derived_loose_kn"] / 2)
+    assert safer["h_loose_free_kn"] == base["h_loose_free_kn"]
+
+
+def test_audit_consumes_the_summary(study):
+    s = study.summary()
+    checks = {c.claim_id: c for c in audit_pile.claim_checks(s)}
+    assert checks["s7_single_loose_free"].ours == s["h_loose_free_kn"]
+    numbers = audit_pile.paper_numbers(s)
+    assert numbers["paper_loose_free_kn"] == 4.8
+    assert numbers["dev_loose_pct"] == pytest.approx(100 * (s["h_loose_free_kn"] / 4.8 - 1))
+    compare = audit_pile.comparison_frame(s)
+    assert compare["paper"].tolist() == ["4.8", "16.8", "0.50", "1.6–2.3", "≤ 0.03", "≈ 3", "≈ 3×"]
+
+
+@pytest.mark.parametrize(
+    ("call", "match"),
+    [
+        (lambda: s7_pile.Config(embedment_m=0.0), "embedment_m"),
+        (lambda: s7_pile.Config(wall_m=0.5), "wall_m"),
+        (lambda: s7_pile.Config(deflection_limit_m=-0.01), "deflection_limit_m"),
+        (lambda: s7_pile.Config(n_elements=5), "n_elements"),
+        (lambda: s7_pile.Config(mesh_check_elements=400.0), "mesh_check_elements"),
+        (lambda: s7_pile.Config(row_multipliers=()), "row_multipliers"),
+        (lambda: s7_pile.Config(row_multipliers=(0.8, 1.2)), "row_multipliers"),
+        (lambda: s7_pile.Config(working_safety_factor=0.5), "working_safety_factor"),
+        (lambda: s7_pile.Config(hetenyi_modulus_n_m2=0.0), "hetenyi_modulus_n_m2"),
+        (lambda: s7_pile.run(seed=1.5), "seed"),
+        (lambda: s7_pile.run(config={"embedment_m": 2.5}), "config"),
+    ],
+)
+def test_study_bad_input(call, match):
+    with pytest.raises(ParameterError, match=match):
+        call()
