@@ -185,3 +185,96 @@ def test_augers_counted_on_the_resultant_just_below_a_threshold():
     assert resultant == pytest.approx(3478.78, abs=0.01)
     assert s.augers["khand_2024"][0] == 11 == int(np.ceil(1.15 * resultant / 400.0))
     assert int(np.ceil(1.15 * 3477.0 / 400.0)) == 10  # what the horizontal tension gave
+
+
+# --- the study face (Config / run / Result) ---------------------------------------------------
+
+from ctlib.verification import s4_codesign  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def study() -> s4_codesign.Result:
+    return s4_codesign.run()
+
+
+def test_config_defaults_are_the_spec():
+    c = s4_codesign.Config()
+    assert (c.draft_max_n, c.shortfall_fraction, c.n_sweep) == (5250.0, 0.60, 24)
+    assert (c.plough_lo_n, c.plough_hi_n, c.check_draft_n) == (14e3, 15e3, 3000.0)
+    with pytest.raises(AttributeError):
+        c.n_sweep = 3  # type: ignore[misc]
+
+
+def test_summary_equals_direct_calls(study):
+    s = study.summary()
+    direct = cr.run_sweep(params=params.reference())
+    ref, mark, end = direct.at(1800.0), direct.at(3180.0), direct.at(5250.0)
+    assert s["n_drafts"] == direct.draft_n.size == 25
+    assert s["e_ref_wh_per_decare"] == ref["energy_wh_per_decare"]
+    assert s["e_mark_wh_per_decare"] == mark["energy_wh_per_decare"]
+    assert s["t_end_decares_per_day"] == end["decares_per_day_offgrid"]
+    assert s["n_khand_end"] == end["augers_khand_2024"] == 16
+    assert s["e_ratio_end"] == cr.energy_penalty_ratio(direct)
+    assert s["npv_end_over_ref_ratio"] == pytest.approx(1.0, abs=1e-12)
+    assert s["grid_end_kwh"] == pytest.approx(end["grid_wh_per_day"] / 1e3)
+    conv_n = s["conv_median_n"]
+    assert s["e_conv_wh_per_decare"] == cr.run_sweep([conv_n]).at(conv_n)["energy_wh_per_decare"]
+    assert s["n_khand_3kn"] == cr.run_sweep([3000.0]).at(3000.0)["augers_khand_2024"] == 9
+    assert (
+        s["n_khand_15kn"] == anchor.augers_required(cr.run_sweep([15e3]).tension_anchor_n, 400.0)[0]
+    )
+    assert s["khand_non_decreasing"] is True
+    # units in the keys: every key names a unit, a count (n_*), a ratio/fraction or a flag
+    tokens = {"n", "kn", "pct", "ratio", "frac", "wh", "decares", "ha", "yr", "w", "kwh", "eur"}
+    tokens |= {"decreasing"}
+    assert all(k.startswith("n_") or tokens & set(k.split("_")) for k in s), [
+        k for k in s if not (k.startswith("n_") or tokens & set(k.split("_")))
+    ]
+
+
+def test_frame_and_cases(study):
+    frame = study.frame()
+    assert len(frame) == 25 and "energy_wh_per_decare" in frame
+    cases = study.cases_frame()
+    assert list(cases.columns) == list(s4_codesign.study.CASE_COLUMNS.values())
+    assert cases["draft [kN]"].tolist() == pytest.approx(
+        [1.8, 3.18, 5.25, study.conv_median_n / 1e3]
+    )
+
+
+def test_override_moves_dependent_keys(study):
+    moved = s4_codesign.run(params=params.reference(draft_n=2000.0)).summary()
+    base = study.summary()
+    assert moved["draft_ref_n"] == 2000.0
+    assert moved["mark_draft_n"] == pytest.approx(5250.0 - 0.6 * 3250.0)
+    assert moved["e_ref_wh_per_decare"] > base["e_ref_wh_per_decare"]
+    assert moved["draft_max_n"] == base["draft_max_n"]  # the end point is the config's
+    longer = s4_codesign.run(s4_codesign.Config(n_sweep=10, shortfall_fraction=0.5)).summary()
+    assert longer["n_drafts"] == 11 and longer["mark_draft_n"] == pytest.approx(3525.0)
+
+
+def test_audit_consumes_the_summary(study):
+    s = study.summary()
+    checks = {c.claim_id: c for c in audit_s4.claim_checks(s)}
+    assert checks["s4_energy_at_060"].ours == s["e_mark_wh_per_decare"]
+    assert checks["s4_auger_trend"].ours == s["n_khand_end"]
+    assert audit_s4.paper_numbers()["n_khand_hi_paper"] == 45
+
+
+@pytest.mark.parametrize(
+    ("call", "match"),
+    [
+        (lambda: s4_codesign.Config(draft_max_n=-1.0), "draft_max_n"),
+        (lambda: s4_codesign.Config(shortfall_fraction=1.5), "shortfall_fraction"),
+        (lambda: s4_codesign.Config(n_sweep=1), "n_sweep"),
+        (lambda: s4_codesign.Config(n_sweep=2.5), "n_sweep"),
+        (lambda: s4_codesign.Config(plough_hi_n=10e3), "plough_hi_n"),
+        (lambda: s4_codesign.Config(cable_id="no_such_rope"), "cable"),
+        (lambda: s4_codesign.run(seed=-1), "seed"),
+        (lambda: s4_codesign.run(config={"n_sweep": 3}), "config"),
+        (lambda: s4_codesign.run(s4_codesign.Config(draft_max_n=1500.0)), "draft_max_n"),
+    ],
+)
+def test_study_bad_input(call, match):
+    with pytest.raises(ParameterError, match=match):
+        call()
