@@ -27,6 +27,7 @@ makes the energy-limited area ``inf``, no fuel savings make the payback ``inf`` 
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, fields
 from typing import Literal
 
@@ -36,11 +37,29 @@ from numpy.typing import NDArray
 
 from ctlib.constants import KMH_PER_MS, M2_PER_DECARE, SECONDS_PER_HOUR
 from ctlib.errors import ParameterError
-from ctlib.params import ReferenceParams, diesel_fuel_eur_per_decare
+from ctlib.params import ReferenceParams, diesel_fuel_eur_per_decare, reference, specs
 from ctlib.physics import cables, tension
 from ctlib.validation import check_params
 
-__all__ = ["BINDING_CONSTRAINTS", "FLAGS", "UNITS", "ScreeningResult", "evaluate", "work_split"]
+__all__ = [
+    "AREA_SWEEP_DRAFT_N",
+    "BINDING_CONSTRAINTS",
+    "FLAGS",
+    "FLAG_MAP_DRAFT_N",
+    "FLAG_MAP_SPAN_M",
+    "OFF_REFERENCE_OUTPUTS",
+    "UNITS",
+    "ScreeningResult",
+    "evaluate",
+    "flag_map",
+    "flag_shares",
+    "headline",
+    "off_reference",
+    "parameter_frame",
+    "summary",
+    "variant_rows",
+    "work_split",
+]
 
 #: Names used in :attr:`ScreeningResult.binding_constraint`, in the order of the paper's eq:time.
 BINDING_CONSTRAINTS = ("time", "energy", "power")
@@ -462,3 +481,240 @@ def evaluate(
     limits += ("op_window_h", "battery_wh")
     object.__setattr__(result, "_limits", {k: getattr(p, k) for k in limits})
     return result
+
+
+#: Span and draft grids of the chapter's feasibility-flag map (fig-flag-map). [m], [N]
+FLAG_MAP_SPAN_M = np.linspace(10.0, 200.0, 96)
+FLAG_MAP_DRAFT_N = np.linspace(200.0, 6000.0, 88)
+#: Draft sweep of the chapter's daily-area limits figure (fig-area-limits). [N]
+AREA_SWEEP_DRAFT_N = np.linspace(200.0, 6000.0, 300)
+#: Outputs of the chapter's off-reference regression table, in its column order.
+OFF_REFERENCE_OUTPUTS = (
+    "energy_wh_per_decare",
+    "decares_per_day_offgrid",
+    "decares_per_day_time",
+    "decares_per_day_power",
+    "simple_payback_months",
+    "n_flags",
+)
+
+
+def _scalar_params(name: str, p: ReferenceParams | None) -> ReferenceParams:
+    if p is None:
+        return reference()
+    check_params(name, p)
+    if p.shape != ():
+        raise ParameterError(
+            f"{name}: the parameter set has array fields of shape {p.shape}; "
+            "allowed: a scalar parameter set (shape ())"
+        )
+    return p
+
+
+def summary(
+    p: ReferenceParams | None = None, *, unidirectional: ReferenceParams | None = None
+) -> dict[str, float | int | str | bool]:
+    """Every number the reference-design chapter quotes, units in the keys.
+
+    Parameters
+    ----------
+    p : ReferenceParams, optional
+        Scalar parameter set (default: :func:`ctlib.params.reference`).
+    unidirectional : ReferenceParams, optional
+        Parameter set of the unidirectional comparison row, usually
+        ``ctlib.variants.unidirectional(p)`` (that transformation lives in
+        :mod:`ctlib.variants`, which builds on this module). When given, the ``uni_*`` keys,
+        ``energy_uni_wh_per_decare`` and ``regen_saving_pct`` are added.
+
+    Returns
+    -------
+    dict
+        Inputs quoted by the prose: ``span_m``, ``strip_width_m``, ``draft_n``,
+        ``transport_load_n``, ``reposition_force_n``, ``lateral_travel_m``, ``speed_ref_kmh``,
+        ``speed_max_kmh``, ``capex_eur``, ``regen_drive_eur``, ``sales_margin_pct``, the
+        efficiencies ``eta_effective_frac`` and ``eta_one_way_frac`` [-] and ``n_params`` (entries
+        of the parameter set).
+        The round (eq:pass): ``round_area_m2``, ``rounds_per_decare`` [1/dec], the work terms
+        ``work_draft_kj``, ``work_transport_kj``, ``work_reposition_kj``, ``work_round_kj`` [kJ]
+        and their shares ``share_*_pct`` [%] (``share_infield_pct`` = draft + transport).
+        The day: ``energy_wh_per_decare``, ``harvest_kwh_per_day``, the daily areas
+        ``decares_per_day_energy``, ``decares_per_day_offgrid``, ``decares_per_day_time``,
+        ``decares_per_day_power`` [dec/day], ``loaded_speed_kmh``, the powers
+        ``pulling_power_w``, ``harvest_power_w``, ``surplus_w`` [W], the battery book-keeping
+        ``battery_need_kwh``, ``battery_charge_kwh``, ``grid_kwh`` [kWh/day], ``binding`` (the
+        binding constraint's name).
+        Money: ``payback_months`` (simple payback) and ``fuel_savings_eur`` [EUR/yr].
+        Flags: ``n_flags``, ``flags`` (comma-separated names or "none") and ``flag_<name>``.
+    """
+    p = _scalar_params("p", p)
+    result = evaluate(p)
+    r = result.scalar()
+    total_j = float(work_split(p)["total_j"])
+    out: dict[str, float | int | str | bool] = {
+        "span_m": float(p.span_m),
+        "strip_width_m": float(p.strip_width_m),
+        "round_area_m2": float(p.span_m * p.strip_width_m),
+        "rounds_per_decare": r["rounds_per_decare"],
+        "draft_n": float(p.draft_n),
+        "transport_load_n": float(p.transport_load_n),
+        "reposition_force_n": float(p.reposition_force_n),
+        "lateral_travel_m": float(p.lateral_travel_m),
+        "work_draft_kj": r["work_draft_j"] / 1e3,
+        "work_transport_kj": r["work_transport_j"] / 1e3,
+        "work_reposition_kj": r["work_reposition_j"] / 1e3,
+        "work_round_kj": total_j / 1e3,
+        "share_draft_pct": 100 * r["work_draft_j"] / total_j,
+        "share_transport_pct": 100 * r["work_transport_j"] / total_j,
+        "share_reposition_pct": 100 * r["work_reposition_j"] / total_j,
+        "share_infield_pct": 100 * (r["work_draft_j"] + r["work_transport_j"]) / total_j,
+        "eta_effective_frac": float(p.eta_effective),
+        "eta_one_way_frac": float(p.eta_one_way),
+        "energy_wh_per_decare": r["energy_wh_per_decare"],
+        "harvest_kwh_per_day": r["harvest_wh_per_day"] / 1e3,
+        "decares_per_day_energy": r["decares_per_day_energy"],
+        "decares_per_day_offgrid": r["decares_per_day_offgrid"],
+        "decares_per_day_time": r["decares_per_day_time"],
+        "decares_per_day_power": r["decares_per_day_power"],
+        "speed_ref_kmh": float(p.speed_ref_kmh),
+        "speed_max_kmh": float(p.speed_max_kmh),
+        "loaded_speed_kmh": r["loaded_speed_kmh"],
+        "pulling_power_w": r["pulling_power_w"],
+        "harvest_power_w": r["harvest_power_w"],
+        "surplus_w": r["surplus_power_w"],
+        "battery_need_kwh": r["battery_need_wh_per_day"] / 1e3,
+        "battery_charge_kwh": r["battery_charge_wh_per_day"] / 1e3,
+        "grid_kwh": r["grid_wh_per_day"] / 1e3,
+        "payback_months": r["simple_payback_months"],
+        "fuel_savings_eur": r["fuel_savings_eur_per_year"],
+        "capex_eur": float(p.capex_eur),
+        "regen_drive_eur": float(p.regen_drive_eur),
+        "binding": r["binding_constraint"],
+        "n_flags": r["n_flags"],
+        "flags": ", ".join(result.flag_reasons()) or "none",
+        **{f"flag_{k}": r[f"flag_{k}"] for k in FLAGS},
+        "n_params": len(specs()),
+        "sales_margin_pct": float(p.sales_margin_pct),
+    }
+    if unidirectional is not None:
+        uni = evaluate(_scalar_params("unidirectional", unidirectional)).scalar()
+        out["energy_uni_wh_per_decare"] = uni["energy_wh_per_decare"]
+        out["regen_saving_pct"] = 100 * (
+            uni["energy_wh_per_decare"] / r["energy_wh_per_decare"] - 1
+        )
+        out["uni_decares_per_day_offgrid"] = uni["decares_per_day_offgrid"]
+        out["uni_payback_months"] = uni["simple_payback_months"]
+        out["uni_surplus_w"] = uni["surplus_power_w"]
+    return out
+
+
+def headline(p: ReferenceParams, unidirectional: ReferenceParams) -> dict[str, float]:
+    """The reference-design chapter's headline numbers (its last output, pinned by nbval).
+
+    Fields of :class:`ScreeningResult` at ``p`` (``energy_wh_per_decare``,
+    ``decares_per_day_offgrid`` ...) and, prefixed ``uni_``, at ``unidirectional``.
+    """
+    r = evaluate(_scalar_params("p", p)).scalar()
+    uni = evaluate(_scalar_params("unidirectional", unidirectional)).scalar()
+    keys = ("energy_wh_per_decare", "decares_per_day_offgrid", "decares_per_day_energy")
+    keys += ("decares_per_day_time", "surplus_power_w", "simple_payback_months")
+    uni_keys = ("energy_wh_per_decare", "decares_per_day_offgrid", "simple_payback_months")
+    uni_keys += ("surplus_power_w",)
+    out = {k: float(r[k]) for k in keys}
+    out.update({f"uni_{k}": float(uni[k]) for k in uni_keys})
+    return out
+
+
+def parameter_frame(p: ReferenceParams, group: str) -> pd.DataFrame:
+    """The parameter set of one group as the chapter shows it.
+
+    Columns ``value`` (value and unit as text; an array entry as its shape), ``allowed``
+    (range), ``tag`` (provenance) and ``meaning``; indexed by parameter name.
+    """
+    frame = p.to_frame(group)
+    return pd.DataFrame(
+        {
+            "value": [
+                f"{v:g} {u}" if np.ndim(v) == 0 else f"array {np.shape(v)}"
+                for v, u in zip(frame["value"], frame["unit"], strict=True)
+            ],
+            "allowed": frame["range"],
+            "tag": frame["tag"],
+            "meaning": frame["description"],
+        },
+        index=frame.index,
+    )
+
+
+def flag_map(
+    p: ReferenceParams,
+    span_m: Array = FLAG_MAP_SPAN_M,
+    draft_n: Array = FLAG_MAP_DRAFT_N,
+) -> ScreeningResult:
+    """Screening over a span x draft grid, every other parameter of ``p`` unchanged.
+
+    Returns a result of shape ``(len(draft_n), len(span_m))`` (rows: draft [N], columns:
+    span [m]).
+    """
+    span = np.asarray(span_m, dtype=float)
+    draft = np.asarray(draft_n, dtype=float)
+    if span.ndim != 1 or draft.ndim != 1:
+        raise ParameterError(
+            f"flag_map: span_m and draft_n must be 1-D grids; got shapes {span.shape} and "
+            f"{draft.shape}"
+        )
+    return evaluate(p.replace(span_m=span[None, :], draft_n=draft[:, None]))
+
+
+def flag_shares(grid: ScreeningResult) -> pd.DataFrame:
+    """Share of a grid of evaluations on which each feasibility flag is raised.
+
+    Columns ``share of the map [%]`` and ``meaning``; indexed by flag name (:data:`FLAGS`).
+    """
+    return pd.DataFrame(
+        {
+            "share of the map [%]": [
+                100.0 * float(np.mean(getattr(grid, f"flag_{k}"))) for k in FLAGS
+            ],
+            "meaning": list(FLAGS.values()),
+        },
+        index=pd.Index(list(FLAGS), name="flag"),
+    )
+
+
+def variant_rows(p: ReferenceParams, unidirectional: ReferenceParams) -> pd.DataFrame:
+    """The first two rows of the paper's tab:variants-numbers: the reference and the
+    unidirectional design (throughput [dec/day], energy [Wh/dec], capex [EUR], simple payback
+    [months], surplus [W])."""
+    rows = [evaluate(_scalar_params(n, q)).scalar() for n, q in (("p", p), ("uni", unidirectional))]
+    return pd.DataFrame(
+        {
+            "throughput [dec/day]": [r["decares_per_day_offgrid"] for r in rows],
+            "energy [Wh/dec]": [r["energy_wh_per_decare"] for r in rows],
+            "capex [EUR]": [p.capex_eur, unidirectional.capex_eur],
+            "simple payback [months]": [r["simple_payback_months"] for r in rows],
+            "surplus [W]": [r["surplus_power_w"] for r in rows],
+        },
+        index=pd.Index(
+            ["co-designed baseline (regen)", "unidirectional (no regen)"], name="variant"
+        ),
+    )
+
+
+def off_reference(p: ReferenceParams, designs: Sequence[Mapping[str, float]]) -> pd.DataFrame:
+    """Outputs :data:`OFF_REFERENCE_OUTPUTS` at fixed designs away from ``p``.
+
+    Parameters
+    ----------
+    p : ReferenceParams
+        Parameter set the designs change.
+    designs : sequence of mapping
+        One mapping per design, the same parameter names in each (e.g.
+        ``ctlib.book.report.OFF_REFERENCE_SCREENING``).
+    """
+    if not designs:
+        raise ParameterError("off_reference: designs is empty; allowed: at least one design")
+    names = list(designs[0])
+    if any(list(d) != names for d in designs):
+        raise ParameterError(f"off_reference: every design must set the same parameters {names}")
+    q = p.replace(**{k: np.array([d[k] for d in designs], dtype=float) for k in names})
+    return evaluate(q).to_frame()[list(OFF_REFERENCE_OUTPUTS)]

@@ -368,3 +368,82 @@ def test_power_limited_area_uses_the_effective_efficiency_off_reference():
     v = 3000.0 * 0.518 / 3000.0  # m/s, below the 2.5 km/h window
     area_m2 = v * 1.5 * 0.8 * 36_000 / (1 + v * 0.8 * 60 / 50)
     assert r["decares_per_day_power"] == pytest.approx(area_m2 / 1000, rel=1e-12)
+
+
+# --- the chapter's summary and tables (ctlib.screening.summary ...) ----------------------
+
+
+def test_summary_equals_direct_calls():
+    from ctlib import variants
+
+    uni_p = variants.unidirectional(REF)
+    s = screening.summary(REF, unidirectional=uni_p)
+    r, uni = _row(REF), _row(uni_p)
+    split = screening.work_split(REF)
+    assert s["decares_per_day_offgrid"] == r["decares_per_day_offgrid"]
+    assert s["energy_wh_per_decare"] == r["energy_wh_per_decare"]
+    assert s["work_round_kj"] == pytest.approx(float(split["total_j"]) / 1e3, rel=1e-12)
+    assert s["battery_need_kwh"] == pytest.approx(r["battery_need_wh_per_day"] / 1e3, rel=1e-12)
+    assert s["uni_decares_per_day_offgrid"] == uni["decares_per_day_offgrid"]
+    assert s["regen_saving_pct"] == pytest.approx(
+        100 * (uni["energy_wh_per_decare"] / r["energy_wh_per_decare"] - 1), rel=1e-12
+    )
+    shares = [s[f"share_{k}_pct"] for k in ("draft", "transport", "reposition")]
+    assert sum(shares) == pytest.approx(100.0, rel=1e-12)
+    assert s["n_params"] == len(params.specs())
+    assert s["flags"] == "none" and s["n_flags"] == 0
+
+
+def test_summary_default_is_reference_and_uni_keys_optional():
+    s = screening.summary()
+    assert s == screening.summary(REF)
+    assert "uni_payback_months" not in s and "regen_saving_pct" not in s
+
+
+def test_summary_override_moves_dependent_keys():
+    base = screening.summary(REF)
+    longer = screening.summary(REF.replace(span_m=75.0))
+    assert longer["span_m"] == 75.0
+    assert longer["round_area_m2"] == pytest.approx(1.5 * base["round_area_m2"])
+    assert longer["rounds_per_decare"] < base["rounds_per_decare"]
+    assert longer["draft_n"] == base["draft_n"]
+    heavy = screening.summary(REF.replace(draft_n=3000.0))
+    assert heavy["energy_wh_per_decare"] > base["energy_wh_per_decare"]
+    assert heavy["share_draft_pct"] > base["share_draft_pct"]
+
+
+def test_summary_bad_input_raises():
+    with pytest.raises(ParameterError, match="p"):
+        screening.summary(REF.replace(span_m=np.array([50.0, 60.0])))
+    with pytest.raises(ParameterError):
+        screening.summary("reference")  # type: ignore[arg-type]
+
+
+def test_chapter_tables():
+    from ctlib import variants
+
+    uni_p = variants.unidirectional(REF)
+    rows = screening.variant_rows(REF, uni_p)
+    assert rows["capex [EUR]"].tolist() == [REF.capex_eur, uni_p.capex_eur]
+    assert rows["throughput [dec/day]"].iloc[0] == _row(REF)["decares_per_day_offgrid"]
+    head = screening.headline(REF, uni_p)
+    assert head["uni_simple_payback_months"] == _row(uni_p)["simple_payback_months"]
+    grid = screening.flag_map(REF)
+    assert grid.n_flags.shape == (len(screening.FLAG_MAP_DRAFT_N), len(screening.FLAG_MAP_SPAN_M))
+    shares = screening.flag_shares(grid)
+    assert list(shares.index) == list(screening.FLAGS)
+    assert ((shares["share of the map [%]"] >= 0) & (shares["share of the map [%]"] <= 100)).all()
+    designs = ({"span_m": 30.0, "draft_n": 3000.0}, {"span_m": 80.0, "draft_n": 4500.0})
+    off = screening.off_reference(REF, designs)
+    assert list(off.columns) == list(screening.OFF_REFERENCE_OUTPUTS)
+    assert off["energy_wh_per_decare"].iloc[1] == pytest.approx(
+        _row(REF.replace(span_m=80.0, draft_n=4500.0))["energy_wh_per_decare"], rel=1e-12
+    )
+    table = screening.parameter_frame(REF, "economic")
+    assert list(table.columns) == ["value", "allowed", "tag", "meaning"]
+    with pytest.raises(ParameterError):
+        screening.off_reference(REF, ({"span_m": 30.0}, {"draft_n": 10.0}))
+    with pytest.raises(ParameterError):
+        screening.off_reference(REF, ())
+    with pytest.raises(ParameterError):
+        screening.flag_map(REF, span_m=np.ones((2, 2)))
