@@ -39,6 +39,7 @@ from ctlib.constants import KMH_PER_MS, M2_PER_DECARE, SECONDS_PER_HOUR
 from ctlib.errors import ParameterError
 from ctlib.params import ReferenceParams, diesel_fuel_eur_per_decare, reference, specs
 from ctlib.physics import cables, tension
+from ctlib.physics.work import work_split
 from ctlib.validation import check_params
 
 __all__ = [
@@ -263,26 +264,6 @@ class ScreeningResult:
                 )
             out[k] = v.item()
         return out
-
-
-def work_split(params: ReferenceParams) -> dict[str, Array]:
-    """Mechanical work of one round and its three terms (paper eq:pass).
-
-    Returns
-    -------
-    dict
-        ``draft_j`` = F_d L, ``transport_j`` = F_i L, ``reposition_j`` = F_s W and
-        ``total_j``, each in joules.
-    """
-    draft_j = np.asarray(params.draft_n * params.span_m, dtype=float)
-    transport_j = np.asarray(params.transport_load_n * params.span_m, dtype=float)
-    reposition_j = np.asarray(params.reposition_force_n * params.lateral_travel_m, dtype=float)
-    return {
-        "draft_j": draft_j,
-        "transport_j": transport_j,
-        "reposition_j": reposition_j,
-        "total_j": draft_j + transport_j + reposition_j,
-    }
 
 
 def _time_limited_area(speed_ms: Array, width_m: Array, p: ReferenceParams) -> Array:

@@ -18,6 +18,12 @@ Sub-modules, one per sub-model:
     Return-leg regeneration and carriage kinetic energy (sec:regen).
 ``invariants``
     Analytic invariants of all of the above, runnable as checks.
+``work``
+    Mechanical work of one round (eq:pass).
+``drafts``
+    Per-implement drafts from the soil chapter, with the paper's loads as fallback.
+``chapter``
+    The physics chapter's numbers (:func:`summary`, units in the keys) and tables.
 
 The most used functions are re-exported here.
 """
@@ -44,6 +50,7 @@ from ctlib.physics.catenary import (
     sag_parabolic_m,
     tension_for_sag_n,
 )
+from ctlib.physics.chapter import summary
 from ctlib.physics.drivetrain import (
     chain_efficiency,
     component_efficiencies,
@@ -89,6 +96,7 @@ __all__ = [
     "sag_exact_m",
     "sag_floor_tension_n",
     "sag_parabolic_m",
+    "summary",
     "tension_balance",
     "tension_for_sag_n",
 ]

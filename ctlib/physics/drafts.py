@@ -18,10 +18,13 @@ import pandas as pd
 from ctlib.physics.motor import REFERENCE_P50_DRAFT_N, REFERENCE_P90_DRAFT_N
 
 __all__ = [
+    "CODESIGNED",
     "PAPER_CONVENTIONAL_MEDIAN_P50_N",
     "PAPER_LOADS_N",
     "conventional_median_p50_n",
     "conventional_p50_n",
+    "implement_labels",
+    "implement_loads",
     "reference_drafts",
     "soil_available",
     "soil_drafts",
@@ -130,3 +133,62 @@ def conventional_median_p50_n() -> tuple[float, str]:
     if conv is None:
         return PAPER_CONVENTIONAL_MEDIAN_P50_N, "paper's ≈6.2 kN, sec:soil"
     return float(conv.median()), "soil chapter library sampler"
+
+
+# Soil-chapter implement ids (spec data.md §1.2) -> short names of the ledger rows.
+CODESIGNED = {
+    "narrow_ripper_1shank": "ripper",
+    "narrow_chisel_4tool": "chisel",
+    "narrow_disk_1p5m": "disk",
+    "narrow_cultivator_6tool": "cultivator",
+    "narrow_sweep_1p5m": "sweep",
+    "codesign_planter_4row": "planter",
+    "codesign_drill_12row": "drill",
+    "codesign_rotary_hoe_2m": "hoe",
+    "codesign_sprayer_1m": "sprayer",
+    "codesign_mower_1p5m": "mower",
+}
+
+
+def implement_loads() -> tuple[dict[str, float], str]:
+    """Loads of the anchor findings keyed like :data:`PAPER_LOADS_N`, and their origin. [N]
+
+    Codesigned P50/P90 come from ``ctlib.soil.draft_percentiles(sampler="violin")`` when it
+    is available, the conventional chisel and sweep plough P50 from its library run; the 8 kN
+    lower end of the paper's conventional band and every load missing from the soil tables
+    fall back to the paper's printed values.
+    """
+    loads = dict(PAPER_LOADS_N)
+    frame = soil_drafts("violin")
+    conv = conventional_p50_n()
+    if conv is not None:
+        for imp_id, key in (
+            ("chisel_plow_twisted", "conventional_chisel_p50"),
+            ("sweep_plow", "conventional_sweep_p50"),
+        ):
+            if imp_id in conv.index:
+                loads[key] = float(conv[imp_id])
+    if frame is None:
+        return loads, "paper-printed loads (soil chapter not available)"
+    found = 0
+    for imp_id, short in CODESIGNED.items():
+        if imp_id in frame.index:
+            loads[f"{short}_p50"] = float(frame.loc[imp_id, "p50_n"])
+            found += 1
+            if f"{short}_p90" in loads:
+                loads[f"{short}_p90"] = float(frame.loc[imp_id, "p90_n"])
+    if found == 0:
+        return loads, "paper-printed loads (soil table without the codesigned ids)"
+    return loads, "soil chapter violin sampler (spec §7.3)"
+
+
+def implement_labels(index: pd.Index) -> pd.Series:
+    """Readable label of each implement id of ``index``: the soil chapter's label where it
+    has one, else the id itself."""
+    labels = pd.Series(index, index=index)
+    if soil_available():
+        soil = importlib.import_module("ctlib.soil")
+        if hasattr(soil, "codesigned"):
+            known = soil.codesigned()["label"].reindex(index)
+            labels = known.fillna(labels)
+    return labels

@@ -8,9 +8,8 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from ctlib.audit import physics as audit_physics
 from ctlib.errors import ParameterError
-from ctlib.physics import anchor
+from ctlib.physics import anchor, drafts
 
 KHAND = anchor.auger_capacity_n(anchor.WORST_CASE)
 MAGNUM = anchor.auger_capacity_n(anchor.NOMINAL)
@@ -116,7 +115,7 @@ def test_bad_inputs():
 
 def test_findings_counts_from_the_soil_chapter():
     # The ledger rows that summarise ranges check one end; both ends and every implement here.
-    loads, _ = audit_physics.implement_loads()
+    loads, _ = drafts.implement_loads()
     khand = {k: int(anchor.augers_required(v, KHAND)) for k, v in loads.items()}
     magnum = {k: int(anchor.augers_required(v, MAGNUM)) for k, v in loads.items()}
     assert [khand[f"{k}_p50"] for k in ("disk", "chisel", "drill", "sweep")] == [10, 13, 14, 15]
@@ -125,5 +124,5 @@ def test_findings_counts_from_the_soil_chapter():
     assert magnum["conventional_chisel_p50"] == 9
     assert magnum["sweep_p90"] == 5
     light = {k for k in ("cultivator", "planter", "hoe", "sprayer", "mower", "ripper")}
-    feasible = {k for k in audit_physics.CODESIGNED.values() if khand[f"{k}_p50"] <= 9}
+    feasible = {k for k in drafts.CODESIGNED.values() if khand[f"{k}_p50"] <= 9}
     assert feasible == light

@@ -65,18 +65,14 @@ def test_paper_loads_fallback(monkeypatch):
     # without the soil chapter the anchor findings are counted on the paper's printed loads
     monkeypatch.setattr(drafts, "soil_drafts", lambda sampler="violin": None)
     monkeypatch.setattr(drafts, "conventional_p50_n", lambda: None)
-    audit_physics.implement_loads.cache_clear()
-    try:
-        loads, origin = audit_physics.implement_loads()
-        assert origin.startswith("paper-printed")
-        assert loads == drafts.PAPER_LOADS_N
-        checks = {c.claim_id: c for c in audit_physics.claim_checks()}
-        # on the printed 1.4 kN and 3.8 kN the paper's counts come back exactly
-        assert checks["anc_khand_cultivator"].status == "reproduced"
-        assert checks["anc_ripper_p90"].status == "reproduced"
-        assert all(c.within_tolerance for c in checks.values() if c.status == "reproduced")
-    finally:
-        audit_physics.implement_loads.cache_clear()
+    loads, origin = drafts.implement_loads()
+    assert origin.startswith("paper-printed")
+    assert loads == drafts.PAPER_LOADS_N
+    checks = {c.claim_id: c for c in audit_physics.claim_checks()}
+    # on the printed 1.4 kN and 3.8 kN the paper's counts come back exactly
+    assert checks["anc_khand_cultivator"].status == "reproduced"
+    assert checks["anc_ripper_p90"].status == "reproduced"
+    assert all(c.within_tolerance for c in checks.values() if c.status == "reproduced")
 
 
 def test_reference_drafts():
