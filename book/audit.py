@@ -39,21 +39,10 @@ import pandas as pd
 from ctlib import audit
 from ctlib.book import report
 
+pd.set_option("display.max_colwidth", None)
+pd.set_option("display.max_rows", None)
 frame = audit.audit_frame()
-ledger = audit.ledger()
-counts = frame["status"].value_counts()
-report.glue_many(
-    {
-        "n_checked": len(frame),
-        "n_ledger": len(ledger),
-        "n_reproduced": int(counts.get("reproduced", 0)),
-        "n_independent": int(frame["independent"].sum()),
-        "n_arithmetic": int(counts.get("reproduced", 0) - frame["independent"].sum()),
-        "n_input": int(counts.get("input", 0)),
-        "n_diverges": int(counts.get("diverges", 0)),
-        "n_not_checkable": int(counts.get("not_checkable", 0)),
-    }
-)
+report.glue_many(audit.status_counts(frame))
 
 # %% [markdown]
 # Of the {glue:text}`n_ledger` claims in the ledger, the book checks {glue:text}`n_checked`:
@@ -63,12 +52,7 @@ report.glue_many(
 # documented reason and {glue:text}`n_not_checkable` carry nothing to check.
 
 # %% tags=["hide-input"]
-summary = pd.crosstab(frame["chapter"], frame["status"]).reindex(
-    columns=list(audit.STATUSES), fill_value=0
-)
-summary["independent"] = frame.groupby("chapter")["independent"].sum().astype(int)
-summary.loc["total"] = summary.sum(axis=0)
-summary
+audit.chapter_table(frame)
 
 # %% [markdown]
 # ## Where our numbers differ from the paper
@@ -77,26 +61,8 @@ summary
 # specification where the paper's own numbers cannot all hold at once.
 
 # %% tags=["hide-input"]
-pd.set_option("display.max_colwidth", None)
-pd.set_option("display.max_rows", None)
-
-
-def _num(v: float | None) -> str:
-    return "" if v is None or pd.isna(v) else f"{v:.4g}"
-
-
-def claims_table(rows: pd.DataFrame, columns: list[str]) -> pd.DataFrame:
-    out = rows.assign(
-        paper=[_num(v) for v in rows["paper"]],
-        ours=[_num(v) for v in rows["ours"]],
-        deviation_pct=[_num(v) for v in rows["deviation_pct"]],
-    )
-    return out.set_index("claim_id")[columns].rename(columns={"deviation_pct": "deviation [%]"})
-
-
-claims_table(
-    frame[frame["status"] == "diverges"],
-    ["chapter", "quantity", "paper", "ours", "basis", "parts", "note"],
+audit.claims_table(
+    frame, "diverges", ["chapter", "quantity", "paper", "ours", "basis", "parts", "note"]
 )
 
 # %% [markdown]
@@ -106,7 +72,7 @@ claims_table(
 # data still equals it.
 
 # %% tags=["hide-input"]
-claims_table(frame[frame["status"] == "input"], ["chapter", "quantity", "paper", "ours", "note"])
+audit.claims_table(frame, "input", ["chapter", "quantity", "paper", "ours", "note"])
 
 # %% [markdown]
 # ## Claims with nothing to check
@@ -114,7 +80,7 @@ claims_table(frame[frame["status"] == "input"], ["chapter", "quantity", "paper",
 # Each says in one line why it carries nothing to compare.
 
 # %% tags=["hide-input"]
-claims_table(frame[frame["status"] == "not_checkable"], ["chapter", "quantity", "note"])
+audit.claims_table(frame, "not_checkable", ["chapter", "quantity", "note"])
 
 # %% [markdown]
 # ## Reproduced claims, chapter by chapter
@@ -123,8 +89,8 @@ claims_table(frame[frame["status"] == "not_checkable"], ["chapter", "quantity", 
 # parts are the further assertions of a compound claim, all of which hold.
 
 # %% tags=["hide-input"]
-reproduced = frame[frame["status"] == "reproduced"]
-claims_table(
-    reproduced,
+audit.claims_table(
+    frame,
+    "reproduced",
     ["chapter", "quantity", "paper", "ours", "deviation_pct", "tolerance", "independent", "parts"],
 )

@@ -36,19 +36,9 @@ from ctlib import audit, params
 from ctlib.book import report
 
 pd.set_option("display.max_colwidth", None)
-frame = audit.audit_frame().set_index("claim_id")
-counts = frame["status"].value_counts()
-report.glue_many(
-    {
-        "intro_n_checked": len(frame),
-        "intro_n_reproduced": int(counts.get("reproduced", 0)),
-        "intro_n_diverges": int(counts.get("diverges", 0)),
-        "intro_n_independent": int(frame["independent"].sum()),
-        "intro_n_input": int(counts.get("input", 0)),
-        "intro_n_not_checkable": int(counts.get("not_checkable", 0)),
-        "intro_carriage_kg": params.reference().carriage_mass_kg,
-    }
-)
+frame = audit.audit_frame()
+report.glue_many({f"intro_{k}": v for k, v in audit.status_counts(frame).items()})
+report.glue_many({"intro_carriage_kg": params.reference().carriage_mass_kg})
 
 # %% [markdown]
 # ## Key results at a glance
@@ -62,38 +52,7 @@ report.glue_many(
 # {glue:text}`intro_n_not_checkable` carry nothing to check.
 
 # %% tags=["hide-input"]
-KEY_RESULTS = {
-    "var_base_throughput": ("Off-grid throughput", "decares/day", "{:.1f}"),
-    "var_base_energy": ("Battery energy per decare", "Wh", "{:.0f}"),
-    "lib_median_ratio": ("Draft of co-designed vs conventional tools (median)", "-", "{:.2f}"),
-    "p3_beauce_p50": ("Hourly model, median day, cloudiest site (Beauce)", "decares/day", "{:.1f}"),
-    "p3_konya_p50": ("Hourly model, median day, sunniest site (Konya)", "decares/day", "{:.1f}"),
-    "lay_eta_corpus_median": ("Field-shape efficiency, median of 50 fields", "-", "{:.2f}"),
-    "cmp_field001_reduction": ("Compacted area avoided on a rectangle field", "%", "{:.1f}"),
-    "cmp_index_ratio": ("Contact-energy index, tractor / carriage", "x", "{:.0f}"),
-    "cf_npv": ("NPV replacing a used diesel tractor, 25 ha/yr, 8 %, 15 yr", "EUR", "{:,.0f}"),
-    "cf_payback": ("Discounted payback of the 870 EUR capex difference", "yr", "{:.2f}"),
-    "lca_ct_total": ("Life-cycle CO2, CableTract", "kg/(ha yr)", "{:.1f}"),
-    "lca_diesel_total": ("Life-cycle CO2, diesel tractor", "kg/(ha yr)", "{:.1f}"),
-    "lca_ev_total": ("Life-cycle CO2, electric tractor", "kg/(ha yr)", "{:.1f}"),
-    "env_npv_positive_rep": ("Envelope cells with positive NPV (replacement frame)", "%", "{:.0f}"),
-    "uq_mc_p50_at_ref": (
-        "Monte Carlo median throughput at the reference draft",
-        "decares/day",
-        "{:.1f}",
-    ),
-}
-present = [k for k in KEY_RESULTS if k in frame.index]
-rows = pd.DataFrame(
-    {
-        "result": [KEY_RESULTS[k][0] for k in present],
-        "unit": [KEY_RESULTS[k][1] for k in present],
-        "ours": [KEY_RESULTS[k][2].format(frame.loc[k, "ours"]) for k in present],
-        "paper": [frame.loc[k, "paper_text"] for k in present],
-        "status": [frame.loc[k, "status"] for k in present],
-    }
-)
-rows.set_index("result")
+audit.key_results_table(frame)
 
 # %% [markdown]
 # ## How to read it

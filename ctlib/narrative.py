@@ -1,11 +1,12 @@
 """Numbers and small tables of the narrative chapters (concept, results, discussion, appendix).
 
 The narrative pages compute nothing of their own: every number comes from a model chapter's
-public API. This module gathers the headline numbers (:func:`key_numbers`), plus the two small
+public API. This module gathers the headline numbers (:func:`key_numbers`), every number the
+pages quote (:func:`summary`, which the audit of the narrative chapters takes as its input),
+the tables they show (:func:`example_compaction`, :func:`site_table`, ...), plus the two small
 tables the paper gives only in prose: the notional split of the per-round setup time
 (sec:open-risks) and the acronym glossary (sec:acronyms, without the entries the book does not
-use, decision D-36). It never imports the audit (the audit reads from it, not the reverse); the
-audited value of a claim is :func:`ctlib.audit.computed`.
+use, decision D-36). It never imports the audit (the audit reads from it, not the reverse).
 """
 
 from __future__ import annotations
@@ -19,27 +20,37 @@ from ctlib import (
     compaction,
     competitors,
     economics,
+    envelope,
     fields_io,
+    layout,
     lca,
     params,
     screening,
     soil,
+    uncertainty,
     variants,
 )
-from ctlib.energy import analysis, sites, weather
-from ctlib.physics import anchor
+from ctlib.energy import analysis, battery, sites, weather, wind
+from ctlib.params import ReferenceParams
+from ctlib.physics import anchor, drafts, motor
+from ctlib.verification.s4_codesign import model as s4
 
 __all__ = [
     "ACRONYMS",
     "EXAMPLE_FIELDS",
     "HEAVY_CODESIGNED",
     "SETUP_STEPS_S",
+    "SMALL_FIELD_M2",
     "acronym_table",
+    "energy_results",
+    "example_compaction",
     "key_numbers",
     "loose_sand_heavy_augers",
     "magnum_margins",
     "payback_one_year_area_ha_per_yr",
     "setup_decomposition",
+    "site_table",
+    "summary",
     "variant_table",
 ]
 
@@ -96,6 +107,21 @@ HEAVY_CODESIGNED = (
 
 #: The three example fields of tab:compaction (rectangle, L-shape, real shape).
 EXAMPLE_FIELDS = ("field_001", "field_011", "field_031")
+
+#: Fields smaller than this count as "small fragmented" in sec:loses. [m²]
+SMALL_FIELD_M2 = 5000.0
+
+#: The speed-dependent co-designed tools (B > 0 or C > 0) of the speed lever.
+SPEED_TOOLS = (
+    "narrow_ripper_1shank",
+    "narrow_chisel_4tool",
+    "narrow_disk_1p5m",
+    "narrow_cultivator_6tool",
+    "narrow_sweep_1p5m",
+)
+
+#: Farm size of the small-farm payback the discussion quotes. [ha/yr]
+SMALL_FARM_HA_PER_YR = 10.0
 
 
 @cache
@@ -256,3 +282,243 @@ def variant_table() -> pd.DataFrame:
 def payback_one_year_area_ha_per_yr() -> float:
     """Annual area from which the replacement-frame discounted payback is under a year."""
     return float(economics.farm_area_for_payback_ha_per_yr(params.reference(), 1.0))
+
+
+def example_compaction() -> pd.DataFrame:
+    """Compaction of the three example fields of tab:compaction (:data:`EXAMPLE_FIELDS`).
+
+    The rows of :func:`ctlib.compaction.field_compaction` (percentages in ``*_pct``, the
+    contact-index ratio in ``index_ratio``).
+    """
+    return _example_compaction().copy()
+
+
+@cache
+def _energy_results() -> dict:
+    ids = sites.site_ids()
+    ws = [weather.site_weather(s) for s in ids]
+    week = {}
+    for s, w in zip(ids, ws, strict=True):
+        r, _ = analysis.simulate_window(w, analysis.brightest_window(w))
+        week[s] = int(r.grid_hours)
+    sweep = analysis.grid_hours_sweep(ws)
+    star = analysis.grid_hours_sweep(
+        ws, [analysis.REFERENCE_PV_AREA_M2], [analysis.REFERENCE_BATTERY_WH]
+    )[:, 0, 0]
+    return {
+        "ids": ids,
+        "p50_dec_per_day": _site_medians(),
+        "week_grid_h": week,
+        "min_grid_h": dict(zip(ids, sweep.min(axis=(1, 2)).tolist(), strict=True)),
+        "star_grid_h": dict(zip(ids, star.tolist(), strict=True)),
+    }
+
+
+def energy_results() -> dict:
+    """Per-site numbers of the energy chapter's hourly model the narrative pages quote.
+
+    Returns
+    -------
+    dict
+        ``ids`` (site ids), and per site: ``p50_dec_per_day`` (median daily off-grid decares),
+        ``week_grid_h`` (grid hours of the brightest week, half-charged start), ``star_grid_h``
+        (grid hours a year at the reference PV and battery) and ``min_grid_h`` (fewest grid
+        hours a year over the PV/battery sweep) [h].
+    """
+    return {k: (v.copy() if isinstance(v, dict) else list(v)) for k, v in _energy_results().items()}
+
+
+def site_table(p: ReferenceParams | None = None) -> pd.DataFrame:
+    """The off-grid evidence per site (sec:r-c3): GHI, median day, energy balance, grid hours.
+
+    Indexed by site name; units in the column names.
+    """
+    e = _energy_results()
+    placed = envelope.site_points(p)
+    ids = e["ids"]
+    return pd.DataFrame(
+        {
+            "site": [sites.load_site(s).name for s in ids],
+            "GHI [kWh/m²/yr]": [sites.load_site(s).published_ghi_kwh_m2 for s in ids],
+            "P50 [dec/day]": [e["p50_dec_per_day"][s] for s in ids],
+            "energy-positive": ["yes" if placed.loc[s, "energy_positive"] else "no" for s in ids],
+            "best-week grid [h]": [e["week_grid_h"][s] for s in ids],
+            "grid at reference [h/yr]": [e["star_grid_h"][s] for s in ids],
+            "fewest grid [h/yr]": [e["min_grid_h"][s] for s in ids],
+        },
+        index=pd.Index(ids, name="site_id"),
+    )
+
+
+@cache
+def _layout_results() -> dict[str, float]:
+    fields = fields_io.corpus()
+    best = layout.best_orientation(fields, span_m=50.0)
+    stats = layout.class_statistics(best.eta, fields["shape_class"])
+    small = fields["area_m2"].to_numpy() < SMALL_FIELD_M2
+    budget = layout.farm_summary(fields_io.farm())[1].loc["paper"]
+    return {
+        "eta_rect": float(stats.loc["rectangle", "median"]),
+        "eta_l": float(stats.loc["L_shape", "median"]),
+        "eta_concave": float(stats.loc["irregular_concave", "median"]),
+        "small_loss_pct": 100 * (1 - float(np.median(best.eta[small]))),
+        "n_small_fields": int(small.sum()),
+        "tb_ratio": float(budget["operating_to_setup"]),
+        "setup_share_pct": 100 * float(budget["setup_share"]),
+    }
+
+
+def summary(p: ReferenceParams | None = None) -> dict[str, float | int | str]:
+    """Every number the narrative pages quote, from the model chapters' APIs (units in keys).
+
+    Parameters
+    ----------
+    p : ReferenceParams, optional
+        Parameter set of the design-level numbers (default the reference). The headline
+        numbers of :func:`key_numbers`, the energy-chapter site numbers and the layout
+        corpus statistics are those of the reference.
+
+    Returns
+    -------
+    dict
+        :func:`key_numbers`, plus: the design (``span_m``, ``pv_area_m2``, ``battery_kwh``,
+        ``motor_kw``, ``farm_area_ha_per_yr``, ``discount_pct`` ...); the draft library
+        (median drafts [kN], the three levers [%], ``planter_factor_ratio``, anchor counts
+        ``n_*``, conventional drafts [kN] and their auger counts); the compaction of field 001
+        [%] and the running-gear ratios; the energy-chapter site counts and grid hours [h]; the
+        envelope summary (``env_*``); the variant comparison; the layout corpus medians
+        (``eta_*``), small-field loss [%] and time budget; the setup decomposition [s] and the
+        S4 energy penalty (``energy_penalty_ratio``).
+    """
+    p = params.reference() if p is None else p
+    k = key_numbers()
+    library = _drafts()
+    lib = soil.library_summary(library)
+    feasible = soil.anchor_feasibility(library[["p10_n", "p50_n", "p90_n"]])
+    loose = loose_sand_heavy_augers()
+    margins = magnum_margins()
+    tractor, carriage = compaction.running_gear("tractor"), compaction.running_gear("carriage")
+    field = _example_compaction().loc[EXAMPLE_FIELDS[0]]
+    e = _energy_results()
+    placed = envelope.site_points(p)
+    env = envelope.sweep().summary()
+    compare = variants.compare(p=p)
+    ripper = "narrow_ripper_1shank"
+    depth_ratio = float(soil.draft_n(ripper, 2.0, 0.85 * 15.0) / soil.draft_n(ripper, 2.0, 15.0))
+    planter = library.loc["codesign_planter_4row"]
+    conv_chisel = float(library.loc["narrow_chisel_4tool", "conventional_p50_n"])
+    conv_sweep = float(library.loc["narrow_sweep_1p5m", "conventional_p50_n"])
+    khand_n, magnum_n = anchor.auger_capacity_n("khand_2024"), anchor.auger_capacity_n("magnum_2024")
+    conv_median_n = drafts.conventional_median_p50_n()[0]
+    setup = setup_decomposition(p.setup_time_s)["duration_s"]
+    problem = uncertainty.problem("A").table.set_index("name")
+    load_w = battery.duty_load_w(np.arange(24))
+    ghi = {s: sites.load_site(s).published_ghi_kwh_m2 for s in e["ids"]}
+    return {
+        **k,
+        # the design
+        "span_m": p.span_m,
+        "strip_width_m": p.strip_width_m,
+        "carriage_mass_kg": p.carriage_mass_kg,
+        "speed_ref_kmh": p.speed_ref_kmh,
+        "speed_max_kmh": p.speed_max_kmh,
+        "setup_time_s": p.setup_time_s,
+        "pv_area_m2": p.pv_area_m2,
+        "battery_kwh": p.battery_wh / 1000,
+        "motor_kw": p.motor_continuous_w / 1000,
+        "vawt_w": wind.RATED_POWER_W,
+        "anchor_augers": anchor.ANCHOR_AUGERS,
+        "mu_augers": anchor.MAIN_UNIT_AUGERS,
+        "anchor_cost_pct": 100 * p.anchor_eur / p.main_unit_eur,
+        "anchor_eur": p.anchor_eur,
+        "main_unit_eur": p.main_unit_eur,
+        "farm_area_ha_per_yr": p.farm_area_ha_per_yr,
+        "discount_pct": 100 * p.discount_rate,
+        "capex_eur": p.capex_eur,
+        "tractor_eur": p.diesel_tractor_eur,
+        "increment_eur": p.capex_eur - p.diesel_tractor_eur,
+        "regen_saving_eur": p.regen_drive_eur,
+        "diesel_l_ha": p.diesel_l_per_decare * 10,
+        "duty_h": int((load_w > load_w.min()).sum()),
+        "farm_min_ha_per_yr": min(economics.FARM_SIZES_HA_PER_YR),
+        "farm_max_ha_per_yr": max(economics.FARM_SIZES_HA_PER_YR),
+        "farm_small_ha_per_yr": SMALL_FARM_HA_PER_YR,
+        "rates": ", ".join(f"{100 * r:.0f} %" for r in economics.RATES),
+        # the draft library and the anchor
+        "n_tools": len(library),
+        "median_ratio": lib["median_ratio"],
+        "median_reduction_pct": lib["median_reduction_pct"],
+        "median_conv_kn": lib["median_conventional_p50_n"] / 1000,
+        "median_codes_kn": lib["median_codesigned_p50_n"] / 1000,
+        "draft_factor_ratio": lib["median_factor"],
+        "speed_lever_pct": 100.0 * float(np.median([soil.speed_term_reduction(i) for i in SPEED_TOOLS])),
+        "depth_lever_pct": 100.0 * (1.0 - depth_ratio),
+        "planter_factor_ratio": planter["conventional_p50_n"] / planter["p50_n"],
+        "ripper_p50_kn": float(library.loc[ripper, "p50_n"]) / 1000,
+        "n_loose_ok": int((feasible["zone"] == "loose-sand feasible").sum()),
+        "loose_min": int(loose.min()),
+        "loose_max": int(loose.max()),
+        "loose_worst_margin_ratio": anchor.ANCHOR_AUGERS / float(loose.max()),
+        "margin_min": float(margins.min()),
+        "margin_max": float(margins.max()),
+        "conv_chisel_kn": conv_chisel / 1000,
+        "conv_sweep_kn": conv_sweep / 1000,
+        "khand_chisel": int(anchor.augers_required(conv_chisel, khand_n)),
+        "khand_sweep": int(anchor.augers_required(conv_sweep, khand_n)),
+        "magnum_sweep": int(anchor.augers_required(conv_sweep, magnum_n)),
+        "motor_need_kw": float(motor.motor_power_w(conv_median_n, p.speed_ref_kmh, p.eta_one_way))
+        / 1e3,
+        "energy_penalty_ratio": s4.energy_penalty_ratio(
+            s4.run_sweep([*s4.sweep_drafts_n(), 3000.0])
+        ),
+        # compaction
+        "tractor_pct": float(field["tractor_pct"]),
+        "carriage_pct": float(field["carriage_pct"]),
+        "pressure_ratio": tractor.mean_pressure_kpa / carriage.mean_pressure_kpa,
+        "area_ratio": tractor.contact_area_m2 / carriage.contact_area_m2,
+        # energy, per site
+        "n_sites": len(e["ids"]),
+        "n_week_free": sum(v == 0 for v in e["week_grid_h"].values()),
+        "n_energy_positive": int(placed["energy_positive"].sum()),
+        "star_min_h": min(e["star_grid_h"].values()),
+        "star_max_h": max(e["star_grid_h"].values()),
+        "n_star_free": sum(v == 0 for v in e["star_grid_h"].values()),
+        "n_sweep_free": sum(v == 0 for v in e["min_grid_h"].values()),
+        "beauce_min_h": e["min_grid_h"]["Beauce_FR"],
+        "palencia_min_h": e["min_grid_h"]["Palencia_ES"],
+        "konya_grid_h": e["star_grid_h"]["Konya_TR"],
+        "palencia_grid_h": e["star_grid_h"]["Palencia_ES"],
+        "konya_ghi": ghi["Konya_TR"],
+        "palencia_ghi": ghi["Palencia_ES"],
+        "lowest_ghi": min(ghi.values()),
+        "ghi_energy_positive": envelope.energy_positive_ghi_kwh_m2(p.farm_area_ha_per_yr),
+        # the envelope
+        "alpha": envelope.ALPHA,
+        "env_cells": env["cells"],
+        "env_npv_pct": env["npv_positive_replacement_pct"],
+        "env_add_pct": env["npv_positive_additive_pct"],
+        "env_energy_pct": env["energy_positive_pct"],
+        "env_payback_max": env["payback_max_yr"],
+        "env_payback_median": env["payback_median_yr"],
+        # the variants
+        "n_variants": len(variants.catalogue()),
+        "plus_tp_ratio": compare.loc["plus", "throughput_dec_per_day_ratio"],
+        "plus_capex_ratio": compare.loc["plus", "capex_eur_ratio"],
+        "base_payback_mo": compare.loc["baseline", "simple_payback_months"],
+        "plus_payback_mo": compare.loc["plus", "simple_payback_months"],
+        "uni_payback_mo": compare.loc["unidirectional", "simple_payback_months"],
+        # layout
+        **_layout_results(),
+        "small_field_ha": SMALL_FIELD_M2 / 1e4,
+        "n_fields": len(fields_io.corpus()),
+        "n_competitors": len(competitors.static_rows()),
+        # setup of a round
+        "setup_total_s": float(setup.iloc[-2]),
+        "setup_margin_s": float(setup.iloc[-1]),
+        "auger_s": float(setup.iloc[0]),
+        "margin_pct": 100 * float(setup.iloc[-1]) / p.setup_time_s,
+        "setup_lo_s": problem.loc["setup_time_s", "lower"],
+        "setup_hi_s": problem.loc["setup_time_s", "upper"],
+        # the appendix
+        "n_acronyms": len(ACRONYMS),
+    }

@@ -57,9 +57,13 @@ __all__ = [
     "assert_reproduced",
     "audit_frame",
     "chapter_modules",
+    "chapter_table",
+    "claims_table",
     "computed",
+    "computed_many",
     "diverges",
     "input_value",
+    "key_results_table",
     "ledger",
     "ledger_number",
     "ledger_tolerance",
@@ -67,6 +71,7 @@ __all__ = [
     "not_checkable",
     "part",
     "reproduced",
+    "status_counts",
 ]
 
 STATUSES = ("reproduced", "input", "diverges", "not_checkable")
@@ -273,6 +278,9 @@ class ClaimCheck:
         return "; ".join(p.text for p in self.parts)
 
 
+# The ledger is data: its CSV is read once per process (the only caches of this package are
+# reads of data/paper_claims.csv and the ownership index built from it; no computed result
+# is cached here).
 @cache
 def _ledger() -> pd.DataFrame:
     frame = read_table(LEDGER_FILE, required_columns=(*TEXT_COLUMNS, *VALUE_COLUMNS, "kind"))
@@ -459,16 +467,53 @@ def _owner(claim_id: str) -> str | None:
     return None
 
 
-@cache
 def _module_checks(name: str) -> dict[str, ClaimCheck]:
     module = importlib.import_module(f"{__name__}.{name}")
     return {c.claim_id: c for c in module.claim_checks()}
 
 
+def computed_many(claim_ids: Iterable[str]) -> dict[str, float]:
+    """Our values of several claims of the model chapters, each owning chapter evaluated once.
+
+    Parameters
+    ----------
+    claim_ids : iterable of str
+        Ledger ids owned by model chapters.
+
+    Returns
+    -------
+    dict of str to float
+        The ``ours`` value of each check, keyed by claim id. Nothing is cached: each call
+        evaluates the owning chapters' checks afresh (the models cache their own inputs).
+
+    Raises
+    ------
+    ParameterError
+        If no model chapter owns an id or its check carries no number.
+    """
+    from ctlib.errors import ParameterError
+
+    ids = list(claim_ids)
+    owners = {cid: _owner(cid) for cid in ids}
+    checks = {name: _module_checks(name) for name in set(owners.values()) if name is not None}
+    out = {}
+    for cid in ids:
+        owner = owners[cid]
+        check = None if owner is None else checks[owner].get(cid)
+        if check is None or check.ours is None:
+            raise ParameterError(
+                f"claim_id={cid!r}: not a numeric claim of a model chapter "
+                f"(owner: {owner or 'none'})"
+            )
+        out[cid] = float(check.ours)
+    return out
+
+
 def computed(claim_id: str) -> float:
     """Our value of a claim checked by a model chapter's audit module (for the book's pages).
 
-    Only the owning chapter's checks are evaluated (once per process).
+    Only the owning chapter's checks are evaluated, afresh on every call (no results cache;
+    :func:`computed_many` evaluates each owner once for several ids).
 
     Parameters
     ----------
@@ -485,16 +530,7 @@ def computed(claim_id: str) -> float:
     ParameterError
         If no model chapter owns ``claim_id`` or its check carries no number.
     """
-    from ctlib.errors import ParameterError
-
-    owner = _owner(claim_id)
-    check = None if owner is None else _module_checks(owner).get(claim_id)
-    if check is None or check.ours is None:
-        raise ParameterError(
-            f"claim_id={claim_id!r}: not a numeric claim of a model chapter "
-            f"(owner: {owner or 'none'})"
-        )
-    return float(check.ours)
+    return computed_many([claim_id])[claim_id]
 
 
 def assert_reproduced(checks: Iterable[ClaimCheck]) -> None:
@@ -568,3 +604,114 @@ def audit_frame(modules: dict[str, ModuleType] | None = None) -> pd.DataFrame:
                 }
             )
     return pd.DataFrame(rows)
+
+
+def status_counts(frame: pd.DataFrame | None = None) -> dict[str, int]:
+    """Counts of the audit for the book's pages.
+
+    Parameters
+    ----------
+    frame : DataFrame, optional
+        An :func:`audit_frame` (computed if not given).
+
+    Returns
+    -------
+    dict of str to int
+        ``n_ledger`` (rows of the ledger), ``n_checked`` (checks), ``n_reproduced``,
+        ``n_independent``, ``n_arithmetic`` (reproduced but arithmetic on inputs),
+        ``n_input``, ``n_diverges`` and ``n_not_checkable``.
+    """
+    frame = audit_frame() if frame is None else frame
+    counts = frame["status"].value_counts()
+    n_rep = int(counts.get("reproduced", 0))
+    n_ind = int(frame["independent"].sum())
+    return {
+        "n_ledger": len(_ledger()),
+        "n_checked": len(frame),
+        "n_reproduced": n_rep,
+        "n_independent": n_ind,
+        "n_arithmetic": n_rep - n_ind,
+        "n_input": int(counts.get("input", 0)),
+        "n_diverges": int(counts.get("diverges", 0)),
+        "n_not_checkable": int(counts.get("not_checkable", 0)),
+    }
+
+
+def chapter_table(frame: pd.DataFrame) -> pd.DataFrame:
+    """Checks per chapter and status, the independent reproductions and a total row."""
+    table = pd.crosstab(frame["chapter"], frame["status"]).reindex(
+        columns=list(STATUSES), fill_value=0
+    )
+    table["independent"] = frame.groupby("chapter")["independent"].sum().astype(int)
+    table.loc["total"] = table.sum(axis=0)
+    return table
+
+
+def _num(v: float | None) -> str:
+    return "" if v is None or pd.isna(v) else f"{v:.4g}"
+
+
+def claims_table(frame: pd.DataFrame, status: str, columns: list[str]) -> pd.DataFrame:
+    """The checks of one status as the audit page shows them (numbers to 4 digits, as text).
+
+    Parameters
+    ----------
+    frame : DataFrame
+        An :func:`audit_frame`.
+    status : str
+        One of :data:`STATUSES`.
+    columns : list of str
+        Columns of the frame to show (``deviation_pct`` is shown as ``deviation [%]``).
+    """
+    if status not in STATUSES:
+        raise ValueError(f"status={status!r} not in {STATUSES}")
+    rows = frame[frame["status"] == status]
+    out = rows.assign(
+        paper=[_num(v) for v in rows["paper"]],
+        ours=[_num(v) for v in rows["ours"]],
+        deviation_pct=[_num(v) for v in rows["deviation_pct"]],
+    )
+    return out.set_index("claim_id")[columns].rename(columns={"deviation_pct": "deviation [%]"})
+
+
+#: The claims of the landing page's key-results table: id -> (result, unit, format).
+KEY_RESULTS: dict[str, tuple[str, str, str]] = {
+    "var_base_throughput": ("Off-grid throughput", "decares/day", "{:.1f}"),
+    "var_base_energy": ("Battery energy per decare", "Wh", "{:.0f}"),
+    "lib_median_ratio": ("Draft of co-designed vs conventional tools (median)", "-", "{:.2f}"),
+    "p3_beauce_p50": ("Hourly model, median day, cloudiest site (Beauce)", "decares/day", "{:.1f}"),
+    "p3_konya_p50": ("Hourly model, median day, sunniest site (Konya)", "decares/day", "{:.1f}"),
+    "lay_eta_corpus_median": ("Field-shape efficiency, median of 50 fields", "-", "{:.2f}"),
+    "cmp_field001_reduction": ("Compacted area avoided on a rectangle field", "%", "{:.1f}"),
+    "cmp_index_ratio": ("Contact-energy index, tractor / carriage", "x", "{:.0f}"),
+    "cf_npv": ("NPV replacing a used diesel tractor, 25 ha/yr, 8 %, 15 yr", "EUR", "{:,.0f}"),
+    "cf_payback": ("Discounted payback of the 870 EUR capex difference", "yr", "{:.2f}"),
+    "lca_ct_total": ("Life-cycle CO2, CableTract", "kg/(ha yr)", "{:.1f}"),
+    "lca_diesel_total": ("Life-cycle CO2, diesel tractor", "kg/(ha yr)", "{:.1f}"),
+    "lca_ev_total": ("Life-cycle CO2, electric tractor", "kg/(ha yr)", "{:.1f}"),
+    "env_npv_positive_rep": ("Envelope cells with positive NPV (replacement frame)", "%", "{:.0f}"),
+    "uq_mc_p50_at_ref": (
+        "Monte Carlo median throughput at the reference draft",
+        "decares/day",
+        "{:.1f}",
+    ),
+}
+
+
+def key_results_table(frame: pd.DataFrame) -> pd.DataFrame:
+    """The landing page's key results: our value (formatted), the paper's text and the status.
+
+    Rows are the :data:`KEY_RESULTS` claims present in ``frame`` (an :func:`audit_frame`).
+    """
+    frame = frame.set_index("claim_id")
+    present = [k for k in KEY_RESULTS if k in frame.index]
+    rows = pd.DataFrame(
+        {
+            "result": [KEY_RESULTS[k][0] for k in present],
+            "unit": [KEY_RESULTS[k][1] for k in present],
+            "ours": [KEY_RESULTS[k][2].format(frame.loc[k, "ours"]) for k in present],
+            "paper": [frame.loc[k, "paper_text"] for k in present],
+            "status": [frame.loc[k, "status"] for k in present],
+        }
+    )
+    return rows.set_index("result")

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import functools
-
 from ctlib.audit import (
     ClaimCheck,
     diverges,
@@ -11,57 +9,61 @@ from ctlib.audit import (
     part,
     reproduced,
 )
-from ctlib.verification.s3_soil_tool import dem2d as dem
-from ctlib.verification.s3_soil_tool import wedge
+from ctlib.verification.s3_soil_tool import lab2d
 
 PREFIXES = ("s3_",)
 
-
-@functools.cache
-def _results() -> tuple[dem.Bed, dict[str, float], dict[str, bool]]:
-    sweep = dem.lab_sweep()
-    return dem.pack_bed(), dem.tilth_comparison(sweep), dem.trends(sweep)
+#: The D-39 gates the trend claim asserts (the tilth gate belongs to s3_disturbance_ratio).
+TREND_GATES = (
+    "rises_with_depth",
+    "rises_with_width",
+    "rises_with_friction",
+    "above_cohesionless_wedge",
+)
 
 
 def claim_checks() -> list[ClaimCheck]:
-    """Our value of each claim owned by this chapter (five seeded DEM passes, ~6 s once)."""
-    bed, tilth, gates = _results()
-    field_40_n = float(
-        wedge.draft_n(0.40, wedge.FIELD_TINE_WIDTH_M, cohesion_pa=wedge.FIELD_COHESION_PA)
-    )
+    """Our value of each claim owned by this chapter, from the chapter's study summary.
+
+    Takes :func:`ctlib.verification.s3_soil_tool.lab2d.run` at its defaults (five seeded DEM
+    passes, ~6 s the first time in a process; the DEM caches its passes, the audit nothing).
+    """
+    result = lab2d.run()
+    s = result.summary()
+    gates = result.gates()
     failed = [k for k, ok in gates.items() if not ok]
     return [
         diverges(
             "s3_particles",
-            bed.n_particles,
-            reason=f"scope cut: a {bed.n_particles}-disk 2-D plane-strain slice stands in for the "
+            s["n_particles"],
+            reason=f"scope cut: a {s['n_particles']}-disk 2-D plane-strain slice stands in for the "
             "specified ~8 300-sphere 3-D bed (pending the S3 issue); the trends, not the "
             "particle count, are what the chapter reproduces",
             basis="simpler_model",
         ),
         reproduced(
             "s3_bulk_density",
-            bed.bulk_density_kg_per_m3,
+            s["bulk_density_kg_per_m3"],
             note="grain density set from the nominal 2-D solid fraction 0.80; packing measured",
         ),
         reproduced(
             "s3_wedge_40cm",
-            field_40_n / 1e3,
+            s["wedge_40_kn"],
             note="field cohesion 2.11 kPa chosen to give it (D-39); 5-cm tine",
         ),
         diverges(
             "s3_disturbance_ratio",
-            tilth["dem_area_ratio"],
+            s["dem_area_ratio"],
             reason=f"D-39: geometrically similar tools (x3) give ~9x by geometry (wedge "
-            f"{tilth['wedge_area_ratio']:.1f}x); our DEM disturbs below the shallow tip, "
+            f"{s['wedge_area_ratio']:.1f}x); our DEM disturbs below the shallow tip, "
             "which lowers the ratio",
             basis="spec_decision",
         ),
         diverges(
             "s3_draft_ratio",
-            tilth["dem_draft_ratio"],
+            s["dem_draft_ratio"],
             reason=f"D-39: draft grows ~ size^3 for similar tools (wedge "
-            f"{tilth['wedge_draft_ratio']:.3f}); half the draft is not reachable",
+            f"{s['wedge_draft_ratio']:.3f}); half the draft is not reachable",
             basis="spec_decision",
         ),
         reproduced(
@@ -71,25 +73,20 @@ def claim_checks() -> list[ClaimCheck]:
             + ("" if not failed else f"; failing: {', '.join(failed)}"),
             parts=[
                 part(name.replace("_", " "), float(gates[name]), low=1.0)
-                for name in (
-                    "rises_with_depth",
-                    "rises_with_width",
-                    "rises_with_friction",
-                    "above_cohesionless_wedge",
-                )
+                for name in TREND_GATES
             ],
         ),
         diverges(
             "s3_draft_per_area",
-            tilth["dem_per_area_ratio"],
+            s["dem_per_area_ratio"],
             reason=f"D-39: the narrow tool needs less draft per disturbed area, "
-            f"ratio narrow / wide {tilth['dem_per_area_ratio']:.2f} (DEM) and "
-            f"{tilth['wedge_per_area_ratio']:.2f} (wedge), not more",
+            f"ratio narrow / wide {s['dem_per_area_ratio']:.2f} (DEM) and "
+            f"{s['wedge_per_area_ratio']:.2f} (wedge), not more",
             basis="spec_decision",
             parts=[
                 part(
                     "narrow tool higher (ratio narrow / wide above 1)",
-                    tilth["dem_per_area_ratio"],
+                    s["dem_per_area_ratio"],
                     low=ledger_value("s3_draft_per_area", "paper_low"),
                 )
             ],

@@ -30,6 +30,8 @@ from numpy.typing import NDArray
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
+from ctlib.constants import GRAVITY_M_S2
+
 __all__ = [
     "Material",
     "State",
@@ -581,6 +583,7 @@ class State:
         mat: NDArray[np.float64],
         dt_s: float,
         skin_m: float,
+        gravity_m_per_s2: float = GRAVITY_M_S2,
     ) -> None:
         self.pos = np.ascontiguousarray(pos, dtype=np.float64).copy()
         self.rad = np.ascontiguousarray(rad, dtype=np.float64).copy()
@@ -593,7 +596,7 @@ class State:
         self.skin = float(skin_m)
         self.tool = np.zeros(7)
         self.tool_on = False
-        self.gravity = 9.81
+        self.gravity = float(gravity_m_per_s2)  # the study passes Config.gravity_m_per_s2
         self.n_rebuilds = 0
         self._reset(np.ones(self.rad.size, dtype=bool), first=True)
 

@@ -32,6 +32,7 @@ from ctlib.verification.s3_soil_tool import dem2d as dem
 from ctlib.verification.s3_soil_tool import engine, wedge
 
 __all__ = [
+    "ARTEFACT_GRAVITY_M_S2",
     "DEFAULT_SEED",
     "Bed",
     "Config",
@@ -46,7 +47,10 @@ __all__ = [
 ]
 
 DEFAULT_SEED = 20260413
-G_M_PER_S2 = 9.81
+#: Gravity of the stored sweep ``data/dem3d/`` (computed with 9.81 m/s², not the book's
+#: :data:`ctlib.constants.GRAVITY_M_S2` = 9.80665): the default of
+#: :attr:`Config.gravity_m_per_s2` until the 45-minute artefact is regenerated. [m/s²]
+ARTEFACT_GRAVITY_M_S2 = 9.81
 
 
 @dataclass(frozen=True)
@@ -92,6 +96,14 @@ class Config:
         Mass-proportional damping while raining and resting (none during the cuts) [1/s].
     overfill : float
         Spheres rained per sphere kept, before levelling [-].
+    solid_fraction_target : float
+        Solid fraction the rain is sized for [-] (spec 0.613).
+    gravity_m_per_s2 : float
+        Gravity of the run [m/s²]. The default, :data:`ARTEFACT_GRAVITY_M_S2` = 9.81, is the
+        value the stored sweep ``data/dem3d/`` was computed with; the book's constant is
+        :data:`ctlib.constants.GRAVITY_M_S2` (9.80665), to which the default moves when the
+        artefact is regenerated. A configuration at the artefact's gravity hashes as before the
+        field existed (:meth:`digest`).
     """
 
     bin_length_m: float = 0.30
@@ -120,6 +132,7 @@ class Config:
     deposition_damping_per_s: float = 3.0
     overfill: float = 1.15
     solid_fraction_target: float = field(default=0.613)
+    gravity_m_per_s2: float = ARTEFACT_GRAVITY_M_S2
 
     def __post_init__(self) -> None:
         chk = validation.check_in_range
@@ -158,6 +171,7 @@ class Config:
         chk("deposition_damping_per_s", self.deposition_damping_per_s, 0.0, 100.0, unit="1/s")
         chk("overfill", self.overfill, 1.0, 2.0)
         chk("solid_fraction_target", self.solid_fraction_target, 0.3, 0.74)
+        chk("gravity_m_per_s2", self.gravity_m_per_s2, 0.0, 100.0, unit="m/s2")
         if not self.widths_m or not self.depths_m or not self.frictions:
             raise ParameterError("widths_m, depths_m, frictions: each needs at least one value")
 
@@ -210,8 +224,16 @@ class Config:
         )
 
     def digest(self) -> str:
-        """SHA-256 of the configuration's values (first 16 hex digits)."""
-        text = json.dumps(dataclasses.asdict(self), sort_keys=True)
+        """SHA-256 of the configuration's values (first 16 hex digits).
+
+        ``gravity_m_per_s2`` enters the hash only when it differs from
+        :data:`ARTEFACT_GRAVITY_M_S2`, so the stored artefact (hashed before the field existed)
+        still matches ``Config()``.
+        """
+        values = dataclasses.asdict(self)
+        if values["gravity_m_per_s2"] == ARTEFACT_GRAVITY_M_S2:
+            del values["gravity_m_per_s2"]
+        text = json.dumps(values, sort_keys=True)
         return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
@@ -309,6 +331,7 @@ def _packed(cfg: Config, seed: int) -> Bed:
         cfg.material(cfg.friction, depositing=True),
         dt,
         skin,
+        cfg.gravity_m_per_s2,
     )
     st.run(int(cfg.deposition_s / dt), 1000)
     st.subset(st.pos[:, 2] <= cfg.bed_depth_m)
@@ -387,6 +410,7 @@ def _cut(cfg: Config, seed: int, width_m: float, depth_m: float, friction: float
         cfg.material(friction),
         dt,
         0.3 * cfg.radius_min_m,
+        cfg.gravity_m_per_s2,
     )
     st.tool[:] = tool
     st.tool_on = True
