@@ -31,6 +31,7 @@ from ctlib import (
     variants,
 )
 from ctlib.energy import analysis, battery, sites, weather, wind
+from ctlib.errors import ParameterError
 from ctlib.params import ReferenceParams
 from ctlib.physics import anchor, drafts, motor
 from ctlib.verification.s4_codesign import model as s4
@@ -40,17 +41,27 @@ __all__ = [
     "EXAMPLE_FIELDS",
     "HEAVY_CODESIGNED",
     "SETUP_STEPS_S",
+    "HEADLINES",
     "SMALL_FIELD_M2",
+    "TABLE_FORMATS",
     "acronym_table",
+    "anchor_zone_table",
+    "compaction_table",
+    "draft_library_table",
     "energy_results",
     "example_compaction",
+    "farm_size_table",
+    "headline",
     "key_numbers",
+    "life_cycle_table",
     "loose_sand_heavy_augers",
     "magnum_margins",
     "payback_one_year_area_ha_per_yr",
+    "research_questions",
     "setup_decomposition",
     "site_table",
     "summary",
+    "variant_comparison_table",
     "variant_table",
 ]
 
@@ -307,6 +318,7 @@ def _energy_results() -> dict:
     )[:, 0, 0]
     return {
         "ids": ids,
+        "published_ghi_kwh_m2": {s: sites.load_site(s).published_ghi_kwh_m2 for s in ids},
         "p50_dec_per_day": _site_medians(),
         "week_grid_h": week,
         "min_grid_h": dict(zip(ids, sweep.min(axis=(1, 2)).tolist(), strict=True)),
@@ -320,7 +332,8 @@ def energy_results() -> dict:
     Returns
     -------
     dict
-        ``ids`` (site ids), and per site: ``p50_dec_per_day`` (median daily off-grid decares),
+        ``ids`` (site ids), and per site: ``published_ghi_kwh_m2`` (the site's published
+        annual GHI [kWh/m²/yr]), ``p50_dec_per_day`` (median daily off-grid decares),
         ``week_grid_h`` (grid hours of the brightest week, half-charged start), ``star_grid_h``
         (grid hours a year at the reference PV and battery) and ``min_grid_h`` (fewest grid
         hours a year over the PV/battery sweep) [h].
@@ -358,9 +371,9 @@ def _layout_results() -> dict[str, float]:
     small = fields["area_m2"].to_numpy() < SMALL_FIELD_M2
     budget = layout.farm_summary(fields_io.farm())[1].loc["paper"]
     return {
-        "eta_rect": float(stats.loc["rectangle", "median"]),
-        "eta_l": float(stats.loc["L_shape", "median"]),
-        "eta_concave": float(stats.loc["irregular_concave", "median"]),
+        "eta_rect_frac": float(stats.loc["rectangle", "median"]),
+        "eta_l_frac": float(stats.loc["L_shape", "median"]),
+        "eta_concave_frac": float(stats.loc["irregular_concave", "median"]),
         "small_loss_pct": 100 * (1 - float(np.median(best.eta[small]))),
         "n_small_fields": int(small.sum()),
         "tb_ratio": float(budget["operating_to_setup"]),
@@ -413,7 +426,7 @@ def summary(p: ReferenceParams | None = None) -> dict[str, float | int | str]:
     setup = setup_decomposition(p.setup_time_s)["duration_s"]
     problem = uncertainty.problem("A").table.set_index("name")
     load_w = battery.duty_load_w(np.arange(24))
-    ghi = {s: sites.load_site(s).published_ghi_kwh_m2 for s in e["ids"]}
+    ghi = e["published_ghi_kwh_m2"]
     return {
         **k,
         # the design
@@ -427,8 +440,8 @@ def summary(p: ReferenceParams | None = None) -> dict[str, float | int | str]:
         "battery_kwh": p.battery_wh / 1000,
         "motor_kw": p.motor_continuous_w / 1000,
         "vawt_w": wind.RATED_POWER_W,
-        "anchor_augers": anchor.ANCHOR_AUGERS,
-        "mu_augers": anchor.MAIN_UNIT_AUGERS,
+        "n_anchor_augers": anchor.ANCHOR_AUGERS,
+        "n_mu_augers": anchor.MAIN_UNIT_AUGERS,
         "anchor_cost_pct": 100 * p.anchor_eur / p.main_unit_eur,
         "anchor_eur": p.anchor_eur,
         "main_unit_eur": p.main_unit_eur,
@@ -448,6 +461,8 @@ def summary(p: ReferenceParams | None = None) -> dict[str, float | int | str]:
         "n_tools": len(library),
         "median_ratio": lib["median_ratio"],
         "median_reduction_pct": lib["median_reduction_pct"],
+        "median_conventional_p50_n": lib["median_conventional_p50_n"],
+        "median_codesigned_p50_n": lib["median_codesigned_p50_n"],
         "median_conv_kn": lib["median_conventional_p50_n"] / 1000,
         "median_codes_kn": lib["median_codesigned_p50_n"] / 1000,
         "draft_factor_ratio": lib["median_factor"],
@@ -456,22 +471,23 @@ def summary(p: ReferenceParams | None = None) -> dict[str, float | int | str]:
         "planter_factor_ratio": planter["conventional_p50_n"] / planter["p50_n"],
         "ripper_p50_kn": float(library.loc[ripper, "p50_n"]) / 1000,
         "n_loose_ok": int((feasible["zone"] == "loose-sand feasible").sum()),
-        "loose_min": int(loose.min()),
-        "loose_max": int(loose.max()),
+        "n_loose_min_augers": int(loose.min()),
+        "n_loose_max_augers": int(loose.max()),
         "loose_worst_margin_ratio": anchor.ANCHOR_AUGERS / float(loose.max()),
-        "margin_min": float(margins.min()),
-        "margin_max": float(margins.max()),
+        "margin_min_ratio": float(margins.min()),
+        "margin_max_ratio": float(margins.max()),
         "conv_chisel_kn": conv_chisel / 1000,
         "conv_sweep_kn": conv_sweep / 1000,
-        "khand_chisel": int(anchor.augers_required(conv_chisel, khand_n)),
-        "khand_sweep": int(anchor.augers_required(conv_sweep, khand_n)),
-        "magnum_sweep": int(anchor.augers_required(conv_sweep, magnum_n)),
+        "n_khand_chisel": int(anchor.augers_required(conv_chisel, khand_n)),
+        "n_khand_sweep": int(anchor.augers_required(conv_sweep, khand_n)),
+        "n_magnum_sweep": int(anchor.augers_required(conv_sweep, magnum_n)),
         "motor_need_kw": float(motor.motor_power_w(conv_median_n, p.speed_ref_kmh, p.eta_one_way))
         / 1e3,
         "energy_penalty_ratio": s4.energy_penalty_ratio(
             s4.run_sweep([*s4.sweep_drafts_n(), 3000.0])
         ),
         # compaction
+        "tractor_mass_kg": float(tractor.mass_kg),
         "tractor_pct": float(field["tractor_pct"]),
         "carriage_pct": float(field["carriage_pct"]),
         "pressure_ratio": tractor.mean_pressure_kpa / carriage.mean_pressure_kpa,
@@ -488,18 +504,18 @@ def summary(p: ReferenceParams | None = None) -> dict[str, float | int | str]:
         "palencia_min_h": e["min_grid_h"]["Palencia_ES"],
         "konya_grid_h": e["star_grid_h"]["Konya_TR"],
         "palencia_grid_h": e["star_grid_h"]["Palencia_ES"],
-        "konya_ghi": ghi["Konya_TR"],
-        "palencia_ghi": ghi["Palencia_ES"],
-        "lowest_ghi": min(ghi.values()),
-        "ghi_energy_positive": envelope.energy_positive_ghi_kwh_m2(p.farm_area_ha_per_yr),
+        "konya_ghi_kwh_m2": ghi["Konya_TR"],
+        "palencia_ghi_kwh_m2": ghi["Palencia_ES"],
+        "lowest_ghi_kwh_m2": min(ghi.values()),
+        "ghi_energy_positive_kwh_m2": envelope.energy_positive_ghi_kwh_m2(p.farm_area_ha_per_yr),
         # the envelope
-        "alpha": envelope.ALPHA,
-        "env_cells": env["cells"],
+        "alpha_ratio": envelope.ALPHA,
+        "n_env_cells": env["cells"],
         "env_npv_pct": env["npv_positive_replacement_pct"],
         "env_add_pct": env["npv_positive_additive_pct"],
         "env_energy_pct": env["energy_positive_pct"],
-        "env_payback_max": env["payback_max_yr"],
-        "env_payback_median": env["payback_median_yr"],
+        "env_payback_max_yr": env["payback_max_yr"],
+        "env_payback_median_yr": env["payback_median_yr"],
         # the variants
         "n_variants": len(variants.catalogue()),
         "plus_tp_ratio": compare.loc["plus", "throughput_dec_per_day_ratio"],
@@ -522,3 +538,243 @@ def summary(p: ReferenceParams | None = None) -> dict[str, float | int | str]:
         # the appendix
         "n_acronyms": len(ACRONYMS),
     }
+
+
+#: Headline table of each narrative page: page -> {headline name: :func:`summary` key}.
+HEADLINES: dict[str, dict[str, str]] = {
+    "concept": {
+        "round_area_m2": "round_area_m2",
+        "tractor_pct": "tractor_pct",
+        "carriage_pct": "carriage_pct",
+        "median_ratio": "median_ratio",
+        "median_conventional_p50_n": "median_conventional_p50_n",
+        "median_codesigned_p50_n": "median_codesigned_p50_n",
+    },
+    "research_questions": {
+        "area_reduction_pct": "area_reduction_median_pct",
+        "index_ratio": "index_ratio",
+        "energy_wh_per_decare": "energy_wh_dec",
+        "npv_ref_eur": "npv_ref_eur",
+        "lca_ratio": "lca_ratio",
+    },
+    "results": {
+        "area_reduction_median_pct": "area_reduction_median_pct",
+        "index_ratio": "index_ratio",
+        "energy_wh_per_decare": "energy_wh_dec",
+        "useful_ratio": "useful_ratio",
+        "primary_ratio": "primary_ratio",
+        "offgrid_p50_min": "offgrid_p50_min",
+        "offgrid_p50_max": "offgrid_p50_max",
+        "npv_ref_eur": "npv_ref_eur",
+        "payback_ref_yr": "payback_ref_yr",
+        "npv_additive_eur": "npv_additive_eur",
+        "lca_ratio": "lca_ratio",
+    },
+    "discussion": {
+        "payback_1yr_area_ha": "payback_1yr_area_ha",
+        "payback_10ha_yr": "payback_10ha_yr",
+        "payback_1ha_yr": "payback_1ha_yr",
+        "ghi_energy_positive": "ghi_energy_positive_kwh_m2",
+        "loose_heavy_max_augers": "n_loose_max_augers",
+        "magnum_margin_min": "margin_min_ratio",
+        "small_field_loss_pct": "small_loss_pct",
+        "energy_penalty": "energy_penalty_ratio",
+    },
+    "limitations": {
+        "setup_total_s": "setup_total_s",
+        "setup_margin_s": "setup_margin_s",
+        "setup_budget_s": "setup_time_s",
+        "operation_to_setup_ratio": "tb_ratio",
+        "loose_worst_margin": "loose_worst_margin_ratio",
+    },
+    "conclusion": {
+        "energy_wh_per_decare": "energy_wh_dec",
+        "npv_ref_eur": "npv_ref_eur",
+        "payback_ref_yr": "payback_ref_yr",
+        "lca_ratio": "lca_ratio",
+        "konya_grid_h": "konya_grid_h",
+        "palencia_grid_h": "palencia_grid_h",
+    },
+    "appendix": {"n_variants": "n_variants", "n_acronyms": "n_acronyms"},
+}
+
+
+def headline(page: str, numbers: dict[str, float | int | str]) -> dict[str, float]:
+    """The headline numbers of one narrative page, taken from its :func:`summary`.
+
+    Parameters
+    ----------
+    page : str
+        A key of :data:`HEADLINES` (``"concept"``, ``"results"``, ...).
+    numbers : dict
+        The page's :func:`summary`.
+
+    Raises
+    ------
+    ParameterError
+        For an unknown page.
+    """
+    if page not in HEADLINES:
+        raise ParameterError(f"page={page!r}: not one of {sorted(HEADLINES)}")
+    return {name: float(numbers[key]) for name, key in HEADLINES[page].items()}
+
+
+#: Cell formats of the narrative tables (column -> format), for ``report.format_table``.
+TABLE_FORMATS: dict[str, dict[str, str]] = {
+    "draft_library": {
+        "conv. P50 [N]": "{:,.0f}",
+        "co-designed P50 [N]": "{:,.0f}",
+        "ratio [-]": "{:.2f}",
+    },
+    "compaction": {
+        "field area [m²]": "{:,.0f}",
+        "tractor [%]": "{:.0f}",
+        "carriage [%]": "{:.2f}",
+        "reduction [%]": "{:.1f}",
+        "index ratio [-]": "{:.1f}",
+    },
+    "sites": {
+        "GHI [kWh/m²/yr]": "{:,.0f}",
+        "P50 [dec/day]": "{:.1f}",
+        "best-week grid [h]": "{:d}",
+        "grid at reference [h/yr]": "{:,.0f}",
+        "fewest grid [h/yr]": "{:,.0f}",
+    },
+    "farm_size": {
+        "NPV 5 % [EUR]": "{:,.0f}",
+        "NPV 8 % [EUR]": "{:,.0f}",
+        "NPV 12 % [EUR]": "{:,.0f}",
+        "payback [yr]": "{:.2f}",
+    },
+    "life_cycle": {
+        "embodied [kg/ha·yr]": "{:.1f}",
+        "operation [kg/ha·yr]": "{:.1f}",
+        "total [kg/ha·yr]": "{:.1f}",
+    },
+    "variants": {
+        "throughput [dec/day]": "{:.1f}",
+        "energy [Wh/dec]": "{:.0f}",
+        "capex [EUR]": "{:,.0f}",
+        "payback [months]": "{:.1f}",
+    },
+    "anchor_zones": {"P50 draft [N]": "{:,.0f}"},
+}
+
+
+def draft_library_table() -> pd.DataFrame:
+    """Conventional and co-designed P50 drafts of each operation (tab:codesigned-library)."""
+    table = _drafts().set_index("operation")
+    return table[["conventional", "conventional_p50_n", "codesigned", "p50_n", "ratio"]].rename(
+        columns={
+            "conventional_p50_n": "conv. P50 [N]",
+            "p50_n": "co-designed P50 [N]",
+            "ratio": "ratio [-]",
+        }
+    )
+
+
+def compaction_table() -> pd.DataFrame:
+    """Compaction of the three example fields (area [m²], trafficked shares and reduction [%])."""
+    cols = {
+        "area_m2": "field area [m²]",
+        "tractor_pct": "tractor [%]",
+        "carriage_pct": "carriage [%]",
+        "area_reduction_pct": "reduction [%]",
+        "index_ratio": "index ratio [-]",
+    }
+    return _example_compaction()[list(cols)].rename(columns=cols)
+
+
+def farm_size_table(p: ReferenceParams | None = None) -> pd.DataFrame:
+    """NPV at three discount rates and payback per farm size (tab:npv-farmsize) [EUR, yr]."""
+    farm = economics.farm_size_table(params.reference() if p is None else p)
+    farm.index.name = "farm size [ha/yr]"
+    cols = {
+        "npv_5pct_eur": "NPV 5 % [EUR]",
+        "npv_8pct_eur": "NPV 8 % [EUR]",
+        "npv_12pct_eur": "NPV 12 % [EUR]",
+        "payback_yr": "payback [yr]",
+    }
+    return farm[list(cols)].rename(columns=cols)
+
+
+def life_cycle_table(p: ReferenceParams | None = None) -> pd.DataFrame:
+    """Embodied, operational and total life-cycle CO₂ of the three machines [kg/(ha yr)]."""
+    co2 = lca.life_cycle_table(params.reference() if p is None else p)
+    cols = {
+        "embodied_kg_per_ha_yr": "embodied [kg/ha·yr]",
+        "operational_kg_per_ha_yr": "operation [kg/ha·yr]",
+        "total_kg_per_ha_yr": "total [kg/ha·yr]",
+    }
+    return co2[list(cols)].rename(columns=cols)
+
+
+def variant_comparison_table(p: ReferenceParams | None = None) -> pd.DataFrame:
+    """The three variants on the four objectives and whether each is non-dominated."""
+    compare = variants.compare(p=params.reference() if p is None else p)
+    cols = {
+        "throughput_dec_per_day": "throughput [dec/day]",
+        "energy_wh_per_decare": "energy [Wh/dec]",
+        "capex_eur": "capex [EUR]",
+        "simple_payback_months": "payback [months]",
+    }
+    shown = compare[["name", *cols]].copy()
+    shown["non-dominated"] = np.where(variants.non_dominated(compare), "yes", "no")
+    return shown.set_index("name").rename(columns=cols)
+
+
+def anchor_zone_table() -> pd.DataFrame:
+    """Augers each co-designed tool needs on the two soil references, and its anchor zone."""
+    library = _drafts()
+    feasible = soil.anchor_feasibility(library[["p10_n", "p50_n", "p90_n"]])
+    zones = feasible.join(library[["codesigned", "p50_n"]])[
+        ["codesigned", "p50_n", "augers_khand_p50", "augers_magnum_p90", "zone"]
+    ]
+    return zones.set_index("codesigned").rename(
+        columns={
+            "p50_n": "P50 draft [N]",
+            "augers_khand_p50": "augers, loose sand, P50",
+            "augers_magnum_p90": "augers, medium-dense, P90",
+            "zone": "anchor zone",
+        }
+    )
+
+
+#: The study's research questions (sec:rqs): (question, what it asks, claims, chapter).
+RESEARCH_QUESTIONS: tuple[tuple[str, str, str, str], ...] = (
+    (
+        "RQ1",
+        "Compacted area and contact energy on rectangular, L-shaped and concave fields",
+        "C1",
+        "Compaction",
+    ),
+    (
+        "RQ2",
+        "Energy per decare and its split into draft, transport, repositioning and losses",
+        "C2",
+        "Reference design; physics",
+    ),
+    ("RQ3", "Which GHI, PV area and battery make the system off-grid capable", "C3", "Energy"),
+    (
+        "RQ4",
+        "Which operations suit the machine; where the pile anchor binds",
+        "C2, C4",
+        "Draft; physics",
+    ),
+    ("RQ5", "How field shape and size erode throughput", "C2", "Layout"),
+    ("RQ6", "Whether the reference is Pareto-optimal against its variants", "all", "Variants"),
+    (
+        "RQ7",
+        "Where in GHI × farm size the NPV is positive and the energy balance binds",
+        "C3, C4",
+        "Envelope",
+    ),
+)
+
+
+def research_questions() -> pd.DataFrame:
+    """The research questions as a frame indexed by question (asks, claims, answered in)."""
+    frame = pd.DataFrame(
+        RESEARCH_QUESTIONS, columns=["question", "asks", "claims", "answered in"]
+    )
+    return frame.set_index("question")

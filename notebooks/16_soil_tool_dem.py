@@ -31,9 +31,10 @@ seed = 20260413
 check_reference = True
 
 # %% tags=["hide-input"]
-from ctlib import audit, figures, plotting
+from ctlib import audit, plotting
 from ctlib.audit import dem as audit_dem
 from ctlib.book import report
+from ctlib.figures import soil_tool
 from ctlib.verification.s3_soil_tool import lab2d
 
 plotting.apply_style()
@@ -116,7 +117,7 @@ result.shown_table()
 # robust quantity.
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Soil-tool DEM against the analytic wedge. (a) Lab scale: DEM draft of each tool (colour = width, marker = grain friction) above the cohesionless wedge (solid) and the field-cohesion wedge (dashed). (b) The 5-cm field tine to 45 cm: the wedge bounds, the DEM at its lab depths scaled to that width, and the D497 co-designed reference; the star is the 2.3 kN at 40 cm the field cohesion is set to.", "name": "fig-dem-f26"}}
-fig = figures.soil_tool.draft_lab_and_field(result)
+fig = soil_tool.draft_lab_and_field(result)
 
 # %% [markdown]
 # At lab scale every DEM point lies above its cohesionless wedge, by a factor of
@@ -145,7 +146,7 @@ fig = figures.soil_tool.draft_lab_and_field(result)
 # ## Shallow-narrow against deep-wide
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Tilth of shallow-narrow and deep-wide passes (grain friction 0.5). (c) Transverse soil section disturbed against the tool's own section w d, DEM and wedge; the shallow-narrow 1.5 x 2 cm and deep-wide 4.5 x 6 cm tools are ringed. (d) Draft per unit disturbed section: in both models the small tool pays less per square metre loosened, not more.", "name": "fig-dem-f27"}}
-fig = figures.soil_tool.tilth(result)
+fig = soil_tool.tilth(result)
 
 # %% [markdown]
 # The deep-wide tool disturbs {glue:text}`dem_area_ratio:.1f` times the section of the

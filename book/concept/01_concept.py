@@ -21,65 +21,26 @@
 # below are schematics redrawn from their descriptions, with the numbers on them taken from
 # the parameter set and the models of later chapters.
 
-# %% tags=["parameters"]
+# %% tags=["parameters", "remove-cell"]
 # Study knobs (papermill): parameter overrides; paper checks run only without them.
 overrides = {}
 check_reference = True
 example_field = "field_001"
 
-# %% tags=["hide-input"]
-import logging
-
+# %% tags=["hide-input", "remove-stderr"]
 import pandas as pd
 
-from ctlib import audit, params, plotting, schematics, soil
-from ctlib.audit import compaction as audit_compaction
+from ctlib import audit, narrative, params, plotting, schematics
 from ctlib.audit import narrative as audit_narrative
 from ctlib.book import report
-from ctlib.energy import wind
-from ctlib.physics import anchor
 
-# The corpus repairs a few invalid outlines with a logged note; the layout chapter reports it.
-logging.getLogger("ctlib.fields_io").addHandler(logging.NullHandler())
-logging.getLogger("ctlib.fields_io").propagate = False
 plotting.apply_style()
 pd.set_option("display.max_colwidth", None)
 p = params.reference(**overrides)
 check_reference = check_reference and not p.overrides()
-corpus = audit_compaction.results()["corpus"]
-field = corpus.loc[example_field]
-library = soil.library_table()
-summary = soil.library_summary(library)
-report.glue_many(
-    {
-        "span_m": p.span_m,
-        "strip_width_m": p.strip_width_m,
-        "round_area_m2": p.span_m * p.strip_width_m,
-        "carriage_mass_kg": p.carriage_mass_kg,
-        "speed_ref_kmh": p.speed_ref_kmh,
-        "speed_max_kmh": p.speed_max_kmh,
-        "setup_time_s": p.setup_time_s,
-        "pv_area_m2": p.pv_area_m2,
-        "battery_kwh": p.battery_wh / 1000,
-        "vawt_w": wind.RATED_POWER_W,
-        "anchor_augers": anchor.ANCHOR_AUGERS,
-        "mu_augers": anchor.MAIN_UNIT_AUGERS,
-        "anchor_cost_pct": 100 * p.anchor_eur / p.main_unit_eur,
-        "anchor_eur": p.anchor_eur,
-        "main_unit_eur": p.main_unit_eur,
-        "tractor_pct": field["tractor_pct"],
-        "carriage_pct": field["carriage_pct"],
-        "median_ratio": summary["median_ratio"],
-        "median_reduction_pct": summary["median_reduction_pct"],
-        "median_conv_kn": summary["median_conventional_p50_n"] / 1000,
-        "median_codes_kn": summary["median_codesigned_p50_n"] / 1000,
-        "speed_lever_pct": audit.computed("lib_speed_lever"),
-        "depth_lever_pct": audit.computed("lib_depth_lever"),
-        "planter_factor": audit.computed("lib_planter_factor"),
-        "n_tools": len(library),
-        "paper_speed_lever": audit.ledger().loc["lib_speed_lever", "value"] + " %",
-    }
-)
+s = narrative.summary(p)
+report.glue_many(s)
+report.glue_many({"paper_speed_lever": audit.ledger().loc["lib_speed_lever", "value"] + " %"})
 
 # %% [markdown]
 # ## Two modules on the headlands, one carriage in the field
@@ -101,8 +62,8 @@ fig = schematics.concept_scene(
 # {numref}`fig-concept-modules` lists what each module carries. The Main Unit's energy stack is
 # {glue:text}`pv_area_m2:.0f` m² of PV, a {glue:text}`vawt_w:.0f` W turbine and a
 # {glue:text}`battery_kwh:.0f` kWh battery. Both modules anchor themselves with augers driven
-# in parallel, one small motor per auger: {glue:text}`mu_augers:d` on the Main Unit and
-# {glue:text}`anchor_augers:d` (a square cluster) on the Anchor, which has to resist the whole
+# in parallel, one small motor per auger: {glue:text}`n_mu_augers:d` on the Main Unit and
+# {glue:text}`n_anchor_augers:d` (a square cluster) on the Anchor, which has to resist the whole
 # horizontal pull of the cable. Because the Anchor carries no winch, no PV and no main
 # battery, it is the cheaper module: {glue:text}`anchor_eur:,.0f` EUR against
 # {glue:text}`main_unit_eur:,.0f` EUR, i.e. {glue:text}`anchor_cost_pct:.0f` % of the Main
@@ -110,11 +71,11 @@ fig = schematics.concept_scene(
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "The two modules as blocks. The Main Unit (left) holds the whole drivetrain and energy stack and self-anchors with its own augers; the Anchor (right) is a sheave on a cluster of parallel auger drives, with only a small auxiliary pack and a controller. The red arrow is the cable force the Anchor has to hold.", "name": "fig-concept-modules"}}
 fig = schematics.module_diagram(
-    pv_area_m2=p.pv_area_m2,
-    wind_power_w=wind.RATED_POWER_W,
-    battery_kwh=p.battery_wh / 1000,
-    mu_augers=anchor.MAIN_UNIT_AUGERS,
-    anchor_augers=anchor.ANCHOR_AUGERS,
+    pv_area_m2=s["pv_area_m2"],
+    wind_power_w=s["vawt_w"],
+    battery_kwh=s["battery_kwh"],
+    mu_augers=s["n_mu_augers"],
+    anchor_augers=s["n_anchor_augers"],
 )
 
 # %% [markdown]
@@ -153,7 +114,7 @@ fig = schematics.operating_round(
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Where the wheels go in a season. (a) A tractor follows a snake path over the whole field. (b) CableTract's modules walk only the headlands and the light carriage runs along the cable strips. The titles carry the compacted fractions computed for example field 001 by the compaction model.", "name": "fig-concept-coverage"}}
 fig = schematics.coverage_comparison(
-    field["tractor_pct"], field["carriage_pct"], carriage_mass_kg=p.carriage_mass_kg
+    s["tractor_pct"], s["carriage_pct"], carriage_mass_kg=p.carriage_mass_kg
 )
 
 # %% [markdown]
@@ -166,7 +127,7 @@ fig = schematics.coverage_comparison(
 # $D = F_i (A + B v + C v^2) W T$:
 #
 # * **Width** — strips of {glue:text}`strip_width_m:.1f` m, e.g. a planter with half the rows
-#   (its draft falls by a factor {glue:text}`planter_factor:.1f`);
+#   (its draft falls by a factor {glue:text}`planter_factor_ratio:.1f`);
 # * **Speed** — walking pace instead of tractor speed removes
 #   {glue:text}`speed_lever_pct:.0f` % of the speed-dependent draft term (the paper says
 #   {glue:text}`paper_speed_lever`; the {ref}`draft chapter <ch-soil>` explains the gap);
@@ -180,19 +141,7 @@ fig = schematics.coverage_comparison(
 # does; the {ref}`draft chapter <ch-soil>` lists the agronomic status of each pair.
 
 # %% tags=["hide-input"]
-table = library.set_index("operation")[
-    ["conventional", "conventional_p50_n", "codesigned", "p50_n", "ratio"]
-]
-report.format_table(
-    table.rename(
-        columns={
-            "conventional_p50_n": "conv. P50 [N]",
-            "p50_n": "co-designed P50 [N]",
-            "ratio": "ratio [-]",
-        }
-    ),
-    {"conv. P50 [N]": "{:,.0f}", "co-designed P50 [N]": "{:,.0f}", "ratio [-]": "{:.2f}"},
-)
+report.format_table(narrative.draft_library_table(), narrative.TABLE_FORMATS["draft_library"])
 
 # %% [markdown]
 # ## Where it sits among other machines
@@ -213,20 +162,11 @@ report.format_table(
 # page.
 
 # %% tags=["hide-input"]
-report.headline(
-    {
-        "round_area_m2": p.span_m * p.strip_width_m,
-        "tractor_pct": field["tractor_pct"],
-        "carriage_pct": field["carriage_pct"],
-        "median_ratio": summary["median_ratio"],
-        "median_conventional_p50_n": summary["median_conventional_p50_n"],
-        "median_codesigned_p50_n": summary["median_codesigned_p50_n"],
-    }
-)
+report.headline(narrative.headline("concept", s))
 
 # %% tags=["remove-cell"]
 # Reference-value checks against the paper (skipped when a study overrides parameters).
 if check_reference:
     from ctlib.audit import assert_reproduced
 
-    assert_reproduced(audit_narrative.claim_checks())
+    assert_reproduced(audit_narrative.claim_checks(s))

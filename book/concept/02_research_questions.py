@@ -20,49 +20,24 @@
 # one, and points to the chapter of the book that answers it. Whether each threshold is met is
 # shown in the results chapter and, claim by claim, in the {ref}`audit <ch-audit>`.
 
-# %% tags=["parameters"]
+# %% tags=["parameters", "remove-cell"]
 # Study knobs (papermill): parameter overrides; paper checks run only without them.
 overrides = {}
 check_reference = True
 
-# %% tags=["hide-input"]
-import logging
-
-import numpy as np
+# %% tags=["hide-input", "remove-stderr"]
 import pandas as pd
 
-from ctlib import audit, economics, narrative, params
+from ctlib import audit, narrative, params
 from ctlib.audit import narrative as audit_narrative
 from ctlib.book import report
-from ctlib.energy import battery
 
-# The field corpus repairs a few invalid outlines with a logged note (see the layout chapter).
-logging.getLogger("ctlib.fields_io").addHandler(logging.NullHandler())
-logging.getLogger("ctlib.fields_io").propagate = False
 pd.set_option("display.max_colwidth", None)
 p = params.reference(**overrides)
 check_reference = check_reference and not p.overrides()
-k = narrative.key_numbers()
-# The hourly model's daily duty: the working draw in the hours it exceeds the idle draw.
-load_w = battery.duty_load_w(np.arange(24))
-report.glue_many(
-    {
-        "pv_area_m2": p.pv_area_m2,
-        "battery_kwh": p.battery_wh / 1000,
-        "duty_h": int((load_w > load_w.min()).sum()),
-        "farm_area": p.farm_area_ha_per_yr,
-        "discount_pct": 100 * p.discount_rate,
-        "area_reduction": k["area_reduction_median_pct"],
-        "index_ratio": k["index_ratio"],
-        "energy_wh_dec": k["energy_wh_dec"],
-        "npv_ref_eur": k["npv_ref_eur"],
-        "lca_ratio": k["lca_ratio"],
-        "c1_thresholds": audit.ledger().loc["C1_thresholds", "value"],
-        "farm_min": min(economics.FARM_SIZES_HA_PER_YR),
-        "farm_max": max(economics.FARM_SIZES_HA_PER_YR),
-        "rates": ", ".join(f"{100 * r:.0f} %" for r in economics.RATES),
-    }
-)
+s = narrative.summary(p)
+report.glue_many(s)
+report.glue_many({"c1_thresholds": audit.ledger().loc["C1_thresholds", "value"]})
 
 # %% [markdown]
 # ## The four claims
@@ -71,7 +46,7 @@ report.glue_many(
 # much less of the field's area and lowers the contact-energy index (pressure squared times
 # contact area, summed over the running gear) many times over (the paper's thresholds:
 # {glue:text}`c1_thresholds`), because only the carriage runs inside the field. Answered in the
-# {ref}`compaction chapter <ch-compaction>` (computed: {glue:text}`area_reduction:.1f` % and
+# {ref}`compaction chapter <ch-compaction>` (computed: {glue:text}`area_reduction_median_pct:.1f` % and
 # {glue:text}`index_ratio:.0f`×).
 #
 # **C2 Energy.** With the co-designed tools and the regenerative default drivetrain, the
@@ -90,49 +65,17 @@ report.glue_many(
 # things "off-grid" can mean.
 #
 # **C4 Economics and CO₂.** Replacing a used diesel tractor, CableTract has a positive NPV at
-# every farm size from {glue:text}`farm_min:.0f` to {glue:text}`farm_max:.0f` ha a year and at
+# every farm size from {glue:text}`farm_min_ha_per_yr:.0f` to {glue:text}`farm_max_ha_per_yr:.0f` ha a year and at
 # discount rates of {glue:text}`rates`, pays back fast, and emits well under the life-cycle CO₂ per hectare of the diesel machine without
 # counting on a cleaner grid. Answered in the {ref}`economics chapter <ch-economics>`
-# (computed at {glue:text}`farm_area:.0f` ha/yr and {glue:text}`discount_pct:.0f` %:
+# (computed at {glue:text}`farm_area_ha_per_yr:.0f` ha/yr and {glue:text}`discount_pct:.0f` %:
 # {glue:text}`npv_ref_eur:,.0f` EUR; CO₂ ratio {glue:text}`lca_ratio:.2f`), with its
 # uncertainty in the {ref}`uncertainty chapter <ch-uncertainty>`.
 #
 # ## The seven research questions
 
 # %% tags=["hide-input"]
-questions = pd.DataFrame(
-    [
-        (
-            "RQ1",
-            "Compacted area and contact energy on rectangular, L-shaped and concave fields",
-            "C1",
-            "Compaction",
-        ),
-        (
-            "RQ2",
-            "Energy per decare and its split into draft, transport, repositioning and losses",
-            "C2",
-            "Reference design; physics",
-        ),
-        ("RQ3", "Which GHI, PV area and battery make the system off-grid capable", "C3", "Energy"),
-        (
-            "RQ4",
-            "Which operations suit the machine; where the pile anchor binds",
-            "C2, C4",
-            "Draft; physics",
-        ),
-        ("RQ5", "How field shape and size erode throughput", "C2", "Layout"),
-        ("RQ6", "Whether the reference is Pareto-optimal against its variants", "all", "Variants"),
-        (
-            "RQ7",
-            "Where in GHI × farm size the NPV is positive and the energy balance binds",
-            "C3, C4",
-            "Envelope",
-        ),
-    ],
-    columns=["question", "asks", "claims", "answered in"],
-).set_index("question")
-questions
+narrative.research_questions()
 
 # %% [markdown]
 # The links: RQ1 {ref}`compaction <ch-compaction>`; RQ2 {ref}`reference design <ch-reference>`
@@ -143,19 +86,11 @@ questions
 # (decision D-36); RQ7 {ref}`envelope <ch-envelope>`.
 
 # %% tags=["hide-input"]
-report.headline(
-    {
-        "area_reduction_pct": k["area_reduction_median_pct"],
-        "index_ratio": k["index_ratio"],
-        "energy_wh_per_decare": k["energy_wh_dec"],
-        "npv_ref_eur": k["npv_ref_eur"],
-        "lca_ratio": k["lca_ratio"],
-    }
-)
+report.headline(narrative.headline("research_questions", s))
 
 # %% tags=["remove-cell"]
 # Reference-value checks against the paper (skipped when a study overrides parameters).
 if check_reference:
     from ctlib.audit import assert_reproduced
 
-    assert_reproduced(audit_narrative.claim_checks())
+    assert_reproduced(audit_narrative.claim_checks(s))

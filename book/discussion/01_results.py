@@ -20,73 +20,25 @@
 # table or figure each. Nothing is recomputed here: every value is the one the owning
 # chapter computes, and the {ref}`audit <ch-audit>` lists them beside the paper's.
 
-# %% tags=["parameters"]
+# %% tags=["parameters", "remove-cell"]
 # Study knobs (papermill): parameter overrides; paper checks run only without them.
 overrides = {}
 check_reference = True
 
-# %% tags=["hide-input"]
-import logging
-
-import numpy as np
+# %% tags=["hide-input", "remove-stderr"]
 import pandas as pd
 
-from ctlib import audit, economics, envelope, lca, narrative, params, plotting, variants
-from ctlib.audit import compaction as audit_compaction
-from ctlib.audit import energy as audit_energy
+from ctlib import narrative, params, plotting
 from ctlib.audit import narrative as audit_narrative
 from ctlib.book import report
-from ctlib.energy import sites
+from ctlib.figures import narrative as figures_narrative
 
-# The field corpus repairs a few invalid outlines with a logged note (see the layout chapter).
-logging.getLogger("ctlib.fields_io").addHandler(logging.NullHandler())
-logging.getLogger("ctlib.fields_io").propagate = False
 plotting.apply_style()
 pd.set_option("display.max_colwidth", None)
 p = params.reference(**overrides)
 check_reference = check_reference and not p.overrides()
-k = narrative.key_numbers()
-energy = audit_energy.results()
-site_ids = list(energy["ids"])
-placed = envelope.site_points(p)
-compare = variants.compare(p=p)
-report.glue_many(
-    {
-        **{name: value for name, value in k.items()},
-        "carriage_mass_kg": p.carriage_mass_kg,
-        "pressure_ratio": audit.computed("cmp_pressure_ratio"),
-        "area_ratio": audit.computed("cmp_area_ratio"),
-        "pv_area_m2": p.pv_area_m2,
-        "battery_kwh": p.battery_wh / 1000,
-        "n_sites": len(site_ids),
-        "n_week_free": sum(w[1] == 0 for w in energy["week"].values()),
-        "n_energy_positive": int(placed["energy_positive"].sum()),
-        "star_min_h": min(energy["star"].values()),
-        "star_max_h": max(energy["star"].values()),
-        "n_star_free": sum(v == 0 for v in energy["star"].values()),
-        "beauce_min_h": energy["min_grid"]["Beauce_FR"],
-        "palencia_min_h": energy["min_grid"]["Palencia_ES"],
-        "n_sweep_free": sum(v == 0 for v in energy["min_grid"].values()),
-        "farm_area": p.farm_area_ha_per_yr,
-        "discount_pct": 100 * p.discount_rate,
-        "capex_eur": p.capex_eur,
-        "tractor_eur": p.diesel_tractor_eur,
-        "increment_eur": p.capex_eur - p.diesel_tractor_eur,
-        "env_cells": audit.computed("env_grid"),
-        "env_npv_pct": audit.computed("env_npv_positive_rep"),
-        "env_add_pct": audit.computed("env_npv_positive_add"),
-        "env_energy_pct": audit.computed("env_energy_positive"),
-        "env_payback_max": audit.computed("env_payback_max"),
-        "env_payback_median": audit.computed("env_payback_median"),
-        "plus_tp_ratio": compare.loc["plus", "throughput_dec_per_day_ratio"],
-        "plus_capex_ratio": compare.loc["plus", "capex_eur_ratio"],
-        "base_payback_mo": compare.loc["baseline", "simple_payback_months"],
-        "plus_payback_mo": compare.loc["plus", "simple_payback_months"],
-        "uni_payback_mo": compare.loc["unidirectional", "simple_payback_months"],
-        "regen_saving_eur": p.regen_drive_eur,
-        "diesel_l_ha": p.diesel_l_per_decare * 10,
-    }
-)
+s = narrative.summary(p)
+report.glue_many(s)
 
 # %% [markdown]
 # ## C1 — compaction
@@ -103,25 +55,7 @@ report.glue_many(
 # link to soil damage or yield is modelled.
 
 # %% tags=["hide-input"]
-fields = audit_compaction.results()["corpus"].loc[list(audit_compaction.EXAMPLE_FIELDS)]
-report.format_table(
-    fields[["area_m2", "tractor_pct", "carriage_pct", "area_reduction_pct", "index_ratio"]].rename(
-        columns={
-            "area_m2": "field area [m²]",
-            "tractor_pct": "tractor [%]",
-            "carriage_pct": "carriage [%]",
-            "area_reduction_pct": "reduction [%]",
-            "index_ratio": "index ratio [-]",
-        }
-    ),
-    {
-        "field area [m²]": "{:,.0f}",
-        "tractor [%]": "{:.0f}",
-        "carriage [%]": "{:.2f}",
-        "reduction [%]": "{:.1f}",
-        "index ratio [-]": "{:.1f}",
-    },
-)
+report.format_table(narrative.compaction_table(), narrative.TABLE_FORMATS["compaction"])
 
 # %% [markdown]
 # ## C2 — energy
@@ -137,24 +71,7 @@ report.format_table(
 # machine; the architecture's own share is the useful-work ratio ({numref}`fig-results-energy`).
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Energy per hectare of the same work: the diesel tractor's fuel energy and the part of it that reaches the drawbar, against CableTract's delivered electricity with and without the regenerative drive. The log scale shows the two ratios of claim C2 as distances.", "name": "fig-results-energy"}}
-bars = pd.Series(
-    {
-        "diesel: fuel": k["diesel_fuel_kwh_ha"],
-        "diesel: drawbar": k["diesel_useful_kwh_ha"],
-        "CableTract, one-way": k["energy_noregen_wh_dec"] / 100,
-        "CableTract, regen": k["energy_wh_dec"] / 100,
-    }
-)
-colors = [plotting.COLORS["diesel"]] * 2 + [plotting.COLORS["cabletract"]] * 2
-fig, ax = plotting.figure("single")
-ax.barh(bars.index, bars.to_numpy(), color=colors, alpha=0.85)
-ax.set_xscale("log")
-# Bars on a log axis need a common left end; 1 kWh/ha is below every bar.
-ax.set_xlim(1.0, 2.0 * bars.max())
-for y, v in enumerate(bars.to_numpy()):
-    plotting.annotate_value(ax, v, y, f"{v:.1f}", xytext=(4, -3))
-ax.invert_yaxis()
-_ = plotting.label(ax, "Energy per hectare [kWh/ha]", "")
+fig = figures_narrative.energy_per_hectare(s)
 
 # %% [markdown]
 # ## C3 — off-grid, three different claims
@@ -163,7 +80,7 @@ _ = plotting.label(ax, "Energy per hectare [kWh/ha]", "")
 # (decision D-26):
 #
 # 1. **Annual energy balance.** Over a year, does the harvest of the linear envelope fit
-#    cover the demand of a {glue:text}`farm_area:.0f` ha farm? Yes at
+#    cover the demand of a {glue:text}`farm_area_ha_per_yr:.0f` ha farm? Yes at
 #    {glue:text}`n_energy_positive:d` of {glue:text}`n_sites:d` sites.
 # 2. **Autonomy in the sunniest week.** Starting half charged, does the hourly dispatch run
 #    each site's brightest week without the grid? Yes at {glue:text}`n_week_free:d` of
@@ -182,96 +99,38 @@ _ = plotting.label(ax, "Energy per hectare [kWh/ha]", "")
 # but at the reference hardware no site, sunny or not, runs a whole year without the grid.
 
 # %% tags=["hide-input"]
-paper_class = {
-    "Konya_TR": "achievable",
-    "Ludhiana_IN": "achievable",
-    "SaoPaulo_BR": "achievable",
-    "Palencia_ES": "conditional",
-    "DesMoines_US": "conditional",
-    "Beauce_FR": "not achievable",
-}
-c3 = pd.DataFrame(
-    {
-        "site": [sites.load_site(s).name for s in site_ids],
-        "GHI [kWh/m²/yr]": [sites.load_site(s).published_ghi_kwh_m2 for s in site_ids],
-        "P50 [dec/day]": [energy["pcts"][s][1] for s in site_ids],
-        "energy-positive": ["yes" if placed.loc[s, "energy_positive"] else "no" for s in site_ids],
-        "best-week grid [h]": [energy["week"][s][1] for s in site_ids],
-        "grid at reference [h/yr]": [energy["star"][s] for s in site_ids],
-        "fewest grid [h/yr]": [energy["min_grid"][s] for s in site_ids],
-        "paper's class": [paper_class[s] for s in site_ids],
-    }
-).set_index("site")
-report.format_table(
-    c3,
-    {
-        "GHI [kWh/m²/yr]": "{:,.0f}",
-        "P50 [dec/day]": "{:.1f}",
-        "best-week grid [h]": "{:d}",
-        "grid at reference [h/yr]": "{:,.0f}",
-        "fewest grid [h/yr]": "{:,.0f}",
-    },
-)
+c3 = narrative.site_table(p)
+c3["paper's class"] = c3.index.map(audit_narrative.paper_site_classes())
+report.format_table(c3.set_index("site"), narrative.TABLE_FORMATS["sites"])
 
 # %% [markdown]
 # ## C4 — economics and life-cycle CO₂
 #
 # At capex parity ({glue:text}`capex_eur:,.0f` EUR against a {glue:text}`tractor_eur:,.0f` EUR
 # used tractor) a buyer who replaces the tractor puts only {glue:text}`increment_eur:,.0f` EUR
-# at risk. At {glue:text}`farm_area:.0f` ha/yr and {glue:text}`discount_pct:.0f` % the NPV is
+# at risk. At {glue:text}`farm_area_ha_per_yr:.0f` ha/yr and {glue:text}`discount_pct:.0f` % the NPV is
 # {glue:text}`npv_ref_eur:,.0f` EUR and the discounted payback {glue:text}`payback_ref_yr:.2f`
 # years; it drops under one year from {glue:text}`payback_1yr_area_ha:.0f` ha/yr. A buyer who
 # keeps the tractor and finances the whole machine sees {glue:text}`npv_additive_eur:,.0f` EUR
-# at {glue:text}`farm_area:.0f` ha, and breaks even only at {glue:text}`additive_breakeven_ha:.0f` ha/yr. Life-cycle
+# at {glue:text}`farm_area_ha_per_yr:.0f` ha, and breaks even only at {glue:text}`additive_breakeven_ha:.0f` ha/yr. Life-cycle
 # CO₂ is {glue:text}`lca_ct:.1f` kg/ha·yr against {glue:text}`lca_diesel:.1f` for diesel and
 # {glue:text}`lca_ev:.1f` for an electric tractor, a factor {glue:text}`lca_ratio:.2f` below
 # diesel with no grid electricity in CableTract's operation. The
 # {ref}`economics chapter <ch-economics>` has the cash-flow lines and the tornado.
 
 # %% tags=["hide-input"]
-farm = economics.farm_size_table(p)
-farm.index.name = "farm size [ha/yr]"
-report.format_table(
-    farm[["npv_5pct_eur", "npv_8pct_eur", "npv_12pct_eur", "payback_yr"]].rename(
-        columns={
-            "npv_5pct_eur": "NPV 5 % [EUR]",
-            "npv_8pct_eur": "NPV 8 % [EUR]",
-            "npv_12pct_eur": "NPV 12 % [EUR]",
-            "payback_yr": "payback [yr]",
-        }
-    ),
-    {
-        "NPV 5 % [EUR]": "{:,.0f}",
-        "NPV 8 % [EUR]": "{:,.0f}",
-        "NPV 12 % [EUR]": "{:,.0f}",
-        "payback [yr]": "{:.2f}",
-    },
-)
+report.format_table(narrative.farm_size_table(p), narrative.TABLE_FORMATS["farm_size"])
 
 # %% tags=["hide-input"]
-co2 = lca.life_cycle_table(p)
-report.format_table(
-    co2[["embodied_kg_per_ha_yr", "operational_kg_per_ha_yr", "total_kg_per_ha_yr"]].rename(
-        columns={
-            "embodied_kg_per_ha_yr": "embodied [kg/ha·yr]",
-            "operational_kg_per_ha_yr": "operation [kg/ha·yr]",
-            "total_kg_per_ha_yr": "total [kg/ha·yr]",
-        }
-    ),
-    {
-        "embodied [kg/ha·yr]": "{:.1f}",
-        "operation [kg/ha·yr]": "{:.1f}",
-        "total [kg/ha·yr]": "{:.1f}",
-    },
-)
+report.format_table(narrative.life_cycle_table(p), narrative.TABLE_FORMATS["life_cycle"])
 
 # %% [markdown]
 # ## The operating envelope
 #
-# Over the {glue:text}`env_cells:,.0f` cells of the GHI × farm-size plane of the
+# Over the {glue:text}`n_env_cells:,.0f` cells of the GHI × farm-size plane of the
 # {ref}`envelope chapter <ch-envelope>`, the replacement-frame NPV is positive in
 # {glue:text}`env_npv_pct:.0f` % of cells, with a discounted payback of at most
-# {glue:text}`env_payback_max:.2f` years (median {glue:text}`env_payback_median:.2f`). The
+# {glue:text}`env_payback_max_yr:.2f` years (median {glue:text}`env_payback_median_yr:.2f`). The
 # annual energy balance is what binds: it holds in {glue:text}`env_energy_pct:.0f` % of cells.
 # In the additive frame only {glue:text}`env_add_pct:.0f` % of cells are NPV-positive. The
 # envelope is thus set by climate and worked area more than by money, for a buyer who
@@ -289,47 +148,14 @@ report.format_table(
 # non-dominance check, our answer to RQ6).
 
 # %% tags=["hide-input"]
-shown = compare[
-    ["name", "throughput_dec_per_day", "energy_wh_per_decare", "capex_eur", "simple_payback_months"]
-].copy()
-shown["non-dominated"] = np.where(variants.non_dominated(compare), "yes", "no")
-report.format_table(
-    shown.set_index("name").rename(
-        columns={
-            "throughput_dec_per_day": "throughput [dec/day]",
-            "energy_wh_per_decare": "energy [Wh/dec]",
-            "capex_eur": "capex [EUR]",
-            "simple_payback_months": "payback [months]",
-        }
-    ),
-    {
-        "throughput [dec/day]": "{:.1f}",
-        "energy [Wh/dec]": "{:.0f}",
-        "capex [EUR]": "{:,.0f}",
-        "payback [months]": "{:.1f}",
-    },
-)
+report.format_table(narrative.variant_comparison_table(p), narrative.TABLE_FORMATS["variants"])
 
 # %% tags=["hide-input"]
-report.headline(
-    {
-        "area_reduction_median_pct": k["area_reduction_median_pct"],
-        "index_ratio": k["index_ratio"],
-        "energy_wh_per_decare": k["energy_wh_dec"],
-        "useful_ratio": k["useful_ratio"],
-        "primary_ratio": k["primary_ratio"],
-        "offgrid_p50_min": k["offgrid_p50_min"],
-        "offgrid_p50_max": k["offgrid_p50_max"],
-        "npv_ref_eur": k["npv_ref_eur"],
-        "payback_ref_yr": k["payback_ref_yr"],
-        "npv_additive_eur": k["npv_additive_eur"],
-        "lca_ratio": k["lca_ratio"],
-    }
-)
+report.headline(narrative.headline("results", s))
 
 # %% tags=["remove-cell"]
 # Reference-value checks against the paper (skipped when a study overrides parameters).
 if check_reference:
     from ctlib.audit import assert_reproduced
 
-    assert_reproduced(audit_narrative.claim_checks())
+    assert_reproduced(audit_narrative.claim_checks(s))

@@ -20,56 +20,28 @@
 # a prototype has to answer. This page lists both, the second in the order a follow-up team
 # might take them on.
 
-# %% tags=["parameters"]
+# %% tags=["parameters", "remove-cell"]
 # Study knobs (papermill): parameter overrides; paper checks run only without them.
 overrides = {}
 check_reference = True
 
-# %% tags=["hide-input"]
-import logging
-
+# %% tags=["hide-input", "remove-stderr"]
 import pandas as pd
 
-from ctlib import audit, competitors, envelope, fields_io, narrative, params, uncertainty
+from ctlib import audit, narrative, params
 from ctlib.audit import narrative as audit_narrative
 from ctlib.book import report
-from ctlib.physics import anchor
 
-# The field corpus repairs a few invalid outlines with a logged note (see the layout chapter).
-logging.getLogger("ctlib.fields_io").addHandler(logging.NullHandler())
-logging.getLogger("ctlib.fields_io").propagate = False
 pd.set_option("display.max_colwidth", None)
 p = params.reference(**overrides)
 check_reference = check_reference and not p.overrides()
-setup = narrative.setup_decomposition(p.setup_time_s)
-total_s = float(setup["duration_s"].iloc[-2])
-margin_s = float(setup["duration_s"].iloc[-1])
-auger_s = float(setup["duration_s"].iloc[0])
-problem = uncertainty.problem("A").table.set_index("name")
-margins = narrative.magnum_margins()
-loose = narrative.loose_sand_heavy_augers()
-ledger = audit.ledger()
+s = narrative.summary(p)
+report.glue_many(s)
+ledger = audit.ledger()["value"]
 report.glue_many(
     {
-        "n_fields": len(fields_io.corpus()),
-        "alpha": envelope.ALPHA,
-        "n_competitors": len(competitors.static_rows()),
-        "setup_time_s": p.setup_time_s,
-        "setup_total_s": total_s,
-        "setup_margin_s": margin_s,
-        "auger_s": auger_s,
-        "margin_pct": 100 * margin_s / p.setup_time_s,
-        "setup_lo_s": problem.loc["setup_time_s", "lower"],
-        "setup_hi_s": problem.loc["setup_time_s", "upper"],
-        "tb_ratio": audit.computed("lay_tb_ratios"),
-        "setup_share_pct": audit.computed("lay_tb_setup_share"),
-        "anchor_augers": anchor.ANCHOR_AUGERS,
-        "margin_min": float(margins.min()),
-        "margin_max": float(margins.max()),
-        "loose_worst_margin": anchor.ANCHOR_AUGERS / float(loose.max()),
-        "bench_rig": ledger.loc["risk_bench_rig", "value"].split(" ")[0],
-        "pretension": ledger.loc["risk_cable_pretension", "value"],
-        "span_m": p.span_m,
+        "bench_rig": ledger["risk_bench_rig"].split(" ")[0],
+        "pretension": ledger["risk_cable_pretension"],
     }
 )
 
@@ -91,7 +63,7 @@ report.glue_many(
 # 4. **The field corpus is small.** {glue:text}`n_fields:d` generated fields, weighted toward
 #    small awkward shapes; a deployment study would draw on a national parcel register.
 # 5. **The envelope uses a linear harvest.** The hourly model drives the off-grid results, but
-#    the GHI × farm-size plane uses a one-coefficient fit, α = {glue:text}`alpha:.3f`, the median
+#    the GHI × farm-size plane uses a one-coefficient fit, α = {glue:text}`alpha_ratio:.3f`, the median
 #    over the bundled climate sites.
 # 6. **The co-designed tools exist on paper only.** Their drafts are predictions of the D497
 #    equation, not measurements of built implements.
@@ -111,9 +83,8 @@ report.glue_many(
 # own drive and all of them cycle at once. The paper splits the budget as follows:
 
 # %% tags=["hide-input"]
-report.format_table(
-    setup.set_index("step").rename(columns={"duration_s": "time [s]"}), {"time [s]": "{:.0f}"}
-)
+setup = narrative.setup_decomposition(p.setup_time_s).set_index("step")
+report.format_table(setup.rename(columns={"duration_s": "time [s]"}), {"time [s]": "{:.0f}"})
 
 # %% [markdown]
 # The steps add up to {glue:text}`setup_total_s:.0f` s, which leaves {glue:text}`setup_margin_s:.0f` s
@@ -129,9 +100,9 @@ report.format_table(
 #
 # **The Anchor loosens its own ground.** The pile capacities are treated as properties of the
 # soil. But each Anchor station screws its augers in and out many times a season, and soil that
-# starts medium-dense (margins {glue:text}`margin_min:.2f`–{glue:text}`margin_max:.0f`× at P90)
+# starts medium-dense (margins {glue:text}`margin_min_ratio:.2f`–{glue:text}`margin_max_ratio:.0f`× at P90)
 # may drift toward the loose-sand case, where the heaviest co-designed tool already has
-# {glue:text}`loose_worst_margin:.2f` of the augers it would need. Measuring that drift needs a
+# {glue:text}`loose_worst_margin_ratio:.2f` of the augers it would need. Measuring that drift needs a
 # field campaign on one station or a model of repeated insertion.
 #
 # **Auger wear.** Helical piles are qualified for one installation. Here they cycle many times a
@@ -151,19 +122,11 @@ report.format_table(
 # limits; none of that replaces the certification a deployment would need.
 
 # %% tags=["hide-input"]
-report.headline(
-    {
-        "setup_total_s": total_s,
-        "setup_margin_s": margin_s,
-        "setup_budget_s": p.setup_time_s,
-        "operation_to_setup_ratio": audit.computed("lay_tb_ratios"),
-        "loose_worst_margin": anchor.ANCHOR_AUGERS / float(loose.max()),
-    }
-)
+report.headline(narrative.headline("limitations", s))
 
 # %% tags=["remove-cell"]
 # Reference-value checks against the paper (skipped when a study overrides parameters).
 if check_reference:
     from ctlib.audit import assert_reproduced
 
-    assert_reproduced(audit_narrative.claim_checks())
+    assert_reproduced(audit_narrative.claim_checks(s))

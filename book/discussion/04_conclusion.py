@@ -20,53 +20,27 @@
 # executable book, the study's analytical case holds up in most of its headline numbers, and
 # where it does not, the difference is documented in the {ref}`audit <ch-audit>`.
 
-# %% tags=["parameters"]
+# %% tags=["parameters", "remove-cell"]
 # Study knobs (papermill): parameter overrides; paper checks run only without them.
 overrides = {}
 check_reference = True
 
-# %% tags=["hide-input"]
-import logging
-
-import pandas as pd
-
-from ctlib import narrative, params, soil
-from ctlib.audit import energy as audit_energy
+# %% tags=["hide-input", "remove-stderr"]
+from ctlib import narrative, params
 from ctlib.audit import narrative as audit_narrative
 from ctlib.book import report
-from ctlib.energy import sites
-from ctlib.physics import anchor
 
-# The field corpus repairs a few invalid outlines with a logged note (see the layout chapter).
-logging.getLogger("ctlib.fields_io").addHandler(logging.NullHandler())
-logging.getLogger("ctlib.fields_io").propagate = False
-pd.set_option("display.max_colwidth", None)
 p = params.reference(**overrides)
 check_reference = check_reference and not p.overrides()
-k = narrative.key_numbers()
-summary = soil.library_summary()
-energy = audit_energy.results()
-report.glue_many(
-    {
-        **k,
-        "median_reduction_pct": summary["median_reduction_pct"],
-        "anchor_augers": anchor.ANCHOR_AUGERS,
-        "motor_kw": p.motor_continuous_w / 1000,
-        "battery_kwh": p.battery_wh / 1000,
-        "farm_area": p.farm_area_ha_per_yr,
-        "konya_ghi": sites.load_site("Konya_TR").published_ghi_kwh_m2,
-        "palencia_ghi": sites.load_site("Palencia_ES").published_ghi_kwh_m2,
-        "konya_grid_h": energy["star"]["Konya_TR"],
-        "palencia_grid_h": energy["star"]["Palencia_ES"],
-    }
-)
+s = narrative.summary(p)
+report.glue_many(s)
 
 # %% [markdown]
 # ## What the models give
 #
 # * The co-designed tools cut the library's median draft by
 #   {glue:text}`median_reduction_pct:.0f` %, which is what lets a small motor, a small battery
-#   and a {glue:text}`anchor_augers:d`-auger Anchor do the work.
+#   and a {glue:text}`n_anchor_augers:d`-auger Anchor do the work.
 # * Energy: {glue:text}`energy_wh_dec:.0f` Wh of electricity per decare
 #   ({glue:text}`energy_noregen_wh_dec:.0f` without regenerative braking), a useful-work ratio
 #   of {glue:text}`useful_ratio:.1f` and a primary-energy ratio of
@@ -78,7 +52,7 @@ report.glue_many(
 #   decares on harvested energy; annual energy balance everywhere, autonomy in the sunniest
 #   week everywhere, but year-round hourly autonomy at no site with the reference hardware.
 # * Money: replacing a tractor, NPV {glue:text}`npv_ref_eur:,.0f` EUR and a
-#   {glue:text}`payback_ref_yr:.2f`-year payback at {glue:text}`farm_area:.0f` ha/yr; financing
+#   {glue:text}`payback_ref_yr:.2f`-year payback at {glue:text}`farm_area_ha_per_yr:.0f` ha/yr; financing
 #   the whole machine without retiring a tractor, {glue:text}`npv_additive_eur:,.0f` EUR, break
 #   even at {glue:text}`additive_breakeven_ha:.0f` ha/yr.
 # * CO₂: {glue:text}`lca_ct:.1f` kg/ha·yr, {glue:text}`lca_ratio:.2f` times less than diesel.
@@ -89,10 +63,10 @@ report.glue_many(
 # ## The next step
 #
 # The study's own recommendation is a first Main Unit with a {glue:text}`motor_kw:.0f` kW PMSM,
-# a {glue:text}`battery_kwh:.0f` kWh pack, a {glue:text}`anchor_augers:d`-auger Anchor and the
-# narrow ripper as first tool, run for one season on a {glue:text}`farm_area:.0f` ha
+# a {glue:text}`battery_kwh:.0f` kWh pack, a {glue:text}`n_anchor_augers:d`-auger Anchor and the
+# narrow ripper as first tool, run for one season on a {glue:text}`farm_area_ha_per_yr:.0f` ha
 # rectangular field at a sunny, dry site such as Konya
-# ({glue:text}`konya_ghi:,.0f` kWh/m²) or Palencia ({glue:text}`palencia_ghi:,.0f` kWh/m²). Our
+# ({glue:text}`konya_ghi_kwh_m2:,.0f` kWh/m²) or Palencia ({glue:text}`palencia_ghi_kwh_m2:,.0f` kWh/m²). Our
 # models add one caution to that choice: with the reference PV and battery both sites would
 # still draw on the grid ({glue:text}`konya_grid_h:,.0f` and {glue:text}`palencia_grid_h:,.0f`
 # hours a year), so the trial should log grid energy. The measurements that matter most are
@@ -101,20 +75,11 @@ report.glue_many(
 # and the harvest actually collected.
 
 # %% tags=["hide-input"]
-report.headline(
-    {
-        "energy_wh_per_decare": k["energy_wh_dec"],
-        "npv_ref_eur": k["npv_ref_eur"],
-        "payback_ref_yr": k["payback_ref_yr"],
-        "lca_ratio": k["lca_ratio"],
-        "konya_grid_h": energy["star"]["Konya_TR"],
-        "palencia_grid_h": energy["star"]["Palencia_ES"],
-    }
-)
+report.headline(narrative.headline("conclusion", s))
 
 # %% tags=["remove-cell"]
 # Reference-value checks against the paper (skipped when a study overrides parameters).
 if check_reference:
     from ctlib.audit import assert_reproduced
 
-    assert_reproduced(audit_narrative.claim_checks())
+    assert_reproduced(audit_narrative.claim_checks(s))

@@ -24,38 +24,23 @@
 # {ref}`layout chapter <ch-layout>`), and two are left for later work. The catalogue below is
 # read from the library, as every chapter reads it.
 
-# %% tags=["parameters"]
+# %% tags=["parameters", "remove-cell"]
 # Study knobs (papermill): parameter overrides; paper checks run only without them.
 overrides = {}
 check_reference = True
 
-# %% tags=["hide-input"]
-import logging
-
+# %% tags=["hide-input", "remove-stderr"]
 import pandas as pd
 
-from ctlib import audit, narrative, params, variants
+from ctlib import narrative, params
 from ctlib.audit import narrative as audit_narrative
 from ctlib.book import report
 
-# The field corpus repairs a few invalid outlines with a logged note (see the layout chapter).
-logging.getLogger("ctlib.fields_io").addHandler(logging.NullHandler())
-logging.getLogger("ctlib.fields_io").propagate = False
 pd.set_option("display.max_colwidth", None)
 p = params.reference(**overrides)
 check_reference = check_reference and not p.overrides()
-catalogue = narrative.variant_table()
-glossary = narrative.acronym_table()
-report.glue_many(
-    {
-        "setup_share_pct": audit.computed("lay_tb_setup_share"),
-        "n_variants": len(variants.catalogue()),
-        "n_acronyms": len(glossary),
-    }
-)
-
-# %% tags=["hide-input"]
-catalogue.set_index("variant")
+s = narrative.summary(p)
+report.glue_many(s)
 
 # %% [markdown]
 # ## Acronyms
@@ -65,7 +50,7 @@ catalogue.set_index("variant")
 # (decision D-36).
 
 # %% tags=["hide-input"]
-glossary.set_index("acronym")
+narrative.acronym_table().set_index("acronym")
 
 # %% [markdown]
 # ## Decisions
@@ -77,16 +62,11 @@ glossary.set_index("acronym")
 # {ref}`reproducibility page <ch-reproducibility>`.
 
 # %% tags=["hide-input"]
-report.headline(
-    {
-        "n_variants": len(variants.catalogue()),
-        "n_acronyms": len(glossary),
-    }
-)
+report.headline(narrative.headline("appendix", s))
 
 # %% tags=["remove-cell"]
 # Reference-value checks against the paper (skipped when a study overrides parameters).
 if check_reference:
     from ctlib.audit import assert_reproduced
 
-    assert_reproduced(audit_narrative.claim_checks())
+    assert_reproduced(audit_narrative.claim_checks(s))

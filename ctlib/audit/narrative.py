@@ -3,16 +3,15 @@
 Owns, by explicit id, the headline rows of sec:intro and sec:rqs (``intro_*``, ``C1_*`` to
 ``C4_*``), the architecture rows of sec:concept (``arch_*``), the results, discussion, risk
 and conclusion rows (``res_*``, ``dis_*``, ``risk_*``, ``concl_*``) except those owned by the
-compaction, variants and S4 chapters. The numbers come from the model chapters' APIs or from
-their audit values (:func:`ctlib.audit.computed`); the headline numbers are
-:func:`ctlib.narrative.key_numbers`. Nothing is modelled here.
+compaction, variants and S4 chapters. The checks take the narrative pages' own numbers,
+:func:`ctlib.narrative.summary` (and its per-site :func:`ctlib.narrative.energy_results`), as
+their input; one part reads the physics chapter's audited value
+(:func:`ctlib.audit.computed`). Nothing is modelled here.
 """
 
 from __future__ import annotations
 
-import numpy as np
-
-from ctlib import compaction, envelope, narrative, params
+from ctlib import narrative
 from ctlib.audit import (
     ClaimCheck,
     Part,
@@ -27,10 +26,6 @@ from ctlib.audit import (
     reproduced,
     text_numbers,
 )
-from ctlib.audit import energy as energy_audit
-from ctlib.audit import layout as layout_audit
-from ctlib.energy import sites
-from ctlib.physics import anchor
 
 IDS = (
     "intro_tractor_contact_band",
@@ -81,8 +76,8 @@ IDS = (
     "concl_prototype",
 )
 
-#: Fields smaller than this count as "small fragmented" in sec:loses. [m²]
-SMALL_FIELD_M2 = 5000.0
+#: Fields smaller than this count as "small fragmented" in sec:loses (the model's). [m²]
+SMALL_FIELD_M2 = narrative.SMALL_FIELD_M2
 
 
 #: Sites as the paper names them in its prose (the named-set claims of sec:r-c3).
@@ -96,36 +91,48 @@ SITE_NAMES = {
 }
 
 
-def _site_class_parts(min_grid: dict[str, float], offgrid: float) -> list[Part]:
-    """res_c3_sites_classes: each named site in its class, and the classes in order."""
+def paper_site_classes() -> dict[str, str]:
+    """The paper's off-grid class of each site (res_c3_sites_classes), read from the ledger.
+
+    Returns ``{site_id: "achievable" | "conditional" | "not achievable"}``.
+    """
     text = str(ledger().loc["res_c3_sites_classes", "value"])
     heads = ("achievable:", "conditional:", "not achievable:")
     spans = [text.index(h) for h in heads]
-    classes: dict[str, list[str]] = {h: [] for h in heads}
+    out = {}
     for sid, name in SITE_NAMES.items():
         at = text.index(name)
         head = max((s, h) for s, h in zip(spans, heads, strict=True) if s < at)[1]
+        out[sid] = head.rstrip(":")
+    return out
+
+
+def _site_class_parts(min_grid: dict[str, float], offgrid: float) -> list[Part]:
+    """res_c3_sites_classes: each named site in its class, and the classes in order."""
+    heads = ("achievable", "conditional", "not achievable")
+    classes: dict[str, list[str]] = {h: [] for h in heads}
+    for sid, head in paper_site_classes().items():
         classes[head].append(sid)
     parts = [
         part(f"{SITE_NAMES[s]} reaches off-grid [grid h/yr]", min_grid[s], high=offgrid)
-        for s in classes["achievable:"]
+        for s in classes["achievable"]
     ]
     parts += [
         part(f"{SITE_NAMES[s]} never off-grid [grid h/yr]", min_grid[s], low=offgrid)
-        for s in classes["not achievable:"]
+        for s in classes["not achievable"]
     ]
     worst = {h: max(min_grid[s] for s in v) for h, v in classes.items()}
     best = {h: min(min_grid[s] for s in v) for h, v in classes.items()}
     parts += [
         part(
             "achievable before conditional (fewest grid h)",
-            worst["achievable:"],
-            high=best["conditional:"],
+            worst["achievable"],
+            high=best["conditional"],
         ),
         part(
             "conditional before not achievable (fewest grid h)",
-            worst["conditional:"],
-            high=best["not achievable:"],
+            worst["conditional"],
+            high=best["not achievable"],
         ),
     ]
     return parts
@@ -150,23 +157,22 @@ def _ghi_threshold_parts(
     return parts
 
 
-def claim_checks() -> list[ClaimCheck]:
-    """Our value of each claim owned by the narrative chapters."""
-    k = narrative.key_numbers()
-    p = params.reference()
-    loose = narrative.loose_sand_heavy_augers()
-    margins = narrative.magnum_margins()
-    lay = layout_audit.results()
-    small = lay["fields"]["area_m2"].to_numpy() < SMALL_FIELD_M2
-    small_loss_pct = 100 * (1 - float(np.median(lay["best"].eta[small])))
-    setup = narrative.setup_decomposition()
-    conv_chisel = computed("lib_chisel_conv_p50")
-    min_grid = energy_audit.results()["min_grid"]
-    ghi = {s: sites.load_site(s).published_ghi_kwh_m2 for s in min_grid}
+def claim_checks(summary: dict | None = None) -> list[ClaimCheck]:
+    """Our value of each claim owned by the narrative chapters.
+
+    Parameters
+    ----------
+    summary : dict, optional
+        :func:`ctlib.narrative.summary` at the reference (computed if not given; a page
+        passes the one it glued).
+    """
+    k = narrative.summary() if summary is None else summary
+    energy = narrative.energy_results()
+    min_grid = energy["min_grid_h"]
+    ghi = energy["published_ghi_kwh_m2"]
     offgrid = ledger_value("p3_saopaulo_grid")  # the paper's off-grid bound, < 100 grid h/yr
-    tractor_kg = float(compaction.running_gear("tractor").mass_kg)
     tool_kg = text_numbers(str(ledger().loc["intro_mass_ratio", "inputs"]))[1:3]
-    ratio_lo, ratio_hi = tractor_kg / max(tool_kg), tractor_kg / min(tool_kg)
+    ratio_lo, ratio_hi = k["tractor_mass_kg"] / max(tool_kg), k["tractor_mass_kg"] / min(tool_kg)
     return [
         reproduced(
             "intro_tractor_contact_band",
@@ -287,13 +293,13 @@ def claim_checks() -> list[ClaimCheck]:
         input_value("arch_anchor_mass", None, note="descriptive input (≈600 kg); no model uses it"),
         input_value(
             "arch_carriage_mass",
-            p.carriage_mass_kg,
+            k["carriage_mass_kg"],
             note="input of the compaction model",
         ),
         input_value(
             "arch_augers",
-            anchor.ANCHOR_AUGERS,
-            note=f"Anchor 3×3; Main Unit {anchor.MAIN_UNIT_AUGERS}",
+            k["n_anchor_augers"],
+            note=f"Anchor 3×3; Main Unit {k['n_mu_augers']}",
         ),
         input_value(
             "arch_transport_dims", None, note="descriptive input (1.5 × 1 m); no model uses it"
@@ -301,8 +307,8 @@ def claim_checks() -> list[ClaimCheck]:
         reproduced("arch_round_area", k["round_area_m2"], arithmetic=True),
         input_value(
             "arch_speed_window",
-            p.speed_ref_kmh,
-            note=f"window up to {p.speed_max_kmh:g} km/h",
+            k["speed_ref_kmh"],
+            note=f"window up to {k['speed_max_kmh']:g} km/h",
         ),
         reproduced(
             "arch_bom_halving",
@@ -342,7 +348,7 @@ def claim_checks() -> list[ClaimCheck]:
         ),
         reproduced(
             "dis_light_primary",
-            computed("lib_subsoiler_codes_p50") / 1000,
+            k["ripper_p50_kn"],
             note="narrow ripper P50; the ledger gives no tolerance, ±5 % covers '≈3'",
         ),
         diverges(
@@ -365,19 +371,19 @@ def claim_checks() -> list[ClaimCheck]:
             reason="D-26: the sites above 1500 kWh/m²/yr should be fully off-grid and those "
             f"below 1200 grid-tied; Konya ({ghi['Konya_TR']:.0f}) is not off-grid anywhere in "
             "the sweep (the 25 ha farm is annual-energy-positive above "
-            f"{envelope.energy_positive_ghi_kwh_m2():.0f} kWh/m²/yr)",
+            f"{k['ghi_energy_positive_kwh_m2']:.0f} kWh/m²/yr)",
             basis="spec_decision",
             parts=_ghi_threshold_parts(min_grid, ghi, offgrid),
         ),
         reproduced(
             "dis_field_size",
-            computed("lay_eta_concave_median"),
+            k["eta_concave_frac"],
             note="concave-class median η; tolerance of the layout ledger row",
         ),
         diverges(
             "dis_loose_heavy",
-            float(loose.max()),
-            reason=f"the four heavy tools need {loose.min()}-{loose.max()} augers on the Khand "
+            float(k["n_loose_max_augers"]),
+            reason=f"the four heavy tools need {k['n_loose_min_augers']}-{k['n_loose_max_augers']} augers on the Khand "
             "bound, as sec:anchor says (10-15), not 12-18",
             expected=15,
             basis="paper_inconsistent",
@@ -385,30 +391,30 @@ def claim_checks() -> list[ClaimCheck]:
         reproduced(
             "dis_magnum_margin",
             None,
-            note=f"9 / augers at P90 over the library spans {margins.min():.2f}-"
-            f"{margins.max():.0f}×, inside the paper's 2×-10× (D-47)",
+            note=f"9 / augers at P90 over the library spans {k['margin_min_ratio']:.2f}-"
+            f"{k['margin_max_ratio']:.0f}×, inside the paper's 2×-10× (D-47)",
             parts=[
                 part(
                     "smallest margin",
-                    float(margins.min()),
+                    k["margin_min_ratio"],
                     low=ledger_value("dis_magnum_margin", "paper_low"),
                 ),
                 part(
                     "largest margin",
-                    float(margins.max()),
+                    k["margin_max_ratio"],
                     high=ledger_value("dis_magnum_margin", "paper_high"),
                 ),
             ],
         ),
         reproduced(
             "dis_small_fields",
-            small_loss_pct,
-            note=f"median loss 1 − η over the {small.sum()} corpus fields under 0.5 ha; "
+            k["small_loss_pct"],
+            note=f"median loss 1 − η over the {k['n_small_fields']} corpus fields under 0.5 ha; "
             "claim 30-50 % taken as 40 ± 10",
         ),
         reproduced(
             "dis_conv_khand",
-            float(anchor.augers_required(conv_chisel, anchor.auger_capacity_n("khand_2024"))),
+            float(k["n_khand_chisel"]),
             note="conventional chisel plow P50",
             parts=[
                 part(
@@ -421,9 +427,9 @@ def claim_checks() -> list[ClaimCheck]:
         ),
         input_value(
             "risk_setup_decomp",
-            float(setup["duration_s"].iloc[-2]),
+            k["setup_total_s"],
             note="the five step durations are the paper's (narrative.SETUP_STEPS_S); their sum "
-            f"and the {setup['duration_s'].iloc[-1]:.0f} s margin in the {p.setup_time_s:.0f} s "
+            f"and the {k['setup_margin_s']:.0f} s margin in the {k['setup_time_s']:.0f} s "
             "budget are arithmetic on them",
         ),
         input_value(
@@ -433,7 +439,7 @@ def claim_checks() -> list[ClaimCheck]:
         not_checkable(
             "risk_margin_drift",
             "a risk scenario (margins eroding in poorer soil), not a result to compare; the "
-            f"computed Magnum margins today are {margins.min():.2f}-{margins.max():.0f}× at P90",
+            f"computed Magnum margins today are {k['margin_min_ratio']:.2f}-{k['margin_max_ratio']:.0f}× at P90",
         ),
         not_checkable("concl_prototype", "recommendation; the narrative glues its numbers"),
     ]
