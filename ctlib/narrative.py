@@ -39,9 +39,9 @@ from ctlib.verification.s4_codesign import model as s4
 __all__ = [
     "ACRONYMS",
     "EXAMPLE_FIELDS",
+    "HEADLINES",
     "HEAVY_CODESIGNED",
     "SETUP_STEPS_S",
-    "HEADLINES",
     "SMALL_FIELD_M2",
     "TABLE_FORMATS",
     "acronym_table",
@@ -421,7 +421,10 @@ def summary(p: ReferenceParams | None = None) -> dict[str, float | int | str]:
     planter = library.loc["codesign_planter_4row"]
     conv_chisel = float(library.loc["narrow_chisel_4tool", "conventional_p50_n"])
     conv_sweep = float(library.loc["narrow_sweep_1p5m", "conventional_p50_n"])
-    khand_n, magnum_n = anchor.auger_capacity_n("khand_2024"), anchor.auger_capacity_n("magnum_2024")
+    khand_n, magnum_n = (
+        anchor.auger_capacity_n("khand_2024"),
+        anchor.auger_capacity_n("magnum_2024"),
+    )
     conv_median_n = drafts.conventional_median_p50_n()[0]
     setup = setup_decomposition(p.setup_time_s)["duration_s"]
     problem = uncertainty.problem("A").table.set_index("name")
@@ -466,7 +469,8 @@ def summary(p: ReferenceParams | None = None) -> dict[str, float | int | str]:
         "median_conv_kn": lib["median_conventional_p50_n"] / 1000,
         "median_codes_kn": lib["median_codesigned_p50_n"] / 1000,
         "draft_factor_ratio": lib["median_factor"],
-        "speed_lever_pct": 100.0 * float(np.median([soil.speed_term_reduction(i) for i in SPEED_TOOLS])),
+        "speed_lever_pct": 100.0
+        * float(np.median([soil.speed_term_reduction(i) for i in SPEED_TOOLS])),
         "depth_lever_pct": 100.0 * (1.0 - depth_ratio),
         "planter_factor_ratio": planter["conventional_p50_n"] / planter["p50_n"],
         "ripper_p50_kn": float(library.loc[ripper, "p50_n"]) / 1000,
@@ -774,7 +778,5 @@ RESEARCH_QUESTIONS: tuple[tuple[str, str, str, str], ...] = (
 
 def research_questions() -> pd.DataFrame:
     """The research questions as a frame indexed by question (asks, claims, answered in)."""
-    frame = pd.DataFrame(
-        RESEARCH_QUESTIONS, columns=["question", "asks", "claims", "answered in"]
-    )
+    frame = pd.DataFrame(RESEARCH_QUESTIONS, columns=["question", "asks", "claims", "answered in"])
     return frame.set_index("question")

@@ -94,3 +94,82 @@ def test_variant_table_follows_the_catalogue():
 def test_payback_one_year_area_between_25_and_50_ha():
     # D-34: the payback is 1.30 yr at 25 ha and 0.81 yr at 50 ha.
     assert 25 < narrative.payback_one_year_area_ha_per_yr() < 50
+
+
+# The pages' summary, headlines and tables.
+
+
+@pytest.fixture(scope="module")
+def summary():
+    return narrative.summary()
+
+
+def test_summary_holds_the_key_numbers_and_equals_direct_calls(summary):
+    from ctlib import compaction, envelope, soil
+
+    assert {k: summary[k] for k in narrative.key_numbers()} == narrative.key_numbers()
+    p = params.reference()
+    assert summary["battery_kwh"] == p.battery_wh / 1000
+    assert summary["n_anchor_augers"] == anchor.ANCHOR_AUGERS
+    lib = soil.library_summary()
+    assert summary["median_ratio"] == lib["median_ratio"]
+    assert summary["median_conv_kn"] == lib["median_conventional_p50_n"] / 1000
+    tractor, carriage = compaction.running_gear("tractor"), compaction.running_gear("carriage")
+    assert summary["pressure_ratio"] == tractor.mean_pressure_kpa / carriage.mean_pressure_kpa
+    assert summary["ghi_energy_positive_kwh_m2"] == envelope.energy_positive_ghi_kwh_m2(25.0)
+    assert summary["setup_total_s"] == 50 and summary["setup_margin_s"] == 10
+    assert summary["n_loose_max_augers"] == narrative.loose_sand_heavy_augers().max()
+    assert summary["margin_min_ratio"] == narrative.magnum_margins().min()
+
+
+def test_summary_energy_counts_match_the_per_site_results(summary):
+    e = narrative.energy_results()
+    assert summary["n_sites"] == len(e["ids"]) == 6
+    assert summary["star_min_h"] == min(e["star_grid_h"].values())
+    assert summary["beauce_min_h"] == e["min_grid_h"]["Beauce_FR"]
+    # more hardware never needs more grid hours than the reference hardware
+    assert all(e["min_grid_h"][s] <= e["star_grid_h"][s] for s in e["ids"])
+
+
+def test_summary_follows_a_parameter_override(summary):
+    other = narrative.summary(params.reference(pv_area_m2=20.0, farm_area_ha_per_yr=40.0))
+    assert other["pv_area_m2"] == 20.0 and other["farm_area_ha_per_yr"] == 40.0
+    assert other["ghi_energy_positive_kwh_m2"] != summary["ghi_energy_positive_kwh_m2"]
+    assert other["energy_wh_dec"] == summary["energy_wh_dec"]  # the headline is the reference's
+
+
+def test_headlines_read_the_summary(summary):
+    for page, names in narrative.HEADLINES.items():
+        head = narrative.headline(page, summary)
+        assert list(head) == list(names)
+        assert all(head[n] == float(summary[k]) for n, k in names.items())
+    with pytest.raises(ParameterError, match="no_such_page"):
+        narrative.headline("no_such_page", summary)
+
+
+@pytest.mark.parametrize(
+    ("table", "key"),
+    [
+        ("draft_library_table", "draft_library"),
+        ("compaction_table", "compaction"),
+        ("farm_size_table", "farm_size"),
+        ("life_cycle_table", "life_cycle"),
+        ("variant_comparison_table", "variants"),
+        ("anchor_zone_table", "anchor_zones"),
+    ],
+)
+def test_tables_carry_the_formatted_columns_with_units(table, key):
+    frame = getattr(narrative, table)()
+    assert set(narrative.TABLE_FORMATS[key]) <= set(frame.columns)
+    assert all("[" in c for c in narrative.TABLE_FORMATS[key])
+
+
+def test_site_table_has_every_site():
+    table = narrative.site_table()
+    assert list(table.index) == narrative.energy_results()["ids"]
+    assert set(table["energy-positive"]) <= {"yes", "no"}
+
+
+def test_research_questions_are_seven():
+    rq = narrative.research_questions()
+    assert list(rq.index) == [f"RQ{i}" for i in range(1, 8)]

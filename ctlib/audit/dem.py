@@ -72,8 +72,7 @@ def claim_checks() -> list[ClaimCheck]:
             note="the lab sweep of the chapter (D-39); the D497 bracket is not modelled"
             + ("" if not failed else f"; failing: {', '.join(failed)}"),
             parts=[
-                part(name.replace("_", " "), float(gates[name]), low=1.0)
-                for name in TREND_GATES
+                part(name.replace("_", " "), float(gates[name]), low=1.0) for name in TREND_GATES
             ],
         ),
         diverges(

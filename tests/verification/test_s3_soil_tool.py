@@ -184,3 +184,36 @@ def test_bad_calls():
         s3.cut(0.03, 0.09, config=s3.Config.reduced())
     with pytest.raises(ParameterError, match="speed_m_per_s"):
         study.wall_impact(speed_m_per_s=0.0)
+
+
+# Gravity: a Config field at the stored artefact's value (to move to 9.80665 on regeneration).
+
+
+def test_gravity_is_the_artefacts_and_keeps_its_digest():
+    manifest = ARTEFACT / "manifest.json"
+    cfg = s3.Config()
+    assert cfg.gravity_m_per_s2 == study.ARTEFACT_GRAVITY_M_S2 == 9.81
+    if manifest.exists():
+        meta = json.loads(manifest.read_text())
+        assert "gravity_m_per_s2" not in meta["config"]  # computed before the field existed
+        assert meta["config_sha256_16"] == cfg.digest()
+
+
+def test_another_gravity_changes_the_digest_and_is_validated():
+    from ctlib.constants import GRAVITY_M_S2
+
+    standard = s3.Config(gravity_m_per_s2=GRAVITY_M_S2)
+    assert standard.digest() != s3.Config().digest()
+    with pytest.raises(ParameterError, match="gravity_m_per_s2"):
+        s3.Config(gravity_m_per_s2=-1.0)
+
+
+def test_the_engine_runs_at_the_configured_gravity():
+    cfg = s3.Config.reduced()
+    pos = np.array([[0.05, 0.03, 0.02]])
+    rad = np.array([4e-3])
+    st = engine.State(pos, rad, 2650.0, (0.14, 0.075, 0.1), cfg.material(0.5), 1e-5, 1e-3, 5.0)
+    assert st.gravity == 5.0
+    st.run(100, 100)
+    # free fall for 1 ms at 5 m/s²: v = g t
+    assert st.vel[0, 2] == pytest.approx(-5.0 * 100 * 1e-5, rel=1e-6)
