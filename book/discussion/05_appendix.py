@@ -42,6 +42,9 @@ check_reference = check_reference and not p.overrides()
 s = narrative.summary(p)
 report.glue_many(s)
 
+# %% tags=["hide-input"]
+narrative.variant_table().set_index("variant")
+
 # %% [markdown]
 # ## Acronyms
 #
