@@ -459,7 +459,7 @@ SOURCE_AUDITS = (
 )
 
 
-@cache
+@cache  # which module owns an id: an index of the ledger and the modules' IDS, not a result
 def _owner(claim_id: str) -> str | None:
     for name in SOURCE_AUDITS:
         if claim_id in owned_ids(importlib.import_module(f"{__name__}.{name}")):

@@ -49,7 +49,8 @@ def claim_checks() -> list[ClaimCheck]:
         reproduced(
             "s3_wedge_40cm",
             s["wedge_40_kn"],
-            note="field cohesion 2.11 kPa chosen to give it (D-39); 5-cm tine",
+            note=f"field cohesion {s['cohesion_kpa']:.2f} kPa chosen to give it (D-39); "
+            f"{s['field_width_cm']:.0f}-cm tine",
         ),
         diverges(
             "s3_disturbance_ratio",

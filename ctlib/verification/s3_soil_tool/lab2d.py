@@ -197,8 +197,8 @@ class Result:
         mid_w, mid_d = dem2d.LAB_WIDTHS_M[1], dem2d.LAB_DEPTHS_M[1]
         mid = s[np.isclose(s["depth_m"], mid_d) & np.isclose(s["width_m"], mid_w)]
         mid = mid.set_index("friction")["dem_draft_n"].sort_index()
-        sn = base[np.isclose(base["width_m"], 0.015) & np.isclose(base["depth_m"], 0.02)].iloc[0]
-        dw = base[np.isclose(base["width_m"], 0.045) & np.isclose(base["depth_m"], 0.06)].iloc[0]
+        sn = dem2d.tool_row(base, *dem2d.SHALLOW_NARROW, dcfg.friction)
+        dw = dem2d.tool_row(base, *dem2d.DEEP_WIDE, dcfg.friction)
         curves = self.field_curves()
         w_f, c_f, d_f = cfg.field_tine_width_m, cfg.field_cohesion_pa, cfg.field_depth_m
         wedge_40_n = float(wedge.draft_n(d_f, w_f, cohesion_pa=c_f))
