@@ -3,6 +3,10 @@
 ``run(config, seed) -> Result`` packs the bed and runs every pass; ``Config()`` holds the
 spec's values and ``Config.reduced()`` a CI-sized bed. The numba kernel is in ``engine``;
 ``python -m ctlib.verification.s3_soil_tool.sweep`` writes the sweep as an artefact.
+
+Chapter 16 shows the 2-D study with the same face, :mod:`.lab2d` (``lab2d.run(config,
+params, seed) -> lab2d.Result`` with ``summary()`` and ``frame()``), over the plane-strain DEM
+:mod:`.dem2d` and the analytic wedge :mod:`.wedge`.
 """
 
 from ctlib.verification.s3_soil_tool.study import (
