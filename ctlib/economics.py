@@ -69,7 +69,8 @@ import numpy as np
 import pandas as pd
 from numpy.typing import ArrayLike, NDArray
 
-from ctlib.constants import HA_PER_DECARE, WH_PER_KWH
+from ctlib import lca, screening
+from ctlib.constants import DECARES_PER_HA, HA_PER_DECARE, WH_PER_KWH
 from ctlib.data import read_table
 from ctlib.errors import DataFileError, ParameterError
 from ctlib.params import (
@@ -91,6 +92,8 @@ from ctlib.validation import (
 __all__ = [
     "FARM_SIZES_HA_PER_YR",
     "FRAMES",
+    "HEADLINE_KEYS",
+    "OFF_REFERENCE_DESIGNS",
     "RATES",
     "RATE_COLORS",
     "CashFlow",
@@ -99,26 +102,34 @@ __all__ = [
     "battery_pack_eur",
     "battery_replacement_pv_eur",
     "breakeven_farm_area_ha_per_yr",
+    "cable_line_cases",
     "cable_replacement_lines",
     "capex_at_risk_eur",
     "capex_from_items_eur",
     "capital_recovery_factor",
     "cash_flow_by_year_eur",
+    "cash_flow_table",
     "cumulative_discounted_position_eur",
     "diesel_lcoe_eur_per_ha",
     "discounted_payback_yr",
+    "driver_bound_text",
     "farm_area_for_payback_ha_per_yr",
+    "farm_size_report_table",
     "farm_size_table",
     "lcoe_eur_per_ha",
     "npv_additive_eur",
     "npv_eur",
     "npv_of_flows_eur",
     "npv_replacement_eur",
+    "off_reference_cases",
+    "parameter_table",
     "payback_yr",
     "present_value_eur",
     "reference_with_itemised_capex",
+    "summary",
     "tornado",
     "tornado_drivers",
+    "tornado_table",
 ]
 
 Array = NDArray[np.float64]
@@ -865,6 +876,338 @@ def tornado(
     out = out.sort_values("swing_eur", ascending=False, kind="stable")
     out.attrs["baseline_npv_eur"] = float(npv_replacement_eur(p, grid_kwh_per_yr=grid_kwh_per_yr))
     return out
+
+
+# ----------------------------------------------------------------------------------------------
+# The chapter's numbers and tables (notebooks/05_economics)
+# ----------------------------------------------------------------------------------------------
+
+#: Farm sizes and rates of the off-reference regression rows of the chapter (inputs that differ
+#: from the reference; one design per position). [ha/yr], [1/yr], [EUR]
+OFF_REFERENCE_DESIGNS: dict[str, tuple[float, ...]] = {
+    "farm_area_ha_per_yr": (5.0, 60.0, 200.0),
+    "discount_rate": (0.03, 0.12, 0.05),
+    "main_unit_eur": (12000.0, 25000.0, 17800.0),
+}
+
+#: Headline quantity of the chapter -> key of :func:`summary` (the notebook's last table).
+HEADLINE_KEYS: dict[str, str] = {
+    "net_saving_eur_per_yr": "saving_eur",
+    "npv_replacement_eur": "npv_rep_eur",
+    "payback_yr": "payback_yr",
+    "npv_additive_eur": "npv_add_eur",
+    "breakeven_additive_ha_per_yr": "breakeven_add_ha",
+    "battery_replacement_pv_eur": "battery_pv_eur",
+    "npv_dyneema_eur": "dyneema_npv_eur",
+    "npv_1ha_8pct_eur": "npv_1ha_8pct_eur",
+    "npv_100ha_8pct_eur": "npv_100ha_8pct_eur",
+    "lcoe_eur_per_ha": "lcoe_ct_eur_per_ha",
+    "tornado_top_swing_eur": "tor_top_swing_eur",
+    "co2_cabletract_kg_per_ha_yr": "ct_co2_kg_per_ha_yr",
+    "co2_diesel_kg_per_ha_yr": "dt_co2_kg_per_ha_yr",
+    "co2_electric_kg_per_ha_yr": "ev_co2_kg_per_ha_yr",
+}
+
+
+def cable_line_cases(params: ReferenceParams | None = None) -> pd.DataFrame:
+    """The reference purchase with each cable-replacement line of
+    :func:`cable_replacement_lines` added to the annual costs.
+
+    ``S_cable = S - c_cable``; the NPV and the discounted payback follow from :func:`npv_eur` and
+    :func:`discounted_payback_yr` with ``cable_replacement_eur_per_yr = c_cable``. At the
+    reference these are the values of
+    :func:`ctlib.verification.s2_cable.model.npv_with_cable_line`.
+
+    Returns
+    -------
+    DataFrame
+        Index ``cable`` (``steel``, ``dyneema``); columns ``eur_per_yr`` [EUR/yr],
+        ``net_saving_eur_per_yr`` [EUR/yr], ``npv_eur`` [EUR] and ``payback_yr`` [yr].
+    """
+    p = reference() if params is None else params
+    lines = cable_replacement_lines()
+    eur = np.array(list(lines.values()), dtype=float)
+    q = p.replace(cable_replacement_eur_per_yr=eur)
+    return pd.DataFrame(
+        {
+            "eur_per_yr": eur,
+            "net_saving_eur_per_yr": np.broadcast_to(
+                annual_cash_flow(q).net_saving_eur_per_yr, eur.shape
+            ),
+            "npv_eur": np.broadcast_to(npv_replacement_eur(q), eur.shape),
+            "payback_yr": np.broadcast_to(discounted_payback_yr(q), eur.shape),
+        },
+        index=pd.Index(list(lines), name="cable"),
+    )
+
+
+def driver_bound_text(value: float, unit: str) -> str:
+    """Short label of a tornado driver bound in the unit a reader expects (kEUR, %, L/ha)."""
+    if unit == "EUR":
+        return f"{value / 1e3:g} kEUR"
+    if unit == "1/yr":
+        return f"{100 * value:g} %"
+    if unit == "L/dec":
+        return f"{value * DECARES_PER_HA:g} L/ha"
+    return f"{value:g} {unit}"
+
+
+def summary(params: ReferenceParams | None = None) -> dict[str, float | int]:
+    """Every number the economics chapter quotes, units in the keys.
+
+    Parameters
+    ----------
+    params : ReferenceParams, optional
+        Scalar parameter set (default: the reference; the chapter passes
+        :func:`reference_with_itemised_capex`).
+
+    Returns
+    -------
+    dict
+        * inputs restated: ``capex_eur``, ``main_unit_eur``, ``anchor_eur``, ``tractor_eur``
+          [EUR], ``farm_area_ha_per_yr``, ``diesel_l_per_ha``, ``diesel_price_eur_per_l``,
+          maintenance shares and the rate ``*_pct`` [%], ``horizon_yr``,
+          ``battery_replacement_yr`` [yr]; ``n_economic`` entries of the economic group;
+        * capex: ``capex_items_eur`` (the bill), ``battery_pack_eur``, ``pv_capex_eur``,
+          ``wind_turbine_eur``, ``install_eur``, ``delta_eur`` (capital at risk, replacement
+          frame) [EUR], ``anchor_share_pct``, ``install_share_pct`` [%];
+        * the reference year and the NPV (eq. NPV = -Δ + S AF - C_bat (1+r)^-Y_b): the annual
+          lines ``fuel_eur``, ``diesel_maint_eur``, ``ct_maint_eur`` (negative: a cost),
+          ``grid_eur``, ``saving_eur``, ``saving_no_maint_eur`` [EUR/yr]; ``annuity_factor_yr``
+          (AF) [yr], ``crf_per_yr`` (1/AF) [1/yr], ``battery_pv_eur``, ``npv_rep_eur``,
+          ``npv_add_eur``, ``npv_add_consistent_eur`` [EUR]; ``payback_yr``, ``payback_r0_yr``
+          [yr]; the additive break-even areas ``breakeven_add_ha``,
+          ``breakeven_add_consistent_ha`` [ha/yr];
+        * cable lines (:func:`cable_line_cases`): ``steel_eur``, ``dyneema_eur``,
+          ``dyneema_saving_eur`` [EUR/yr], ``*_npv_eur``, ``dyneema_npv_drop_eur`` [EUR],
+          ``*_payback_yr`` [yr];
+        * farm size (:func:`farm_size_table`): ``npv_<a>ha_<r>pct_eur`` for every cell [EUR],
+          ``payback_<a>ha_yr`` [yr], ``npv_min_cell_eur``, ``n_positive`` cells,
+          ``area_payback_1yr_ha_per_yr`` and ``unit_capacity_ha`` (one unit's off-grid season)
+          [ha/yr], ``lcoe_ct_eur_per_ha``, ``lcoe_diesel_eur_per_ha`` [EUR/ha];
+        * tornado (:func:`tornado`): ``n_drivers``, ``n_chosen_drivers``, ``n_flips`` (drivers
+          that can turn the NPV negative), ``n_tractor_price_rank`` (rank by swing),
+          ``tractor_lo_keur``, ``tractor_hi_keur`` [kEUR], ``tractor_cheaper_eur``,
+          ``tor_<driver>_{lo,hi}_eur``, ``tor_byear_swing_eur``, ``tor_top_swing_eur``,
+          ``tor_baseline_eur`` [EUR], ``second_battery_yr`` [yr];
+        * life-cycle CO₂: the keys of :func:`ctlib.lca.summary`.
+    """
+    p = reference() if params is None else params
+    if p.shape != ():
+        raise ParameterError(f"summary: the parameter set must be scalar, got shape {p.shape}")
+    cf = annual_cash_flow(p)
+    capex_items = float(capex_from_items_eur(p))
+    delta = float(capex_at_risk_eur(p))
+    npv_rep = float(npv_replacement_eur(p))
+    cables = cable_line_cases(p)
+    farm = farm_size_table(p)
+    npv_cells = farm.filter(like="npv_").to_numpy()
+    tor = tornado(p)
+    out: dict[str, float | int] = {
+        "n_economic": sum(1 for s in specs().values() if s.group == "economic"),
+        "capex_eur": float(p.capex_eur),
+        "capex_items_eur": capex_items,
+        "main_unit_eur": float(p.main_unit_eur),
+        "anchor_eur": float(p.anchor_eur),
+        "anchor_share_pct": float(100 * p.anchor_eur / p.main_unit_eur),
+        "install_share_pct": float(100 * p.install_eur / (capex_items - p.install_eur)),
+        "battery_pack_eur": float(battery_pack_eur(p)),
+        "pv_capex_eur": float(p.pv_eur_per_m2 * p.pv_area_m2),
+        "wind_turbine_eur": float(p.wind_turbine_eur),
+        "install_eur": float(p.install_eur),
+        "tractor_eur": float(p.diesel_tractor_eur),
+        "delta_eur": delta,
+        "farm_area_ha_per_yr": float(p.farm_area_ha_per_yr),
+        "diesel_l_per_ha": float(p.diesel_l_per_decare * DECARES_PER_HA),
+        "diesel_price_eur_per_l": float(p.diesel_price_eur_l),
+        "ct_maint_pct": float(100 * p.cabletract_maintenance_frac),
+        "diesel_maint_pct": float(100 * p.diesel_maintenance_frac),
+        "rate_pct": float(100 * p.discount_rate),
+        "horizon_yr": p.horizon_yr,
+        "battery_replacement_yr": p.battery_replacement_year,
+        "second_battery_yr": 2 * p.battery_replacement_year,
+        "fuel_eur": float(cf.fuel_avoided_eur_per_yr),
+        "diesel_maint_eur": float(cf.diesel_maintenance_avoided_eur_per_yr),
+        "ct_maint_eur": -float(cf.cabletract_maintenance_eur_per_yr),
+        "grid_eur": float(cf.grid_eur_per_yr),
+        "saving_eur": float(cf.net_saving_eur_per_yr),
+        "saving_no_maint_eur": float(cf.net_saving_eur_per_yr)
+        - float(cf.diesel_maintenance_avoided_eur_per_yr),
+        "annuity_factor_yr": float(annuity_factor(p.discount_rate, p.horizon_yr)),
+        "crf_per_yr": float(capital_recovery_factor(p.discount_rate, p.horizon_yr)),
+        "battery_pv_eur": float(battery_replacement_pv_eur(p)),
+        "npv_rep_eur": npv_rep,
+        "npv_add_eur": float(npv_additive_eur(p)),
+        "npv_add_consistent_eur": float(npv_additive_eur(p, keeps_diesel_maintenance=False)),
+        "payback_yr": float(discounted_payback_yr(p)),
+        "payback_r0_yr": float(
+            payback_yr(delta, cf.net_saving_eur_per_yr, 0.0, p.horizon_yr)  # type: ignore[arg-type]
+        ),
+        "breakeven_add_ha": float(breakeven_farm_area_ha_per_yr(p)),
+        "breakeven_add_consistent_ha": float(
+            breakeven_farm_area_ha_per_yr(p, additive_keeps_diesel_maintenance=False)
+        ),
+        "lcoe_ct_eur_per_ha": float(lcoe_eur_per_ha(p)),
+        "lcoe_diesel_eur_per_ha": float(diesel_lcoe_eur_per_ha(p)),
+    }
+    for name, row in cables.iterrows():
+        out[f"{name}_eur"] = float(row["eur_per_yr"])
+        out[f"{name}_saving_eur"] = float(row["net_saving_eur_per_yr"])
+        out[f"{name}_npv_eur"] = float(row["npv_eur"])
+        out[f"{name}_payback_yr"] = float(row["payback_yr"])
+    out["dyneema_npv_drop_eur"] = npv_rep - out["dyneema_npv_eur"]
+    for area, row in farm.iterrows():
+        for rate in RATES:
+            col = f"npv_{100 * rate:g}pct_eur"
+            out[f"npv_{area:g}ha_{100 * rate:g}pct_eur"] = float(row[col])
+        out[f"payback_{area:g}ha_yr"] = float(row["payback_yr"])
+    out["npv_min_cell_eur"] = float(npv_cells.min())
+    out["n_positive"] = int((npv_cells > 0).sum())
+    out["area_payback_1yr_ha_per_yr"] = float(farm_area_for_payback_ha_per_yr(p, 1.0))
+    out["unit_capacity_ha"] = float(
+        screening.evaluate(p).decares_per_day_offgrid * p.op_days_per_year * HA_PER_DECARE
+    )
+    tractor = tor.loc["tractor_price"]
+    out.update(
+        {
+            "n_drivers": len(tor),
+            "n_chosen_drivers": int((tor["tag"] == "chosen").sum()),
+            "n_flips": int(tor["crosses_zero"].sum()),
+            "n_tractor_price_rank": 1 + int(tor.index.get_loc("tractor_price")),
+            "tractor_lo_keur": float(tractor["lower"]) / 1e3,
+            "tractor_hi_keur": float(tractor["upper"]) / 1e3,
+            "tractor_cheaper_eur": float(p.diesel_tractor_eur - tractor["lower"]),
+            "tor_baseline_eur": float(tor.attrs["baseline_npv_eur"]),
+            "tor_top_swing_eur": float(tor["swing_eur"].iloc[0]),
+            "tor_tractor_lo_eur": float(tractor["npv_lower_eur"]),
+            "tor_tractor_hi_eur": float(tractor["npv_upper_eur"]),
+            "tor_farm_lo_eur": float(tor.loc["farm_area", "npv_lower_eur"]),
+            "tor_farm_hi_eur": float(tor.loc["farm_area", "npv_upper_eur"]),
+            "tor_ctm_lo_eur": float(tor.loc["cabletract_maintenance", "npv_min_eur"]),
+            "tor_dm_lo_eur": float(tor.loc["diesel_maintenance", "npv_min_eur"]),
+            "tor_mu_lo_eur": float(tor.loc["main_unit_capex", "npv_min_eur"]),
+            "tor_dprice_lo_eur": float(tor.loc["diesel_price", "npv_min_eur"]),
+            "tor_dprice_hi_eur": float(tor.loc["diesel_price", "npv_max_eur"]),
+            "tor_dprice_adverse_eur": float(tor.loc["diesel_price", "npv_lower_eur"]),
+            "tor_dprice_favourable_eur": float(tor.loc["diesel_price", "npv_upper_eur"]),
+            "tor_dvol_lo_eur": float(tor.loc["diesel_volume", "npv_min_eur"]),
+            "tor_dvol_hi_eur": float(tor.loc["diesel_volume", "npv_max_eur"]),
+            "tor_dvol_adverse_eur": float(tor.loc["diesel_volume", "npv_lower_eur"]),
+            "tor_dvol_favourable_eur": float(tor.loc["diesel_volume", "npv_upper_eur"]),
+            "tor_byear_swing_eur": float(tor.loc["battery_year", "swing_eur"]),
+        }
+    )
+    out.update(lca.summary(p))
+    return out
+
+
+def parameter_table(params: ReferenceParams | None = None) -> pd.DataFrame:
+    """The economic parameter group as the chapter lists it: symbol, value (text), unit,
+    provenance tag, meaning and source, indexed by parameter name."""
+    p = reference() if params is None else params
+    econ = p.to_frame(group="economic")
+    return pd.DataFrame(
+        {
+            "symbol": econ["symbol"],
+            "value": [f"{v:,.10g}" for v in econ["value"]],
+            "unit": econ["unit"],
+            "tag": econ["tag"],
+            "meaning": econ["description"],
+            "source": econ["source"],
+        },
+        index=econ.index.rename("parameter"),
+    )
+
+
+def cash_flow_table(params: ReferenceParams | None = None) -> pd.DataFrame:
+    """The reference year as the chapter shows it (paper tab:cashflow): each annual line, the
+    capital at risk, the battery's present value, both NPVs, the discounted payback and the
+    cable-line variants, as signed text in EUR (payback in yr); one column ``EUR``."""
+    p = reference() if params is None else params
+    s = summary(p)
+    rows = {
+        f"Diesel fuel avoided ({s['diesel_l_per_ha']:g} L/ha x {s['farm_area_ha_per_yr']:g} ha x "
+        f"{s['diesel_price_eur_per_l']:.2f} EUR/L)": s["fuel_eur"],
+        f"Diesel maintenance avoided ({s['diesel_maint_pct']:g} % x "
+        f"{s['tractor_eur']:,.0f} EUR)": s["diesel_maint_eur"],
+        f"CableTract maintenance ({s['ct_maint_pct']:g} % x {s['capex_eur']:,.0f} EUR)": -s[
+            "ct_maint_eur"
+        ],
+        "Residual grid electricity (off-grid reference)": s["grid_eur"],
+        "Net annual saving": s["saving_eur"],
+        f"Capex difference ({s['capex_eur']:,.0f} - {s['tractor_eur']:,.0f})": -s["delta_eur"],
+        f"Battery replacement in year {s['battery_replacement_yr']:g}, present value": -s[
+            "battery_pv_eur"
+        ],
+        f"NPV vs diesel at {s['rate_pct']:g} %, {s['horizon_yr']:g} yr (replacement frame)": s[
+            "npv_rep_eur"
+        ],
+        "Additive frame NPV (full capex at risk, no tractor retired)": s["npv_add_eur"],
+    }
+    texts = [f"{v:+,.1f}" for v in rows.values()]
+    labels = list(rows)
+    texts.append(f"{s['payback_yr']:.3f} yr")
+    labels.append(f"Discounted payback on the {s['delta_eur']:,.0f} EUR increment")
+    for name, c in cable_line_cases(p).iterrows():
+        texts.append(
+            f"saving {c['net_saving_eur_per_yr']:+,.1f}, NPV {c['npv_eur']:+,.1f}, "
+            f"payback {c['payback_yr']:.3f} yr"
+        )
+        labels.append(f"with the {str(name).capitalize()} cable line (-{c['eur_per_yr']:g} EUR/yr)")
+    return pd.DataFrame({"EUR": texts}, index=pd.Index(labels))
+
+
+def farm_size_report_table(params: ReferenceParams | None = None) -> pd.DataFrame:
+    """:func:`farm_size_table` with the chapter's column labels (units in brackets) and the
+    farm size as text index ``farm size [ha/yr]``."""
+    p = reference() if params is None else params
+    farm = farm_size_table(p)
+    table = pd.DataFrame(
+        {
+            **{f"NPV @ {100 * r:g} % [EUR]": farm[f"npv_{100 * r:g}pct_eur"] for r in RATES},
+            f"payback @ {100 * float(p.discount_rate):g} % [yr]": farm["payback_yr"],
+            "LCOE CableTract [EUR/ha] (not in paper)": farm["lcoe_eur_per_ha"],
+            "LCOE diesel [EUR/ha] (not in paper)": farm["diesel_lcoe_eur_per_ha"],
+        }
+    )
+    table.index = pd.Index([f"{a:g}" for a in farm.index], name="farm size [ha/yr]")
+    return table
+
+
+def tornado_table(params: ReferenceParams | None = None) -> pd.DataFrame:
+    """:func:`tornado` as the chapter lists it: bounds in a reader's units, tag, NPV at each
+    bound and swing (signed text, EUR) and whether the driver can turn the NPV negative."""
+    tor = tornado(params)
+    return pd.DataFrame(
+        {
+            "bounds": [
+                f"{driver_bound_text(lo, u)} / {driver_bound_text(hi, u)}"
+                for lo, hi, u in zip(tor["lower"], tor["upper"], tor["unit"], strict=True)
+            ],
+            "tag": tor["tag"].to_numpy(),
+            "NPV at lower [EUR]": [f"{v:+,.0f}" for v in tor["npv_lower_eur"]],
+            "NPV at upper [EUR]": [f"{v:+,.0f}" for v in tor["npv_upper_eur"]],
+            "swing [EUR]": [f"{v:,.0f}" for v in tor["swing_eur"]],
+            "can turn negative": ["yes" if v else "no" for v in tor["crosses_zero"]],
+        },
+        index=pd.Index(tor["label"].tolist(), name="driver"),
+    )
+
+
+def off_reference_cases() -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Inputs (:data:`OFF_REFERENCE_DESIGNS`) and outputs (capex, both NPVs, payback; EUR and
+    yr in the column names) of the cash-flow model at three designs away from the reference."""
+    inputs = pd.DataFrame({k: list(v) for k, v in OFF_REFERENCE_DESIGNS.items()})
+    q = reference(**{k: inputs[k].to_numpy() for k in inputs})
+    outputs = pd.DataFrame(
+        {
+            "capex_eur": q.capex_eur,
+            "npv_replacement_eur": npv_replacement_eur(q),
+            "npv_additive_eur": npv_additive_eur(q),
+            "payback_yr": discounted_payback_yr(q),
+        }
+    )
+    return inputs, outputs
 
 
 guard_params(globals())

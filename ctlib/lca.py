@@ -47,6 +47,8 @@ from ctlib.params import ReferenceParams, reference
 from ctlib.validation import check_nonnegative, guard_params
 
 __all__ = [
+    "TABLE_FORMATS",
+    "TABLE_LABELS",
     "VEHICLES",
     "VEHICLE_LABELS",
     "VehicleCO2",
@@ -55,6 +57,7 @@ __all__ = [
     "inventory",
     "life_cycle_co2",
     "life_cycle_table",
+    "summary",
 ]
 
 Array = NDArray[np.float64]
@@ -287,6 +290,109 @@ def life_cycle_table(params: ReferenceParams | None = None, **kwargs: object) ->
         for k, v in result.items()
     }
     return pd.DataFrame.from_dict(rows, orient="index").rename_axis("vehicle")
+
+
+#: Column labels and number formats of the chapter's life-cycle table (tab:lca).
+TABLE_LABELS: dict[str, str] = {
+    "embodied_kg_per_ha_yr": "embodied [kg/ha-yr]",
+    "operational_kg_per_ha_yr": "fuel/grid [kg/ha-yr]",
+    "total_kg_per_ha_yr": "total [kg/ha-yr]",
+    "embodied_kg": "embodied over life [kg CO2e]",
+}
+TABLE_FORMATS: dict[str, str] = {
+    "embodied [kg/ha-yr]": "{:.2f}",
+    "fuel/grid [kg/ha-yr]": "{:.2f}",
+    "total [kg/ha-yr]": "{:.1f}",
+    "embodied over life [kg CO2e]": "{:,.0f}",
+}
+
+
+def summary(params: ReferenceParams | None = None) -> dict[str, float | int]:
+    """Every life-cycle number the economics chapter quotes, units in the keys.
+
+    Parameters
+    ----------
+    params : ReferenceParams, optional
+        Scalar parameter set (default: the reference).
+
+    Returns
+    -------
+    dict
+        * per vehicle (prefix ``ct_``, ``dt_``, ``ev_``): ``*_embodied_kg_per_ha_yr``,
+          operation (``ct_oper``, ``dt_fuel``, ``ev_grid``) ``*_kg_per_ha_yr`` and
+          ``*_co2_kg_per_ha_yr`` (the total, eq. CO2_ha = Σ q_i e_i / (H A) + L_ha e_diesel +
+          E_ha e_grid) [kg CO₂e/(ha yr)]; ``ct_embodied_kg`` over the life [kg CO₂e];
+          ``diesel_co2_ratio``, ``ev_co2_ratio`` (total over the CableTract's) [-];
+        * inventory: ``n_bom_items`` of the CableTract, ``chassis_kg`` (per chassis) [kg CO₂e],
+          ``ev_pack_kwh``, ``half_pack_kwh`` [kWh], ``bom_steel_kg`` [kg],
+          ``diesel_tractor_g_per_kg`` (chassis emissions per tractor mass) [g CO₂e/kg],
+          ``li_ion_kg_per_kwh``, ``pv_kg_per_m2`` (intensities) [kg CO₂e/unit];
+        * factors: ``diesel_kg_per_l`` [kg CO₂e/L], ``grid_kg_per_kwh`` [kg CO₂e/kWh],
+          ``ev_grid_kwh_per_ha``, ``ev_grid_manufacturer_kwh_per_ha`` [kWh/ha], ``steel_kg``
+          (the steel-module mass) [kg];
+        * sensitivities (D-29, D-30) [kg CO₂e/(ha yr)]: ``co2_pack_kg_per_ha_yr`` (replacement
+          pack counted), ``co2_steel_kg_per_ha_yr`` (steel module), ``co2_ev52_kg_per_ha_yr``
+          (manufacturer's EV grid energy), ``ev_halfpack_cut_kg_per_ha_yr`` and
+          ``ev_halfpack_co2_ratio`` (EV pack halved).
+    """
+    p = reference() if params is None else params
+    if p.shape != ():
+        raise ParameterError(f"summary: the parameter set must be scalar, got shape {p.shape}")
+    inv = _inventory()
+    f = _factors()
+    inv_ct = inv[inv["vehicle"] == "cabletract"].set_index("item")
+    inv_ev = inv[inv["vehicle"] == "electric_tractor"].set_index("item")
+    intensity = dict(zip(inv["item"], inv["kg_co2e_per_unit"], strict=False))
+    chassis = float(intensity["chassis (excluding engine)"])
+    half_pack = float(inv_ev.loc["traction battery", "quantity"]) / 2
+    co2 = life_cycle_co2(p)
+    ct, dt, ev = co2["cabletract"], co2["diesel_tractor"], co2["electric_tractor"]
+    half = life_cycle_co2(p, quantities={"electric_tractor": {"traction battery": half_pack}})
+    steel = life_cycle_co2(
+        p, quantities={"cabletract": {"structural steel": f["steel_module_mass_kg"]}}
+    )
+    return {
+        "ct_embodied_kg": float(ct.embodied_kg),
+        "ct_embodied_kg_per_ha_yr": float(ct.embodied_kg_per_ha_yr),
+        "ct_oper_kg_per_ha_yr": float(ct.operational_kg_per_ha_yr),
+        "ct_co2_kg_per_ha_yr": float(ct.total_kg_per_ha_yr),
+        "dt_embodied_kg_per_ha_yr": float(dt.embodied_kg_per_ha_yr),
+        "dt_fuel_kg_per_ha_yr": float(dt.operational_kg_per_ha_yr),
+        "dt_co2_kg_per_ha_yr": float(dt.total_kg_per_ha_yr),
+        "ev_embodied_kg_per_ha_yr": float(ev.embodied_kg_per_ha_yr),
+        "ev_grid_kg_per_ha_yr": float(ev.operational_kg_per_ha_yr),
+        "ev_co2_kg_per_ha_yr": float(ev.total_kg_per_ha_yr),
+        "diesel_co2_ratio": float(dt.total_kg_per_ha_yr / ct.total_kg_per_ha_yr),
+        "ev_co2_ratio": float(ev.total_kg_per_ha_yr / ct.total_kg_per_ha_yr),
+        "n_bom_items": len(inv_ct),
+        "chassis_kg": chassis,
+        "ev_pack_kwh": inv_ev.loc["traction battery", "quantity"].item(),
+        "half_pack_kwh": half_pack,
+        "bom_steel_kg": inv_ct.loc["structural steel", "quantity"].item(),
+        "diesel_tractor_g_per_kg": 1000 * chassis / f["diesel_tractor_mass_kg"],
+        "li_ion_kg_per_kwh": float(intensity[BATTERY_ITEM]),
+        "pv_kg_per_m2": float(intensity["silicon PV module"]),
+        "diesel_kg_per_l": f["diesel_kg_co2e_per_l"],
+        "grid_kg_per_kwh": f["grid_kg_co2e_per_kwh"],
+        "ev_grid_kwh_per_ha": f["ev_grid_kwh_per_ha"],
+        "ev_grid_manufacturer_kwh_per_ha": f["ev_grid_kwh_per_ha_manufacturer"],
+        "steel_kg": f["steel_module_mass_kg"],
+        "co2_pack_kg_per_ha_yr": float(
+            life_cycle_co2(p, include_replacement_pack=True)["cabletract"].total_kg_per_ha_yr
+        ),
+        "co2_steel_kg_per_ha_yr": float(steel["cabletract"].total_kg_per_ha_yr),
+        "co2_ev52_kg_per_ha_yr": float(
+            life_cycle_co2(p, ev_grid_kwh_per_ha=f["ev_grid_kwh_per_ha_manufacturer"])[
+                "electric_tractor"
+            ].total_kg_per_ha_yr
+        ),
+        "ev_halfpack_cut_kg_per_ha_yr": float(
+            ev.embodied_kg_per_ha_yr - half["electric_tractor"].embodied_kg_per_ha_yr
+        ),
+        "ev_halfpack_co2_ratio": float(
+            half["electric_tractor"].total_kg_per_ha_yr / ct.total_kg_per_ha_yr
+        ),
+    }
 
 
 guard_params(globals())

@@ -432,3 +432,98 @@ def test_farm_area_for_payback_inverts_the_payback():
         eco.farm_area_for_payback_ha_per_yr(REF, 20.0)
     with pytest.raises(ParameterError, match="payback_yr"):
         eco.farm_area_for_payback_ha_per_yr(REF, 0.0)
+
+
+# ------------------------------------------------------------------ the chapter's summary and tables
+
+
+def test_summary_equals_direct_calls_at_the_reference():
+    s = eco.summary()
+    assert s["npv_rep_eur"] == pytest.approx(float(eco.npv_replacement_eur(REF)), rel=1e-12)
+    assert s["npv_add_eur"] == pytest.approx(float(eco.npv_additive_eur(REF)), rel=1e-12)
+    assert s["payback_yr"] == pytest.approx(float(eco.discounted_payback_yr(REF)), rel=1e-12)
+    assert s["breakeven_add_ha"] == pytest.approx(
+        float(eco.breakeven_farm_area_ha_per_yr(REF)), rel=1e-12
+    )
+    assert s["saving_eur"] == pytest.approx(
+        float(eco.annual_cash_flow(REF).net_saving_eur_per_yr), rel=1e-12
+    )
+    assert s["delta_eur"] == pytest.approx(float(eco.capex_at_risk_eur(REF)), rel=1e-12)
+    farm = eco.farm_size_table(REF)
+    assert s["npv_1ha_8pct_eur"] == farm.loc[1.0, "npv_8pct_eur"]
+    assert s["payback_100ha_yr"] == farm.loc[100.0, "payback_yr"]
+    assert s["n_positive"] == 18
+    tor = eco.tornado(REF)
+    assert s["n_drivers"] == len(tor)
+    assert s["tor_tractor_lo_eur"] == tor.loc["tractor_price", "npv_lower_eur"]
+    assert s["tractor_lo_keur"] * 1e3 == pytest.approx(tor.loc["tractor_price", "lower"])
+    # percentages and per-hectare quantities are in the unit the prose quotes
+    assert s["rate_pct"] == pytest.approx(100 * REF.discount_rate)
+    assert s["diesel_l_per_ha"] == pytest.approx(REF.diesel_l_per_decare / 0.1)
+    assert s["annuity_factor_yr"] * s["crf_per_yr"] == pytest.approx(1.0)
+
+
+def test_summary_cable_lines_match_the_cable_study():
+    """One NPV over cable lines: the chapter's values are the S2 study's at the reference."""
+    from ctlib.verification.s2_cable import model as s2
+
+    s = eco.summary()
+    for key in ("steel", "dyneema"):
+        ref = s2.npv_with_cable_line(key)
+        assert s[f"{key}_eur"] == ref["eur_per_yr"]
+        assert s[f"{key}_npv_eur"] == pytest.approx(ref["npv_eur"], rel=1e-12)
+        assert s[f"{key}_payback_yr"] == pytest.approx(ref["payback_yr"], rel=1e-12)
+    assert s["dyneema_npv_drop_eur"] == pytest.approx(s["npv_rep_eur"] - s["dyneema_npv_eur"])
+
+
+def test_summary_follows_an_override():
+    base = eco.summary()
+    big = eco.summary(eco.reference_with_itemised_capex(farm_area_ha_per_yr=50.0))
+    assert big["farm_area_ha_per_yr"] == 50.0
+    assert big["fuel_eur"] == pytest.approx(2 * base["fuel_eur"])
+    assert big["npv_rep_eur"] > base["npv_rep_eur"]
+    assert big["capex_eur"] == base["capex_eur"]  # the area does not move the bill
+    dear = eco.summary(eco.reference_with_itemised_capex(main_unit_eur=25000.0))
+    assert dear["capex_items_eur"] == pytest.approx(base["capex_items_eur"] + 25000.0 - 17800.0)
+    assert dear["npv_rep_eur"] < base["npv_rep_eur"]
+
+
+def test_summary_rejects_arrays_and_non_params():
+    with pytest.raises(ParameterError, match="scalar"):
+        eco.summary(REF.replace(farm_area_ha_per_yr=np.array([10.0, 20.0])))
+    with pytest.raises(ParameterError):
+        eco.summary({"farm_area_ha_per_yr": 25.0})  # type: ignore[arg-type]
+
+
+def test_cash_flow_table_lines_add_up():
+    table = eco.cash_flow_table()
+    values = [float(v.replace(",", "")) for v in table["EUR"].iloc[:4]]
+    assert sum(values) == pytest.approx(
+        float(eco.annual_cash_flow(REF).net_saving_eur_per_yr), abs=0.2
+    )
+    assert len(table) == 9 + 1 + len(eco.cable_replacement_lines())
+
+
+def test_chapter_tables_have_one_row_per_item():
+    assert len(eco.parameter_table()) == sum(
+        1 for s in params.specs().values() if s.group == "economic"
+    )
+    farm = eco.farm_size_report_table()
+    assert list(farm.index) == ["1", "5", "10", "25", "50", "100"]
+    assert all("[" in c for c in farm.columns)
+    assert len(eco.tornado_table()) == len(eco.tornado_drivers())
+    inputs, outputs = eco.off_reference_cases()
+    assert len(inputs) == len(outputs) == 3
+    assert outputs["payback_yr"].ge(0).all()
+    assert outputs["npv_replacement_eur"].iloc[0] > 0  # cheap Main Unit: nothing at risk
+
+
+def test_driver_bound_text_units():
+    assert eco.driver_bound_text(30000.0, "EUR") == "30 kEUR"
+    assert eco.driver_bound_text(0.05, "1/yr") == "5 %"
+    assert eco.driver_bound_text(1.2, "L/dec") == "12 L/ha"
+    assert eco.driver_bound_text(8.0, "yr") == "8 yr"
+
+
+def test_headline_keys_are_summary_keys():
+    assert set(eco.HEADLINE_KEYS.values()) <= set(eco.summary())

@@ -99,3 +99,33 @@ def test_bad_input():
         lca.life_cycle_co2(REF, ev_grid_kwh_per_ha=-1.0)
     with pytest.raises(ParameterError, match="farm_area_ha_per_yr"):
         lca.life_cycle_co2(params.reference(farm_area_ha_per_yr=0.0))
+
+
+def test_summary_equals_direct_calls():
+    s = lca.summary()
+    co2 = lca.life_cycle_co2(REF)
+    assert s["ct_co2_kg_per_ha_yr"] == pytest.approx(float(co2["cabletract"].total_kg_per_ha_yr))
+    assert s["dt_fuel_kg_per_ha_yr"] == pytest.approx(
+        float(co2["diesel_tractor"].operational_kg_per_ha_yr)
+    )
+    assert s["ev_co2_ratio"] == pytest.approx(
+        float(co2["electric_tractor"].total_kg_per_ha_yr / co2["cabletract"].total_kg_per_ha_yr)
+    )
+    assert s["half_pack_kwh"] == s["ev_pack_kwh"] / 2
+    assert s["n_bom_items"] == 8
+    # the sensitivities move the totals the way decisions D-29/D-30 say
+    assert s["co2_pack_kg_per_ha_yr"] > s["ct_co2_kg_per_ha_yr"]
+    assert s["co2_steel_kg_per_ha_yr"] > s["ev_co2_kg_per_ha_yr"]
+    assert s["co2_ev52_kg_per_ha_yr"] > s["ev_co2_kg_per_ha_yr"]
+    assert 0 < s["ev_halfpack_co2_ratio"] < s["ev_co2_ratio"]
+
+
+def test_summary_follows_an_override_and_rejects_bad_input():
+    base = lca.summary()
+    long = lca.summary(REF.replace(horizon_yr=30))
+    assert long["ct_embodied_kg_per_ha_yr"] == pytest.approx(base["ct_embodied_kg_per_ha_yr"] / 2)
+    assert long["dt_fuel_kg_per_ha_yr"] == base["dt_fuel_kg_per_ha_yr"]
+    with pytest.raises(ParameterError, match="scalar"):
+        lca.summary(REF.replace(horizon_yr=np.array([10, 20])))
+    with pytest.raises(ParameterError):
+        lca.summary("reference")  # type: ignore[arg-type]

@@ -5,15 +5,14 @@ Owns the ledger rows ``eco_*``, ``cf_*``, ``npv_*``, ``tor_*`` and ``lca_*``.
 
 from __future__ import annotations
 
-from functools import cache
+import pandas as pd
 
-import numpy as np
-
-from ctlib import economics, lca, params
+from ctlib import economics
 from ctlib.audit import (
     ClaimCheck,
     diverges,
     input_value,
+    ledger,
     ledger_number,
     ledger_value,
     not_checkable,
@@ -29,110 +28,117 @@ PAPER_NPV_FARMSIZE: dict[int, tuple[float, ...]] = {
     for area in (1, 5, 10, 25, 50, 100)
 }
 
+#: The claims the chapter sets beside the paper's (its comparison table), in table order.
+COMPARED_CLAIMS: tuple[str, ...] = (
+    "cf_net_saving",
+    "cf_battery_pv",
+    "cf_npv",
+    "cf_payback",
+    "cf_additive",
+    "cf_npv_with_cable",
+    "npv_1ha_r8",
+    "npv_100ha_r8",
+    "npv_100ha_payback",
+    "tor_tractor_30k",
+    "tor_tractor_45k",
+    "tor_n_drivers",
+    "lca_ct_total",
+    "lca_diesel_total",
+    "lca_ev_total",
+    "lca_ratio_ev",
+)
 
-@cache
-def _results() -> dict[str, object]:
-    p = params.reference()
-    cables = economics.cable_replacement_lines()
-    dyneema = p.replace(cable_replacement_eur_per_yr=cables["dyneema"])
-    co2 = lca.life_cycle_co2(p)
-    half_pack = lca.life_cycle_co2(p, quantities={"electric_tractor": {"traction battery": 40.0}})
+
+def paper_numbers() -> dict[str, float]:
+    """The paper's values the chapter quotes beside ours, read from the ledger (units in keys)."""
     return {
-        "p": p,
-        "cf": economics.annual_cash_flow(p),
-        "npv": float(economics.npv_replacement_eur(p)),
-        "payback": float(economics.discounted_payback_yr(p)),
-        "additive": float(economics.npv_additive_eur(p)),
-        "battery_pv": float(economics.battery_replacement_pv_eur(p)),
-        "capex": float(economics.capex_from_items_eur(p)),
-        "dyneema_s": float(economics.annual_cash_flow(dyneema).net_saving_eur_per_yr),
-        "dyneema_npv": float(economics.npv_replacement_eur(dyneema)),
-        "dyneema_payback": float(economics.discounted_payback_yr(dyneema)),
-        "farm": economics.farm_size_table(p),
-        "tornado": economics.tornado(p),
-        "co2": co2,
-        "half_pack_cut": float(
-            co2["electric_tractor"].embodied_kg_per_ha_yr
-            - half_pack["electric_tractor"].embodied_kg_per_ha_yr
-        ),
-        "factors": lca.factors(),
-        "inventory": lca.inventory(),
+        "paper_n_economic": ledger_number("eco_econ_param_count"),
+        "paper_n_economic_printed": ledger_number("eco_econ_param_count", index=1),
+        "paper_install_pct": ledger_number("eco_capex_install", index=1),
+        "paper_ev_grid_kg_per_ha_yr": ledger_number("lca_ev_grid"),
+        "paper_dyneema_npv_eur": ledger_number("cf_npv_with_cable"),
+        "paper_breakeven_add_ha": ledger_number("C4_additive_breakeven"),
+        "paper_payback_1yr_ha": ledger_number("dis_farm_min", index=2),
+        "paper_small_payback_lo_yr": abs(ledger_number("dis_small_farm_payback")),
+        "paper_small_payback_hi_yr": abs(ledger_number("dis_small_farm_payback", index=1)),
     }
 
 
-def _farm_checks(farm) -> list[ClaimCheck]:  # type: ignore[no-untyped-def]
+def comparison_table(claims: tuple[str, ...] = COMPARED_CLAIMS) -> pd.DataFrame:
+    """Ours beside the paper's for ``claims``: quantity, paper, ours, tolerance and status."""
+    checks = {c.claim_id: c for c in claim_checks()}
+    quantity = ledger()["quantity"]
+    return pd.DataFrame(
+        {
+            "quantity": [quantity[i] for i in claims],
+            "paper": [f"{checks[i].paper:,.6g}" for i in claims],
+            "ours": [f"{checks[i].ours:,.6g}" for i in claims],
+            "tolerance": [checks[i].tolerance_text for i in claims],
+            "status": [checks[i].status for i in claims],
+        },
+        index=pd.Index(list(claims), name="claim"),
+    )
+
+
+def _farm_checks(s: dict[str, float | int]) -> list[ClaimCheck]:
     out = []
     for area in PAPER_NPV_FARMSIZE:
-        row = farm.loc[float(area)]
         for rate in ("5", "8", "12"):
             out.append(
                 reproduced(
                     f"npv_{area}ha_r{rate}",
-                    row[f"npv_{rate}pct_eur"],
+                    s[f"npv_{area}ha_{rate}pct_eur"],
                     note="closed form; the paper prints whole euros",
                 )
             )
-        out.append(reproduced(f"npv_{area}ha_payback", row["payback_yr"]))
+        out.append(reproduced(f"npv_{area}ha_payback", s[f"payback_{area}ha_yr"]))
     return out
 
 
 def claim_checks() -> list[ClaimCheck]:
-    """Our value of each claim owned by this chapter."""
-    r = _results()
-    p = r["p"]
-    cf = r["cf"]
-    farm = r["farm"]
-    tor = r["tornado"]
-    co2 = r["co2"]
-    fac = r["factors"]
-    inv = r["inventory"]
-    ct, dt, ev = co2["cabletract"], co2["diesel_tractor"], co2["electric_tractor"]
-    hardware = r["capex"] - p.install_eur
-    flips = tor.index[tor["crosses_zero"]].tolist()
-    npv_cells = farm[[c for c in farm.columns if c.startswith("npv_")]].to_numpy()
-    intensity = dict(zip(inv["item"], inv["kg_co2e_per_unit"], strict=True))
+    """Our value of each claim owned by this chapter, from :func:`ctlib.economics.summary`."""
+    s = economics.summary()
+    flips = economics.tornado().query("crosses_zero").index.tolist()
     checks = [
-        reproduced("eco_capex_total", r["capex"], note="sum of the items", arithmetic=True),
-        input_value("eco_capex_mu", p.main_unit_eur, note="input"),
+        reproduced(
+            "eco_capex_total", s["capex_items_eur"], note="sum of the items", arithmetic=True
+        ),
+        input_value("eco_capex_mu", s["main_unit_eur"], note="input"),
         input_value(
             "eco_capex_anchor",
-            p.anchor_eur,
-            note=f"input; {100 * p.anchor_eur / p.main_unit_eur:.1f} % of the Main Unit",
+            s["anchor_eur"],
+            note=f"input; {s['anchor_share_pct']:.1f} % of the Main Unit",
         ),
-        reproduced(
-            "eco_capex_battery", economics.battery_pack_eur(p), note="9 x 380", arithmetic=True
-        ),
-        reproduced(
-            "eco_capex_pv", p.pv_eur_per_m2 * p.pv_area_m2, note="15 x 110", arithmetic=True
-        ),
-        input_value("eco_capex_wind", p.wind_turbine_eur, note="input"),
+        reproduced("eco_capex_battery", s["battery_pack_eur"], note="9 x 380", arithmetic=True),
+        reproduced("eco_capex_pv", s["pv_capex_eur"], note="15 x 110", arithmetic=True),
+        input_value("eco_capex_wind", s["wind_turbine_eur"], note="input"),
         input_value(
             "eco_capex_install",
-            p.install_eur,
-            note=f"input; {100 * p.install_eur / hardware:.1f} % of the hardware (paper: 12 %)",
+            s["install_eur"],
+            note=f"input; {s['install_share_pct']:.1f} % of the hardware (paper: 12 %)",
         ),
-        reproduced("eco_parity", economics.capex_at_risk_eur(p), arithmetic=True),
+        reproduced("eco_parity", s["delta_eur"], arithmetic=True),
         diverges(
             "eco_econ_param_count",
-            float(_n_economic()),
+            float(s["n_economic"]),
             reason="D-35: the paper says 23 entries but lists 15; the book's economic parameter "
-            f"group lists every economic input actually used ({_n_economic()} entries)",
+            f"group lists every economic input actually used ({s['n_economic']} entries)",
             basis="paper_inconsistent",
         ),
-        reproduced("cf_fuel_avoided", cf.fuel_avoided_eur_per_yr, arithmetic=True),
-        reproduced("cf_diesel_maint", cf.diesel_maintenance_avoided_eur_per_yr, arithmetic=True),
-        reproduced("cf_ct_maint", cf.cabletract_maintenance_eur_per_yr, arithmetic=True),
-        reproduced("cf_grid", cf.grid_eur_per_yr, note="off-grid reference"),
-        reproduced("cf_net_saving", cf.net_saving_eur_per_yr, arithmetic=True),
-        reproduced("cf_capex_diff", -economics.capex_at_risk_eur(p), arithmetic=True),
-        reproduced("cf_battery_pv", -r["battery_pv"], note="3420 / 1.08^8", arithmetic=True),
-        reproduced("cf_npv", r["npv"]),
-        reproduced("cf_payback", r["payback"]),
+        reproduced("cf_fuel_avoided", s["fuel_eur"], arithmetic=True),
+        reproduced("cf_diesel_maint", s["diesel_maint_eur"], arithmetic=True),
+        reproduced("cf_ct_maint", -s["ct_maint_eur"], arithmetic=True),
+        reproduced("cf_grid", s["grid_eur"], note="off-grid reference"),
+        reproduced("cf_net_saving", s["saving_eur"], arithmetic=True),
+        reproduced("cf_capex_diff", -s["delta_eur"], arithmetic=True),
+        reproduced("cf_battery_pv", -s["battery_pv_eur"], note="3420 / 1.08^8", arithmetic=True),
+        reproduced("cf_npv", s["npv_rep_eur"]),
+        reproduced("cf_payback", s["payback_yr"]),
         reproduced(
             "cf_additive",
-            r["additive"],
+            s["npv_add_eur"],
             note="keeps the 1750 EUR/yr diesel-maintenance saving (decision D-23); without it "
-            f"{float(economics.npv_additive_eur(p, keeps_diesel_maintenance=False)):,.0f} EUR",
+            f"{s['npv_add_consistent_eur']:,.0f} EUR",
         ),
         not_checkable(
             "cf_payback_r0_limit",
@@ -143,74 +149,74 @@ def claim_checks() -> list[ClaimCheck]:
             "cf_cable_cost",
             None,
             note="input from the cable study (sec:v-s2): data/cable_replacement_lines.csv holds "
-            f"{economics.cable_replacement_lines()}",
+            f"{ {k: s[f'{k}_eur'] for k in ('steel', 'dyneema')} }",
         ),
-        reproduced("cf_net_with_cable", r["dyneema_s"], arithmetic=True),
+        reproduced("cf_net_with_cable", s["dyneema_saving_eur"], arithmetic=True),
         reproduced(
             "cf_npv_with_cable",
-            r["dyneema_npv"],
+            s["dyneema_npv_eur"],
             note="the paper's approximate +2000; closed form 2034.5",
         ),
-        reproduced("cf_payback_with_cable", r["dyneema_payback"]),
-        reproduced("lca_ct_embodied", ct.embodied_kg_per_ha_yr),
-        reproduced("lca_ct_oper", ct.operational_kg_per_ha_yr),
-        reproduced("lca_ct_total", ct.total_kg_per_ha_yr),
-        reproduced("lca_diesel_embodied", dt.embodied_kg_per_ha_yr),
-        reproduced("lca_diesel_fuel", dt.operational_kg_per_ha_yr, arithmetic=True),
-        reproduced("lca_diesel_total", dt.total_kg_per_ha_yr),
-        reproduced("lca_ev_embodied", ev.embodied_kg_per_ha_yr),
+        reproduced("cf_payback_with_cable", s["dyneema_payback_yr"]),
+        reproduced("lca_ct_embodied", s["ct_embodied_kg_per_ha_yr"]),
+        reproduced("lca_ct_oper", s["ct_oper_kg_per_ha_yr"]),
+        reproduced("lca_ct_total", s["ct_co2_kg_per_ha_yr"]),
+        reproduced("lca_diesel_embodied", s["dt_embodied_kg_per_ha_yr"]),
+        reproduced("lca_diesel_fuel", s["dt_fuel_kg_per_ha_yr"], arithmetic=True),
+        reproduced("lca_diesel_total", s["dt_co2_kg_per_ha_yr"]),
+        reproduced("lca_ev_embodied", s["ev_embodied_kg_per_ha_yr"]),
         reproduced(
             "lca_ev_grid",
-            ev.operational_kg_per_ha_yr,
+            s["ev_grid_kg_per_ha_yr"],
             note="22 kWh/ha (decision D-29); the manufacturer's 52 kWh/ha would give 14.3",
         ),
-        reproduced("lca_ev_total", ev.total_kg_per_ha_yr),
-        reproduced("lca_ratio_ev", ev.total_kg_per_ha_yr / ct.total_kg_per_ha_yr),
-        reproduced("lca_ev_halfpack", r["half_pack_cut"]),
+        reproduced("lca_ev_total", s["ev_co2_kg_per_ha_yr"]),
+        reproduced("lca_ratio_ev", s["ev_co2_ratio"]),
+        reproduced("lca_ev_halfpack", s["ev_halfpack_cut_kg_per_ha_yr"]),
         reproduced(
             "lca_diesel_g_per_kg",
-            1000 * intensity["chassis (excluding engine)"] / fac["diesel_tractor_mass_kg"],
+            s["diesel_tractor_g_per_kg"],
             arithmetic=True,
         ),
         input_value(
             "lca_intensities",
             None,
             note="inputs (data/lca_factors.csv, data/lca_inventory.csv): diesel "
-            f"{fac['diesel_kg_co2e_per_l']:g} kg/L, Li-ion {intensity['Li-ion battery (cell)']:g}"
-            f" kg/kWh, PV {intensity['silicon PV module']:g} kg/m2, grid "
-            f"{fac['grid_kg_co2e_per_kwh']:g} kg/kWh",
+            f"{s['diesel_kg_per_l']:g} kg/L, Li-ion {s['li_ion_kg_per_kwh']:g}"
+            f" kg/kWh, PV {s['pv_kg_per_m2']:g} kg/m2, grid "
+            f"{s['grid_kg_per_kwh']:g} kg/kWh",
         ),
-        reproduced("tor_baseline", tor.attrs["baseline_npv_eur"]),
+        reproduced("tor_baseline", s["tor_baseline_eur"]),
         reproduced(
             "tor_tractor_30k",
-            tor.loc["tractor_price", "npv_lower_eur"],
+            s["tor_tractor_lo_eur"],
             note="paper ≈ -3.6 kEUR; the tractor price moves the capex difference and the "
             "5 % maintenance",
         ),
-        reproduced("tor_tractor_45k", tor.loc["tractor_price", "npv_upper_eur"]),
+        reproduced("tor_tractor_45k", s["tor_tractor_hi_eur"]),
         reproduced(
             "tor_farm_10",
-            tor.loc["farm_area", "npv_lower_eur"],
+            s["tor_farm_lo_eur"],
             note="paper text ≈ +1.4 kEUR; 1418 in tab:npv-farmsize",
         ),
         reproduced(
             "tor_farm_100",
-            tor.loc["farm_area", "npv_upper_eur"],
+            s["tor_farm_hi_eur"],
             note="paper text ≈ +14.4 kEUR; 14 360 in tab:npv-farmsize",
         ),
         reproduced(
             "tor_diesel_price",
-            tor.loc["diesel_price", "npv_lower_eur"],
+            s["tor_dprice_adverse_eur"],
             note="NPV at the adverse end of the driver",
             parts=[
                 part(
                     "stays positive at the adverse end [EUR]",
-                    tor.loc["diesel_price", "npv_lower_eur"],
+                    s["tor_dprice_adverse_eur"],
                     low=0.0,
                 ),
                 part(
                     "favourable end (1.8 EUR/L) [EUR]",
-                    tor.loc["diesel_price", "npv_upper_eur"],
+                    s["tor_dprice_favourable_eur"],
                     paper=ledger_number("tor_diesel_price", 1),
                     rel_tol=ledger_value("tor_diesel_price", "rel_tol"),
                 ),
@@ -218,17 +224,17 @@ def claim_checks() -> list[ClaimCheck]:
         ),
         reproduced(
             "tor_diesel_litres",
-            tor.loc["diesel_volume", "npv_lower_eur"],
+            s["tor_dvol_adverse_eur"],
             note="NPV at the adverse end of the driver",
             parts=[
                 part(
                     "stays positive at the adverse end [EUR]",
-                    tor.loc["diesel_volume", "npv_lower_eur"],
+                    s["tor_dvol_adverse_eur"],
                     low=0.0,
                 ),
                 part(
                     "favourable end (20 L/ha) [EUR]",
-                    tor.loc["diesel_volume", "npv_upper_eur"],
+                    s["tor_dvol_favourable_eur"],
                     paper=ledger_number("tor_diesel_litres", 1),
                     rel_tol=ledger_value("tor_diesel_litres", "rel_tol"),
                 ),
@@ -236,12 +242,12 @@ def claim_checks() -> list[ClaimCheck]:
         ),
         reproduced(
             "tor_n_drivers",
-            len(flips),
+            s["n_flips"],
             note="drivers that can turn the NPV negative (decision D-27): " + ", ".join(flips),
             parts=[
                 part(
                     "drivers in the tornado",
-                    len(tor),
+                    s["n_drivers"],
                     paper=ledger_number("tor_n_drivers"),
                     abs_tol=ledger_value("tor_n_drivers", "abs_tol"),
                 ),
@@ -250,17 +256,13 @@ def claim_checks() -> list[ClaimCheck]:
         ),
         reproduced(
             "tor_top_driver",
-            1 + tor.index.get_loc("tractor_price"),
+            s["n_tractor_price_rank"],
             note="rank of the used-tractor price when the drivers are sorted by swing",
         ),
         reproduced(
             "npv_all_positive",
-            int(np.sum(npv_cells > 0)),
+            s["n_positive"],
             note="positive cells of the 6 x 3 farm-size x rate table",
         ),
     ]
-    return checks + _farm_checks(farm)
-
-
-def _n_economic() -> int:
-    return sum(1 for s in params.specs().values() if s.group == "economic")
+    return checks + _farm_checks(s)
