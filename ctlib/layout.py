@@ -23,8 +23,10 @@ speed and setup time.
 
 from __future__ import annotations
 
+import json
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import cache
 from typing import Literal
 
 import numpy as np
@@ -33,6 +35,8 @@ import shapely
 from numpy.typing import ArrayLike, NDArray
 from shapely.geometry import LineString, MultiLineString
 
+from ctlib import fields_io, screening
+from ctlib.data import data_path
 from ctlib.errors import ParameterError
 from ctlib.params import ReferenceParams
 from ctlib.params import reference as reference_params
@@ -41,18 +45,34 @@ from ctlib.validation import as_scalar, check_in_range, check_nonnegative, check
 __all__ = [
     "ANGLES_DEG",
     "CLASS_COLORS",
+    "CLASS_DESCRIPTIONS",
+    "EXAMPLE_FIELDS",
+    "HEADLINE_KEYS",
+    "OFF_REFERENCE_SPANS_M",
+    "ORIGINAL_STUDY_TOUR_M",
     "PAPER_BUDGET",
     "PLAN_COLORS",
+    "SCREENING_DEFAULT_ETA",
     "SHAPE_CLASSES",
+    "SWEEP_SPANS_M",
     "BestPlan",
+    "CorpusAnalysis",
     "StripGrid",
     "StripPlan",
     "best_orientation",
     "class_statistics",
+    "corpus_analysis",
+    "corpus_table",
+    "eta_class_table",
     "eta_grid",
     "farm_summary",
+    "farm_table",
     "farm_tour",
+    "off_reference_cases",
     "plan",
+    "reference_farm",
+    "repairs_table",
+    "summary",
     "time_budget",
 ]
 
@@ -623,3 +643,317 @@ def farm_summary(
     budget.index.name = "accounting"
     budget.attrs["tour_m"] = float(legs.sum())
     return per_field, budget
+
+
+# ----------------------------------------------------------------------------------------------
+# The chapter's numbers and tables (notebooks/06_layout)
+# ----------------------------------------------------------------------------------------------
+
+#: The flat shape efficiency screening studies use and the paper criticises. [-]
+SCREENING_DEFAULT_ETA = 0.85
+#: Spans of the chapter's span sweep (the reference span is added). [m]
+SWEEP_SPANS_M: tuple[float, ...] = (30.0, 50.0, 75.0, 100.0)
+#: Spans of the off-reference regression rows. [m]
+OFF_REFERENCE_SPANS_M: tuple[float, ...] = (20.0, 80.0, 150.0)
+#: Closed tour of the original study's farm, whose fields all share one origin (D-13). [m]
+ORIGINAL_STUDY_TOUR_M = 508.0
+#: The three corpus fields whose strip plans the chapter draws.
+EXAMPLE_FIELDS: tuple[str, ...] = ("field_001", "field_011", "field_031")
+#: One-line description of each corpus class (the rectangles' aspect range is added).
+CLASS_DESCRIPTIONS: dict[str, str] = {
+    "L_shape": "rectangle with one corner removed",
+    "irregular_convex": "random star-shaped n-gon, n = 6-11, nearly convex",
+    "irregular_concave": "notched star-shaped n-gon, n = 8-15; 10 with 1-2 round obstacles",
+    "real_shape": "river-edge strip, road frontage, pentagon, quarter circle, two-lobe peanut",
+}
+#: Headline quantity of the chapter -> key of :func:`summary` (the notebook's last table).
+HEADLINE_KEYS: dict[str, str] = {
+    "corpus_nominal_ha": "nominal_ha",
+    "corpus_valid_ha": "valid_ha",
+    "median_eta_L50": "median_eta_frac",
+    "median_eta_L30": "median_L30_eta_frac",
+    "median_eta_L75": "median_L75_eta_frac",
+    "median_eta_L100": "median_L100_eta_frac",
+    "median_eta_L_shape": "median_L_eta_frac",
+    "median_eta_real_shape": "median_real_eta_frac",
+    "median_eta_convex": "median_convex_eta_frac",
+    "median_eta_concave": "median_concave_eta_frac",
+    "throughput_at_default_eta": "tp_default_dec_per_day",
+    "throughput_at_median_eta": "tp_median_dec_per_day",
+    "farm_operating_h": "op_h",
+    "farm_setup_h": "setup_h",
+    "farm_travel_h": "travel_h",
+    "farm_setup_share": "setup_share_frac",
+    "farm_per_round_operating_h": "round_op_h",
+    "farm_per_round_setup_h": "round_setup_h",
+}
+_CLASS_SHORT = {
+    "rectangle": "rect",
+    "L_shape": "L",
+    "real_shape": "real",
+    "irregular_convex": "convex",
+    "irregular_concave": "concave",
+}
+
+
+@dataclass(frozen=True, eq=False)
+class CorpusAnalysis:
+    """The bundled corpus planned at the chapter's spans (from :func:`corpus_analysis`)."""
+
+    fields: pd.DataFrame
+    """The corpus (:func:`ctlib.fields_io.corpus`)."""
+    grid: StripGrid
+    """All fields x :data:`ANGLES_DEG` x spans (:data:`SWEEP_SPANS_M` and the span)."""
+    span_m: float
+    """Span of the best-orientation columns below. [m]"""
+    best_eta: NDArray[np.float64]
+    """Best-orientation η per field at ``span_m``. [-]"""
+    best_angle_deg: NDArray[np.float64]
+    """Best orientation per field at ``span_m``. [deg]"""
+    eta_fixed: NDArray[np.float64]
+    """η at θ = 0 per field at ``span_m``. [-]"""
+    stats: pd.DataFrame
+    """:func:`class_statistics` of ``best_eta``."""
+    stats_fixed: pd.DataFrame
+    """:func:`class_statistics` of ``eta_fixed``."""
+    median_by_span: dict[float, float]
+    """Corpus median of the best-orientation η per span. [m] -> [-]"""
+
+
+def corpus_analysis(span_m: float = 50.0) -> CorpusAnalysis:
+    """Plan the bundled corpus (:func:`ctlib.fields_io.corpus`) at every orientation and at the
+    spans :data:`SWEEP_SPANS_M` plus ``span_m``; best orientation and class statistics at
+    ``span_m`` [m]. One :func:`eta_grid` pass."""
+    span = as_scalar("span_m", check_positive("span_m", span_m, unit="m"))
+    return _corpus_analysis(float(span))
+
+
+@cache
+def _corpus_analysis(span_m: float) -> CorpusAnalysis:
+    fields = fields_io.corpus()
+    classes = fields["shape_class"]
+    grid = eta_grid(fields, ANGLES_DEG, np.union1d(SWEEP_SPANS_M, [span_m]))
+    k = int(np.flatnonzero(grid.spans_m == span_m)[0])
+    best_eta = grid.best("eta")[:, k]
+    eta_fixed = grid.eta[:, 0, k]
+    return CorpusAnalysis(
+        fields=fields,
+        grid=grid,
+        span_m=span_m,
+        best_eta=best_eta,
+        best_angle_deg=grid.best("angle_deg")[:, k],
+        eta_fixed=eta_fixed,
+        stats=class_statistics(best_eta, classes),
+        stats_fixed=class_statistics(eta_fixed, classes),
+        median_by_span={
+            float(L): float(np.median(grid.best("eta")[:, i])) for i, L in enumerate(grid.spans_m)
+        },
+    )
+
+
+def reference_farm(params: ReferenceParams | None = None) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """:func:`farm_summary` of the bundled five-field farm (:func:`ctlib.fields_io.farm`)."""
+    return farm_summary(fields_io.farm(), params=reference_params() if params is None else params)
+
+
+def summary(params: ReferenceParams | None = None) -> dict[str, float | int]:
+    """Every number the field-geometry chapter quotes, units in the keys.
+
+    Parameters
+    ----------
+    params : ReferenceParams, optional
+        Scalar parameter set (default: the reference): span, strip width, speed, setup time.
+
+    Returns
+    -------
+    dict
+        * corpus: ``n_fields``, ``n_repaired``, ``n_holes_drawn``, ``n_holes_kept``;
+          ``nominal_ha``, ``valid_ha``, ``mean_ha`` [ha];
+        * planner: ``span_m``, ``span_lo_m``, ``span_hi_m``, ``strip_width_m`` [m];
+          ``n_angles``, ``angle_first_deg``, ``angle_last_deg``, ``angle_step_deg`` [deg];
+        * shape efficiency η = min(A / Σ L ℓ_i, 1) at the best orientation [-]:
+          ``median_eta_frac`` (corpus), ``median_<class>_eta_frac`` (class medians),
+          ``median_L<span>_eta_frac`` (corpus median per sweep span), ``default_eta_frac``,
+          ``eta_gap_frac``; the losses ``L_penalty_pts``, ``convex_concave_pts``,
+          ``loss_<class>_pts`` (best orientation against θ = 0) and their mean
+          ``fixed_loss_mean_pts`` [percentage points]; ``n_<class>_fields`` per class;
+        * screening throughput at η = 1, the default and the median, ``tp_*_dec_per_day``
+          [dec/day], ``tp_loss_pct`` [%];
+        * the five-field farm: ``farm_ha`` [ha], ``n_farm_pieces``, ``n_farm_rounds``,
+          ``tour_m`` [m]; paper accounting ``op_h``, ``setup_h``, ``travel_h``, ``total_h``
+          [h], ``setup_share_pct``, ``zero_setup_gain_pct`` [%], ``setup_share_frac``,
+          ``op_to_setup_ratio``, ``op_to_travel_ratio`` [-]; per-round accounting
+          ``round_op_h``, ``round_setup_h``, ``round_total_h`` [h], ``round_setup_share_pct``
+          [%], ``round_op_to_setup_ratio`` [-];
+        * inputs restated: ``speed_ref_kmh``, ``setup_time_s``, ``op_time_ratio``; the paper
+          budget's constants ``paper_swath_m``, ``paper_speed_kmh``, ``transit_kmh``,
+          ``paper_setup_field_h``, ``paper_setup_piece_min``, and ``orig_tour_h`` (the
+          original study's tour at the transit speed).
+    """
+    p = reference_params() if params is None else params
+    if not isinstance(p, ReferenceParams):
+        raise ParameterError(f"params: expected a ReferenceParams, got {type(p).__name__}")
+    if p.shape != ():
+        raise ParameterError(f"summary: the parameter set must be scalar, got shape {p.shape}")
+    c = corpus_analysis(float(p.span_m))
+    fields, stats, fixed = c.fields, c.stats, c.stats_fixed
+    median = float(np.median(c.best_eta))
+    tp = {
+        eta: float(screening.evaluate(p.replace(shape_efficiency=eta)).decares_per_day_offgrid)
+        for eta in (1.0, SCREENING_DEFAULT_ETA, median)
+    }
+    farm_fields, budget = reference_farm(p)
+    paper_b, round_b = budget.loc["paper"], budget.loc["per_round"]
+    drawn = json.loads(data_path(fields_io.CORPUS_FILE).read_text())["features"]
+    out: dict[str, float | int] = {
+        "n_fields": len(fields),
+        "nominal_ha": float(fields["nominal_area_ha"].sum()),
+        "valid_ha": float(fields["area_ha"].sum()),
+        "mean_ha": float(fields["nominal_area_ha"].mean()),
+        "n_repaired": len(fields.attrs["repairs"]),
+        "n_holes_drawn": sum(len(f["geometry"]["coordinates"]) - 1 for f in drawn),
+        "n_holes_kept": int(sum(len(getattr(g, "interiors", [])) for g in fields["geometry"])),
+        "span_m": float(p.span_m),
+        "n_angles": len(ANGLES_DEG),
+        "angle_first_deg": float(ANGLES_DEG[0]),
+        "angle_last_deg": float(ANGLES_DEG[-1]),
+        "angle_step_deg": float(ANGLES_DEG[1] - ANGLES_DEG[0]),
+        "span_lo_m": SWEEP_SPANS_M[0],
+        "span_hi_m": SWEEP_SPANS_M[-1],
+        "median_eta_frac": median,
+        "default_eta_frac": SCREENING_DEFAULT_ETA,
+        "eta_gap_frac": SCREENING_DEFAULT_ETA - median,
+        "L_penalty_pts": float(100 * (1 - stats.loc["L_shape", "median"])),
+        "rect_L_penalty_pts": float(
+            100 * (stats.loc["rectangle", "median"] - stats.loc["L_shape", "median"])
+        ),
+        "convex_concave_pts": float(
+            100
+            * (stats.loc["irregular_convex", "median"] - stats.loc["irregular_concave", "median"])
+        ),
+    }
+    for cls, short in _CLASS_SHORT.items():
+        out[f"median_{short}_eta_frac"] = float(stats.loc[cls, "median"])
+        out[f"p10_{short}_eta_frac"] = float(stats.loc[cls, "p10"])
+        out[f"p90_{short}_eta_frac"] = float(stats.loc[cls, "p90"])
+        out[f"n_{short}_fields"] = int((fields["shape_class"] == cls).sum())
+    losses = [
+        100 * (stats.loc[cls, "median"] - fixed.loc[cls, "median"])
+        for cls in ("irregular_convex", "irregular_concave", "real_shape")
+    ]
+    for cls, loss in zip(("convex", "concave", "real"), losses, strict=True):
+        out[f"loss_{cls}_pts"] = float(loss)
+    out["fixed_loss_mean_pts"] = float(np.mean(losses))
+    for span, value in c.median_by_span.items():
+        out[f"median_L{span:g}_eta_frac"] = value
+    out.update(
+        {
+            "tp_one_dec_per_day": tp[1.0],
+            "tp_default_dec_per_day": tp[SCREENING_DEFAULT_ETA],
+            "tp_median_dec_per_day": tp[median],
+            "tp_loss_pct": 100 * (1 - tp[median] / tp[SCREENING_DEFAULT_ETA]),
+            "tp_loss_dec_per_day": tp[SCREENING_DEFAULT_ETA] - tp[median],
+            "farm_ha": float(farm_fields["area_ha"].sum()),
+            "n_farm_pieces": int(farm_fields["pieces"].sum()),
+            "n_farm_rounds": int(farm_fields["rounds"].sum()),
+            "tour_m": float(budget.attrs["tour_m"]),
+            "op_h": float(paper_b["operating_h"]),
+            "setup_h": float(paper_b["setup_h"]),
+            "travel_h": float(paper_b["travel_h"]),
+            "total_h": float(paper_b["total_h"]),
+            "setup_share_frac": float(paper_b["setup_share"]),
+            "setup_share_pct": float(100 * paper_b["setup_share"]),
+            "op_to_setup_ratio": float(paper_b["operating_to_setup"]),
+            "op_to_travel_ratio": float(paper_b["operating_to_travel"]),
+            "zero_setup_gain_pct": float(
+                100 * (paper_b["total_h"] / (paper_b["total_h"] - paper_b["setup_h"]) - 1)
+            ),
+            "round_op_h": float(round_b["operating_h"]),
+            "round_setup_h": float(round_b["setup_h"]),
+            "round_total_h": float(round_b["total_h"]),
+            "round_setup_share_pct": float(100 * round_b["setup_share"]),
+            "round_op_to_setup_ratio": float(round_b["operating_to_setup"]),
+            "strip_width_m": float(p.strip_width_m),
+            "speed_ref_kmh": float(p.speed_ref_kmh),
+            "setup_time_s": float(p.setup_time_s),
+            "op_time_ratio": float(p.op_time_ratio),
+            "paper_swath_m": PAPER_BUDGET["swath_m"],
+            "paper_speed_kmh": PAPER_BUDGET["work_speed_m_per_h"] / 1e3,
+            "paper_setup_field_h": PAPER_BUDGET["setup_h_per_field"],
+            "paper_setup_piece_min": 60 * PAPER_BUDGET["setup_h_per_piece"],
+            "transit_kmh": PAPER_BUDGET["transit_speed_m_per_h"] / 1e3,
+            "orig_tour_h": ORIGINAL_STUDY_TOUR_M / PAPER_BUDGET["transit_speed_m_per_h"],
+        }
+    )
+    return out
+
+
+def corpus_table() -> pd.DataFrame:
+    """The corpus by class (tab:corpus): count, description, area range and total [ha]."""
+    c = corpus_analysis()
+    fields = c.fields
+    classes = fields["shape_class"]
+    bounds = np.array([g.bounds for g in fields.loc[classes == "rectangle", "geometry"]])
+    aspect = (bounds[:, 3] - bounds[:, 1]) / (bounds[:, 2] - bounds[:, 0])
+    descriptions = {
+        "rectangle": f"axis-aligned, aspect 1:{aspect.min():.0f} to 1:{aspect.max():.0f}",
+        **CLASS_DESCRIPTIONS,
+    }
+    by_class = fields.groupby("shape_class")["area_ha"]
+    table = pd.DataFrame(
+        {
+            "n": by_class.size(),
+            "description": pd.Series(descriptions),
+            "area range [ha]": by_class.min().map("{:.2f}".format)
+            + "–"
+            + by_class.max().map("{:.2f}".format),
+            "total [ha]": by_class.sum().map("{:.2f}".format),
+        }
+    ).loc[list(SHAPE_CLASSES)]
+    table.index.name = "class"
+    return table
+
+
+def repairs_table() -> pd.DataFrame:
+    """The corpus fields the reader repaired: reason, method, ring areas and repaired area
+    [m²], indexed by field id."""
+    c = corpus_analysis()
+    repairs = pd.DataFrame(c.fields.attrs["repairs"]).set_index("id")
+    return repairs[["reason", "method", "rings_area_m2", "area_after_m2"]].rename(
+        columns={"rings_area_m2": "ring areas [m²]", "area_after_m2": "repaired area [m²]"}
+    )
+
+
+def eta_class_table(params: ReferenceParams | None = None) -> pd.DataFrame:
+    """Class statistics of the best-orientation η at the span of ``params`` (tab:eta-classes):
+    ``n``, ``median``, ``P10``, ``P90`` and the median at θ = 0 [-]."""
+    p = reference_params() if params is None else params
+    c = corpus_analysis(float(p.span_m))
+    return pd.DataFrame(
+        {
+            "n": c.stats["n"],
+            "median": c.stats["median"],
+            "P10": c.stats["p10"],
+            "P90": c.stats["p90"],
+            "median at θ = 0": c.stats_fixed["median"],
+        }
+    )
+
+
+def farm_table(params: ReferenceParams | None = None) -> pd.DataFrame:
+    """The five-field farm per field: class, area [ha], best orientation [deg], η [-],
+    pieces and rounds (from :func:`reference_farm`)."""
+    farm_fields, _ = reference_farm(params)
+    return farm_fields[["shape_class", "area_ha", "best_angle_deg", "eta", "pieces", "rounds"]]
+
+
+def off_reference_cases() -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Inputs (span [m], :data:`OFF_REFERENCE_SPANS_M`) and outputs (corpus median and minimum
+    of the best-orientation η [-]) of the planner away from the reference span."""
+    inputs = pd.DataFrame({"span_m": list(OFF_REFERENCE_SPANS_M)})
+    grid = eta_grid(fields_io.corpus(), ANGLES_DEG, inputs["span_m"].to_numpy())
+    best = np.nanmax(np.asarray(grid.eta), axis=1)
+    outputs = pd.DataFrame(
+        {"eta_median": np.nanmedian(best, axis=0), "eta_min": np.nanmin(best, axis=0)}
+    )
+    return inputs, outputs

@@ -327,3 +327,60 @@ def test_cli_wgs84_and_errors(tmp_path, capsys):
     bad.write_text('{"type": "FeatureCollection", "features": []}')
     assert main([str(bad)]) == 1
     assert "no features" in capsys.readouterr().err
+
+
+# ------------------------------------------------------------------ the chapter's summary and tables
+
+
+def test_summary_equals_direct_calls():
+    s = layout.summary()
+    fields = fields_io.corpus()
+    best = layout.best_orientation(fields, span_m=50.0)
+    stats = layout.class_statistics(best.eta, fields["shape_class"])
+    assert s["n_fields"] == len(fields) == 50
+    assert s["median_eta_frac"] == pytest.approx(float(np.median(best.eta)), rel=1e-12)
+    assert s["median_L_eta_frac"] == pytest.approx(stats.loc["L_shape", "median"], rel=1e-12)
+    assert s["median_rect_eta_frac"] == 1.0
+    assert s["median_L50_eta_frac"] == pytest.approx(s["median_eta_frac"], rel=1e-12)
+    per_field, budget = layout.farm_summary(fields_io.farm(), params=params.reference())
+    assert s["op_h"] == pytest.approx(budget.loc["paper", "operating_h"], rel=1e-12)
+    assert s["round_setup_h"] == pytest.approx(budget.loc["per_round", "setup_h"], rel=1e-12)
+    assert s["n_farm_rounds"] == int(per_field["rounds"].sum())
+    # the two accountings stay apart (decision D-12)
+    assert s["round_total_h"] > 4 * s["total_h"]
+    assert s["round_setup_share_pct"] > s["setup_share_pct"]
+    assert s["setup_share_pct"] == pytest.approx(100 * s["setup_share_frac"])
+    assert s["tp_median_dec_per_day"] < s["tp_default_dec_per_day"] < s["tp_one_dec_per_day"]
+
+
+def test_summary_follows_an_override_and_rejects_bad_input():
+    base = layout.summary()
+    slow = layout.summary(params.reference(setup_time_s=120.0))
+    assert slow["round_setup_h"] == pytest.approx(2 * base["round_setup_h"])
+    assert slow["setup_h"] == base["setup_h"]  # the paper accounting ignores the setup time
+    short = layout.summary(params.reference(span_m=30.0))
+    assert short["median_eta_frac"] == pytest.approx(base["median_L30_eta_frac"])
+    with pytest.raises(ParameterError):
+        layout.summary({"span_m": 50.0})  # type: ignore[arg-type]
+    with pytest.raises(ParameterError, match="scalar"):
+        layout.summary(params.reference(span_m=np.array([30.0, 50.0])))
+    with pytest.raises(ParameterError, match="span_m"):
+        layout.corpus_analysis(-5.0)
+
+
+def test_chapter_tables():
+    assert list(layout.corpus_table().index) == list(layout.SHAPE_CLASSES)
+    assert layout.corpus_table()["n"].sum() == 50
+    assert len(layout.repairs_table()) == layout.summary()["n_repaired"]
+    eta = layout.eta_class_table()
+    assert (eta["median at θ = 0"] <= eta["median"] + 1e-12).all()
+    assert len(layout.farm_table()) == 5
+    inputs, outputs = layout.off_reference_cases()
+    assert list(inputs["span_m"]) == list(layout.OFF_REFERENCE_SPANS_M)
+    assert (outputs["eta_min"] <= outputs["eta_median"]).all()
+    # longer spans waste more on irregular fields
+    assert outputs["eta_median"].is_monotonic_decreasing
+
+
+def test_headline_keys_are_summary_keys():
+    assert set(layout.HEADLINE_KEYS.values()) <= set(layout.summary())

@@ -8,11 +8,9 @@ the five-field farm (D-13).
 
 from __future__ import annotations
 
-from functools import cache
+import pandas as pd
 
-import numpy as np
-
-from ctlib import fields_io, layout, params, screening
+from ctlib import layout
 from ctlib.audit import (
     ClaimCheck,
     input_value,
@@ -21,6 +19,7 @@ from ctlib.audit import (
     part,
     reproduced,
 )
+from ctlib.layout import SCREENING_DEFAULT_ETA
 
 PREFIXES = ("lay_",)
 
@@ -37,53 +36,44 @@ PAPER_ETA = {
     cls: (short, *(ledger_value(f"lay_eta_{short}_{s}") for s in ("median", "p10", "p90")))
     for cls, short in _CLASS_SHORT.items()
 }
-SCREENING_DEFAULT_ETA = 0.85  # the flat shape efficiency the paper criticises
+__all__ = ["PAPER_ETA", "SCREENING_DEFAULT_ETA", "claim_checks", "eta_class_table", "paper_numbers"]
 
 
-@cache
-def results() -> dict:
-    """Corpus, best-orientation η, class statistics and the farm budget (cached)."""
-    fields = fields_io.corpus()
-    best = layout.best_orientation(fields, span_m=50.0)
-    stats = layout.class_statistics(best.eta, fields["shape_class"])
-    fixed = layout.class_statistics(best.eta_fixed, fields["shape_class"])
-    per_field, budget = layout.farm_summary(fields_io.farm())
-    p = params.reference()
-    median = float(np.median(best.eta))
-    tp = {
-        eta: float(screening.evaluate(p.replace(shape_efficiency=eta)).decares_per_day_offgrid)
-        for eta in (SCREENING_DEFAULT_ETA, median)
-    }
+def paper_numbers() -> dict[str, float]:
+    """The paper's values the chapter quotes beside ours, read from the ledger (units in keys)."""
     return {
-        "fields": fields,
-        "best": best,
-        "stats": stats,
-        "fixed": fixed,
-        "farm": per_field,
-        "budget": budget,
-        "median": median,
-        "throughput": tp,
+        "paper_median_eta_frac": ledger_number("lay_eta_corpus_median"),
+        "paper_fixed_loss_lo_pts": abs(ledger_number("lay_fixed_orientation_loss")),
+        "paper_fixed_loss_hi_pts": abs(ledger_number("lay_fixed_orientation_loss", index=1)),
+        "paper_tp_loss_pct": ledger_number("lay_eta_gap", index=1),
+        "paper_op_h": ledger_number("lay_tb_operating"),
+        "paper_setup_h": ledger_number("lay_tb_setup"),
+        "paper_travel_h": ledger_number("lay_tb_travel"),
     }
+
+
+def eta_class_table(params: object = None) -> pd.DataFrame:
+    """:func:`ctlib.layout.eta_class_table` with the paper's median / P10 / P90 beside ours."""
+    table = layout.eta_class_table(params)  # type: ignore[arg-type]
+    paper = ["{:.3f} / {:.3f} / {:.3f}".format(*PAPER_ETA[c][1:]) for c in table.index]
+    table.insert(4, "paper median / P10 / P90", paper)
+    return table
 
 
 def claim_checks() -> list[ClaimCheck]:
     """Our value of each claim owned by this chapter."""
-    r = results()
-    fields, stats, fixed = r["fields"], r["stats"], r["fixed"]
-    nominal_ha = float(fields["nominal_area_ha"].sum())
-    paper_budget = r["budget"].loc["paper"]
-    tp_default, tp_median = r["throughput"][SCREENING_DEFAULT_ETA], r["throughput"][r["median"]]
+    s = layout.summary()
     checks = [
         reproduced(
             "lay_corpus_n",
-            nominal_ha,
+            s["nominal_ha"],
             note=f"total of the nominal ring areas [ha]; after repairing five fields the valid "
-            f"area is {fields['area_ha'].sum():.2f} ha (D-45)",
+            f"area is {s['valid_ha']:.2f} ha (D-45)",
             parts=[
-                part("fields", len(fields), paper=ledger_number("lay_corpus_n"), abs_tol=0),
+                part("fields", s["n_fields"], paper=ledger_number("lay_corpus_n"), abs_tol=0),
                 part(
                     "mean size [ha]",
-                    nominal_ha / len(fields),
+                    s["mean_ha"],
                     paper=ledger_number("lay_corpus_n", 2),
                     rel_tol=ledger_value("lay_corpus_n", "rel_tol"),
                 ),
@@ -97,7 +87,7 @@ def claim_checks() -> list[ClaimCheck]:
             parts=[
                 part(
                     cls,
-                    float((fields["shape_class"] == cls).sum()),
+                    float(s[f"n_{_CLASS_SHORT[cls]}_fields"]),
                     paper=ledger_number("lay_corpus_classes", i),
                     abs_tol=0,
                 )
@@ -106,41 +96,40 @@ def claim_checks() -> list[ClaimCheck]:
                 )
             ],
         ),
-        input_value("lay_orientations", len(layout.ANGLES_DEG), note="input"),
+        input_value("lay_orientations", s["n_angles"], note="input"),
     ]
-    for cls, short in _CLASS_SHORT.items():
-        row = stats.loc[cls]
+    for short in _CLASS_SHORT.values():
         for stat in ("median", "p10", "p90"):
-            checks.append(reproduced(f"lay_eta_{short}_{stat}", float(row[stat])))
+            checks.append(reproduced(f"lay_eta_{short}_{stat}", s[f"{stat}_{short}_eta_frac"]))
     losses = {
-        c: 100 * (stats.loc[c, "median"] - fixed.loc[c, "median"])
+        c: s[f"loss_{_CLASS_SHORT[c]}_pts"]
         for c in ("irregular_convex", "irregular_concave", "real_shape")
     }
+    tp_default, tp_median = s["tp_default_dec_per_day"], s["tp_median_dec_per_day"]
     checks += [
         reproduced(
             "lay_eta_corpus_median",
-            r["median"],
+            s["median_eta_frac"],
             note="medians at L = 30/75/100 m are shown in the chapter",
         ),
         reproduced(
             "lay_eta_gap",
-            SCREENING_DEFAULT_ETA - r["median"],
+            s["eta_gap_frac"],
             note=f"screening throughput {tp_default:.2f} dec/day at 0.85 vs {tp_median:.2f} at "
             f"the corpus median: {100 * (tp_median / tp_default - 1):.1f} %, "
             f"{tp_median - tp_default:.2f} dec/day (paper ≈10 %, ≈1 dec/day; D-54)",
         ),
         reproduced(
             "lay_L_penalty",
-            100 * (stats.loc["rectangle", "median"] - stats.loc["L_shape", "median"]),
+            s["rect_L_penalty_pts"],
         ),
         reproduced(
             "lay_concave_vs_convex",
-            100
-            * (stats.loc["irregular_convex", "median"] - stats.loc["irregular_concave", "median"]),
+            s["convex_concave_pts"],
         ),
         reproduced(
             "lay_fixed_orientation_loss",
-            float(np.mean(list(losses.values()))),
+            s["fixed_loss_mean_pts"],
             note="mean over the irregular classes against the middle of the paper's 5-10; "
             + ", ".join(f"{c} {v:.1f}" for c, v in losses.items()),
             parts=[
@@ -160,35 +149,34 @@ def claim_checks() -> list[ClaimCheck]:
         ),
         reproduced(
             "lay_tb_operating",
-            paper_budget["operating_h"],
+            s["op_h"],
             note="paper accounting: 2.0 m swath at 3 km/h (D-12); per round "
-            f"{r['budget'].loc['per_round', 'operating_h']:.1f} h",
+            f"{s['round_op_h']:.1f} h",
         ),
         reproduced(
             "lay_tb_setup",
-            paper_budget["setup_h"],
+            s["setup_h"],
             note="0.5 h per field + 3 min per Anchor placement (D-12); per round at 60 s "
-            f"{r['budget'].loc['per_round', 'setup_h']:.1f} h",
+            f"{s['round_setup_h']:.1f} h",
         ),
         reproduced(
             "lay_tb_travel",
-            paper_budget["travel_h"],
+            s["travel_h"],
             note="1320 m chosen road tour at 6 km/h (D-13); the farm layout is not in the paper",
         ),
         reproduced(
             "lay_tb_ratios",
-            paper_budget["operating_to_setup"],
-            note=f"operating/travel {paper_budget['operating_to_travel']:.0f}× (paper > 150×)",
+            s["op_to_setup_ratio"],
+            note=f"operating/travel {s['op_to_travel_ratio']:.0f}× (paper > 150×)",
         ),
         reproduced(
             "lay_tb_setup_share",
-            100 * paper_budget["setup_share"],
-            note=f"per-round accounting {100 * r['budget'].loc['per_round', 'setup_share']:.1f} %",
+            s["setup_share_pct"],
+            note=f"per-round accounting {s['round_setup_share_pct']:.1f} %",
         ),
         reproduced(
             "lay_zero_setup_gain",
-            100
-            * (paper_budget["total_h"] / (paper_budget["total_h"] - paper_budget["setup_h"]) - 1),
+            s["zero_setup_gain_pct"],
             note="same farm in the time freed by a zero setup time (paper accounting)",
         ),
     ]
