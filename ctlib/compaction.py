@@ -31,21 +31,32 @@ import shapely
 from numpy.typing import ArrayLike, NDArray
 from shapely.geometry import LineString, MultiLineString
 
-from ctlib import layout
+from ctlib import fields_io, layout
 from ctlib.constants import GRAVITY_M_S2
 from ctlib.data import data_path, read_table
 from ctlib.errors import DataFileError, ParameterError
+from ctlib.params import ReferenceParams, reference
 from ctlib.validation import as_scalar, check_in_range, check_positive
 
 __all__ = [
+    "CARRIAGE_PATH_MODES",
+    "EXAMPLE_FIELDS",
+    "HEADLINE_KEYS",
+    "OFF_REFERENCE_DESIGNS",
     "PASSES_PER_SEASON",
     "VEHICLES_FILE",
     "RunningGear",
+    "accounting_table",
     "carriage_paths",
     "contact_energy_index",
     "contact_pressure_kpa",
+    "corpus_compaction",
+    "example_fields_table",
     "field_compaction",
+    "gear_table",
+    "off_reference_cases",
     "running_gear",
+    "summary",
     "tractor_paths",
     "wheels",
 ]
@@ -301,3 +312,258 @@ def tractor_paths(polygon: object, spacing_m: float = 1.8, angle_deg: float = 0.
 def carriage_paths(polygon: object, span_m: float = 50.0) -> MultiLineString:
     """Carriage band mid-lines of the θ = 0 strip plan (the green lines of fig:f12)."""
     return layout.plan(polygon, 0.0, span_m).cable_lay
+
+
+# ----------------------------------------------------------------------------------------------
+# The chapter's numbers and tables (notebooks/07_compaction)
+# ----------------------------------------------------------------------------------------------
+
+#: The three corpus fields of tab:compaction (the layout chapter's strip-plan examples).
+EXAMPLE_FIELDS: tuple[str, ...] = ("field_001", "field_011", "field_031")
+#: Carriage path accountings (decision D-11: the paper's band mid-lines, or every strip).
+CARRIAGE_PATH_MODES: tuple[str, ...] = ("band_midline", "per_strip")
+#: Off-reference designs of the chapter's regression rows (one design per position).
+OFF_REFERENCE_DESIGNS: dict[str, tuple[float, ...]] = {
+    "span_m": (30.0, 80.0, 120.0),
+    "strip_width_m": (1.0, 2.0, 3.0),
+    "passes": (2.0, 4.0, 6.0),
+}
+#: Headline quantity of the chapter -> key of :func:`summary` (the notebook's last table).
+HEADLINE_KEYS: dict[str, str] = {
+    "tractor_mean_pressure_kpa": "tractor_mean_kpa",
+    "carriage_mean_pressure_kpa": "carriage_mean_kpa",
+    "pressure_ratio": "pressure_ratio",
+    "contact_area_ratio": "area_ratio",
+    "index_ratio": "index_ratio",
+    "field_001_carriage_pct": "field_001_carriage_pct",
+    "field_011_carriage_pct": "field_011_carriage_pct",
+    "field_031_carriage_pct": "field_031_carriage_pct",
+    "field_001_area_reduction_pct": "field_001_area_reduction_pct",
+    "field_031_area_reduction_pct": "field_031_area_reduction_pct",
+    "corpus_min_area_reduction_pct": "red_min_corpus_pct",
+    "per_strip_carriage_pct": "strip_carriage_pct",
+}
+
+
+def _params(params: ReferenceParams | None) -> ReferenceParams:
+    p = reference() if params is None else params
+    if not isinstance(p, ReferenceParams):
+        raise ParameterError(f"params: expected a ReferenceParams, got {type(p).__name__}")
+    if p.shape != ():
+        raise ParameterError(f"params: the parameter set must be scalar, got shape {p.shape}")
+    return p
+
+
+def _mode(carriage_path_mode: str) -> str:
+    if carriage_path_mode not in CARRIAGE_PATH_MODES:
+        raise ParameterError(
+            f"carriage_path_mode: got {carriage_path_mode!r}; allowed are "
+            + " and ".join(repr(m) for m in CARRIAGE_PATH_MODES)
+        )
+    return carriage_path_mode
+
+
+def corpus_compaction(
+    params: ReferenceParams | None = None,
+    *,
+    passes: float = PASSES_PER_SEASON,
+    carriage_path_mode: str = "band_midline",
+    carriage_mass_kg: float | None = None,
+) -> pd.DataFrame:
+    """:func:`field_compaction` of the bundled corpus (:func:`ctlib.fields_io.corpus`) at the
+    span and strip width of ``params``, with the corpus' ``shape_class`` column added."""
+    p = _params(params)
+    fields = fields_io.corpus()
+    out = field_compaction(
+        fields,
+        passes=passes,
+        span_m=float(p.span_m),
+        strip_width_m=float(p.strip_width_m),
+        carriage_path_mode=_mode(carriage_path_mode),  # type: ignore[arg-type]
+        carriage_mass_kg=carriage_mass_kg,
+    )
+    out.insert(0, "shape_class", fields["shape_class"])
+    return out
+
+
+def summary(
+    params: ReferenceParams | None = None,
+    *,
+    passes: float = PASSES_PER_SEASON,
+    carriage_path_mode: str = "band_midline",
+) -> dict[str, float | int | str]:
+    """Every number the compaction chapter quotes, units in the keys.
+
+    Parameters
+    ----------
+    params : ReferenceParams, optional
+        Scalar parameter set (default: the reference): span, strip width, carriage mass.
+    passes : float
+        Passes per season k. [-]
+    carriage_path_mode : {"band_midline", "per_strip"}
+        Carriage path accounting of the main results (decision D-11).
+
+    Returns
+    -------
+    dict
+        * running gear: ``tractor_mass_t`` [t], ``tractor_mass_kg``, ``carriage_mass_kg``,
+          ``param_carriage_kg`` (the parameter set's structural mass) [kg]; mean and maximum
+          contact pressures ``*_mean_kpa``, ``*_max_kpa`` (p_j = W_j / A_j, load-weighted) and
+          ``carriage_250_kpa`` (at the structural mass) [kPa]; contact areas ``*_area_m2``
+          [m²]; ``tractor_track_m``, ``tractor_gauge_m``, ``roller_width_m``, ``span_m``,
+          ``strip_width_m`` [m]; ``tractor_coverage_frac`` [-]; ``n_wheels_tractor``,
+          ``n_wheels_carriage``;
+        * ratios [-]: ``pressure_ratio``, ``pressure_sq_ratio``, ``area_ratio``, and the
+          contact-energy index I = k Σ p_j² A_j, ``tractor_index_kpa2_m2``,
+          ``carriage_index_kpa2_m2`` [kPa² m²], ``index_ratio`` (gear), ``corpus_index_ratio``
+          and ``corpus_min_index_ratio`` (per field), ``index_ratio_250`` (structural mass);
+        * compacted area over ``n_passes`` passes on ``n_fields`` fields [%]:
+          ``field_<nnn>_{tractor,carriage,area_reduction}_pct`` for the example fields, their
+          ranges ``red_{min,max}_ex_pct``, ``carr_{min,max}_ex_pct``, ``tractor_pct_ex``;
+          the corpus ``red_min_corpus_pct``, ``red_median_corpus_pct`` and where it is
+          smallest, ``red_min_field`` (id), ``red_min_class`` (text), ``red_min_ha`` [ha];
+          per-strip accounting on field_001 ``strip_carriage_pct``, ``strip_red_pct``.
+    """
+    p = _params(params)
+    tractor = running_gear("tractor")
+    carriage = running_gear("carriage")
+    heavy = running_gear("carriage", float(p.carriage_mass_kg))
+    season = corpus_compaction(p, passes=passes, carriage_path_mode=carriage_path_mode)
+    per_strip = corpus_compaction(p, passes=passes, carriage_path_mode="per_strip")
+    structural = corpus_compaction(
+        p,
+        passes=passes,
+        carriage_path_mode=carriage_path_mode,
+        carriage_mass_kg=float(p.carriage_mass_kg),
+    )
+    ex = season.loc[list(EXAMPLE_FIELDS)]
+    worst = season["area_reduction_pct"].idxmin()
+    ratio = tractor.mean_pressure_kpa / carriage.mean_pressure_kpa
+    out: dict[str, float | int | str] = {
+        "tractor_mass_t": tractor.mass_kg / 1e3,
+        "tractor_mass_kg": tractor.mass_kg,
+        "tractor_mean_kpa": tractor.mean_pressure_kpa,
+        "tractor_max_kpa": tractor.max_pressure_kpa,
+        "tractor_area_m2": tractor.contact_area_m2,
+        "tractor_track_m": tractor.path_width_m,
+        "tractor_gauge_m": tractor.gauge_m,
+        "tractor_coverage_frac": tractor.coverage_fraction,
+        "n_wheels_tractor": tractor.n_wheels,
+        "n_wheels_carriage": carriage.n_wheels,
+        "carriage_mass_kg": carriage.mass_kg,
+        "carriage_mean_kpa": carriage.mean_pressure_kpa,
+        "carriage_max_kpa": carriage.max_pressure_kpa,
+        "carriage_area_m2": carriage.contact_area_m2,
+        "roller_width_m": carriage.path_width_m,
+        "n_passes": passes,
+        "pressure_ratio": ratio,
+        "pressure_sq_ratio": ratio**2,
+        "area_ratio": tractor.contact_area_m2 / carriage.contact_area_m2,
+        "tractor_index_kpa2_m2": tractor.index(passes),
+        "carriage_index_kpa2_m2": carriage.index(passes),
+        "index_ratio": tractor.index(passes) / carriage.index(passes),
+        "corpus_index_ratio": float(season["index_ratio"].iloc[0]),
+        "corpus_min_index_ratio": float(season["index_ratio"].min()),
+        "red_min_ex_pct": float(ex["area_reduction_pct"].min()),
+        "red_max_ex_pct": float(ex["area_reduction_pct"].max()),
+        "carr_min_ex_pct": float(ex["carriage_pct"].min()),
+        "carr_max_ex_pct": float(ex["carriage_pct"].max()),
+        "tractor_pct_ex": float(ex["tractor_pct"].max()),
+        "red_min_corpus_pct": float(season["area_reduction_pct"].min()),
+        "red_median_corpus_pct": float(season["area_reduction_pct"].median()),
+        "red_min_field": str(worst),
+        "red_min_class": str(season.loc[worst, "shape_class"]).replace("_", " "),
+        "red_min_ha": float(season.loc[worst, "area_m2"] / 1e4),
+        "strip_carriage_pct": float(per_strip["carriage_pct"].iloc[0]),
+        "strip_red_pct": float(per_strip["area_reduction_pct"].iloc[0]),
+        "strip_width_m": float(p.strip_width_m),
+        "span_m": float(p.span_m),
+        "param_carriage_kg": float(p.carriage_mass_kg),
+        "carriage_250_kpa": heavy.mean_pressure_kpa,
+        "index_ratio_250": float(structural["index_ratio"].iloc[0]),
+        "n_fields": len(season),
+    }
+    for fid in EXAMPLE_FIELDS:
+        for col in ("tractor_pct", "carriage_pct", "area_reduction_pct"):
+            out[f"{fid}_{col}"] = float(season.loc[fid, col])
+    return out
+
+
+def gear_table() -> pd.DataFrame:
+    """The two running gears (tab:vehicle-pressures): wheels, mass [kg], contact area [m²],
+    mean and maximum contact pressure [kPa]."""
+    tractor, carriage = running_gear("tractor"), running_gear("carriage")
+    return pd.DataFrame(
+        {
+            "wheels": [f"{tractor.n_wheels} (front + rear)", f"{carriage.n_wheels} wide rollers"],
+            "mass [kg]": [tractor.mass_kg, carriage.mass_kg],
+            "contact area [m²]": [tractor.contact_area_m2, carriage.contact_area_m2],
+            "mean p [kPa]": [tractor.mean_pressure_kpa, carriage.mean_pressure_kpa],
+            "max p [kPa]": [tractor.max_pressure_kpa, carriage.max_pressure_kpa],
+        },
+        index=pd.Index(["80 hp 4WD tractor", "CableTract carriage"], name="vehicle"),
+    )
+
+
+def example_fields_table(
+    params: ReferenceParams | None = None,
+    *,
+    passes: float = PASSES_PER_SEASON,
+    carriage_path_mode: str = "band_midline",
+) -> pd.DataFrame:
+    """tab:compaction for :data:`EXAMPLE_FIELDS`: class, compacted fractions [%], area
+    reduction [%] and index reduction [×]."""
+    season = corpus_compaction(params, passes=passes, carriage_path_mode=carriage_path_mode)
+    ex = season.loc[list(EXAMPLE_FIELDS)]
+    return pd.DataFrame(
+        {
+            "class": ex["shape_class"],
+            "tractor compacted [%]": ex["tractor_pct"],
+            "carriage compacted [%]": ex["carriage_pct"],
+            "area reduction [%]": ex["area_reduction_pct"],
+            "index reduction [×]": ex["index_ratio"],
+        }
+    )
+
+
+def accounting_table(
+    params: ReferenceParams | None = None, *, passes: float = PASSES_PER_SEASON
+) -> pd.DataFrame:
+    """field_001 under three accountings: band mid-lines with the wheel-table load (paper),
+    every strip crossed, and band mid-lines at the structural carriage mass; carriage
+    compacted [%], area reduction [%] and index reduction [×]."""
+    p = _params(params)
+    cases = [
+        corpus_compaction(p, passes=passes),
+        corpus_compaction(p, passes=passes, carriage_path_mode="per_strip"),
+        corpus_compaction(p, passes=passes, carriage_mass_kg=float(p.carriage_mass_kg)),
+    ]
+    rows = [c.loc["field_001"] for c in cases]
+    return pd.DataFrame(
+        {
+            "carriage compacted [%]": [r["carriage_pct"] for r in rows],
+            "area reduction [%]": [r["area_reduction_pct"] for r in rows],
+            "index reduction [×]": [r["index_ratio"] for r in rows],
+        },
+        index=pd.Index(
+            [
+                "band mid-lines, wheel-table load (paper)",
+                f"every {p.strip_width_m:g} m strip crossed",
+                f"band mid-lines, {p.carriage_mass_kg:g} kg structural mass",
+            ],
+            name="field_001, accounting",
+        ),
+    )
+
+
+def off_reference_cases() -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Inputs (:data:`OFF_REFERENCE_DESIGNS`: span [m], strip width [m], passes) and outputs
+    (corpus means of the first four columns of :func:`field_compaction`: areas [m²] and the
+    tractor's compacted fraction [%]) of the model away from the reference."""
+    inputs = pd.DataFrame({k: list(v) for k, v in OFF_REFERENCE_DESIGNS.items()})
+    fields = fields_io.corpus()
+    rows = [
+        field_compaction(fields, span_m=s, strip_width_m=w, passes=n).select_dtypes("number").mean()
+        for s, w, n in inputs.itertuples(index=False)
+    ]
+    return inputs, pd.DataFrame(rows).iloc[:, :4]

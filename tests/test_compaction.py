@@ -12,7 +12,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from shapely.geometry import box
 
-from ctlib import compaction, fields_io
+from ctlib import compaction, fields_io, params
 from ctlib.errors import DataFileError, ParameterError
 
 
@@ -149,3 +149,68 @@ def test_drawing_paths(corpus):
     mid = compaction.carriage_paths(geom)
     assert shapely.get_num_geometries(mid) == 2  # two 50-m bands; the notch leaves each whole
     assert mid.length == pytest.approx(200.0)
+
+
+# ------------------------------------------------------------------ the chapter's summary and tables
+
+
+def test_summary_equals_direct_calls():
+    s = compaction.summary()
+    tractor, carriage = compaction.running_gear("tractor"), compaction.running_gear("carriage")
+    corpus = compaction.field_compaction(fields_io.corpus())
+    assert s["tractor_mean_kpa"] == tractor.mean_pressure_kpa
+    assert s["pressure_ratio"] == pytest.approx(
+        tractor.mean_pressure_kpa / carriage.mean_pressure_kpa, rel=1e-12
+    )
+    assert s["index_ratio"] == pytest.approx(s["corpus_index_ratio"], rel=1e-12)
+    assert s["field_031_area_reduction_pct"] == corpus.loc["field_031", "area_reduction_pct"]
+    assert s["red_min_corpus_pct"] == corpus["area_reduction_pct"].min()
+    assert s["red_min_field"] == corpus["area_reduction_pct"].idxmin()
+    assert s["n_fields"] == 50
+    # the index is a property of the running gear: the same on every field
+    assert s["corpus_min_index_ratio"] == pytest.approx(s["index_ratio"], rel=1e-12)
+    assert s["tractor_mass_t"] == pytest.approx(s["tractor_mass_kg"] / 1e3)
+
+
+def test_summary_follows_passes_mode_and_mass():
+    base = compaction.summary()
+    two = compaction.summary(passes=2)
+    assert two["tractor_index_kpa2_m2"] == pytest.approx(base["tractor_index_kpa2_m2"] / 2)
+    assert two["index_ratio"] == pytest.approx(base["index_ratio"])
+    strip = compaction.summary(carriage_path_mode="per_strip")
+    assert strip["field_001_carriage_pct"] == pytest.approx(base["strip_carriage_pct"])
+    assert strip["red_min_corpus_pct"] < base["red_min_corpus_pct"]
+    heavy = compaction.summary(params.reference(carriage_mass_kg=500.0))
+    assert heavy["carriage_250_kpa"] > base["carriage_250_kpa"]
+    assert heavy["index_ratio_250"] < base["index_ratio_250"]
+
+
+def test_summary_rejects_bad_input():
+    with pytest.raises(ParameterError, match="carriage_path_mode"):
+        compaction.summary(carriage_path_mode="diagonal")
+    with pytest.raises(ParameterError, match="passes"):
+        compaction.summary(passes=0)
+    with pytest.raises(ParameterError, match="params"):
+        compaction.summary({"span_m": 50.0})  # type: ignore[arg-type]
+    with pytest.raises(ParameterError, match="scalar"):
+        compaction.summary(params.reference(span_m=np.array([30.0, 50.0])))
+
+
+def test_chapter_tables():
+    gear = compaction.gear_table()
+    assert (
+        gear.loc["80 hp 4WD tractor", "mean p [kPa]"]
+        > gear.loc["CableTract carriage", "mean p [kPa]"]
+    )
+    ex = compaction.example_fields_table()
+    assert list(ex.index) == list(compaction.EXAMPLE_FIELDS)
+    acc = compaction.accounting_table()
+    assert acc["carriage compacted [%]"].iloc[1] > acc["carriage compacted [%]"].iloc[0]
+    assert acc["index reduction [×]"].iloc[0] == acc["index reduction [×]"].iloc[1]
+    inputs, outputs = compaction.off_reference_cases()
+    assert len(inputs) == len(outputs) == 3
+    assert list(outputs.columns) == ["area_m2", "tractor_m2", "carriage_m2", "tractor_pct"]
+
+
+def test_headline_keys_are_summary_keys():
+    assert set(compaction.HEADLINE_KEYS.values()) <= set(compaction.summary())

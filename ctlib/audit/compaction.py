@@ -7,14 +7,13 @@ fraction (decision D-11).
 
 from __future__ import annotations
 
-from functools import cache
-
 import pandas as pd
 
-from ctlib import compaction, fields_io
+from ctlib import compaction
 from ctlib.audit import (
     ClaimCheck,
     input_value,
+    ledger,
     ledger_number,
     ledger_value,
     part,
@@ -23,7 +22,7 @@ from ctlib.audit import (
 
 PREFIXES = ("cmp_",)
 IDS = ("C1_thresholds",)
-EXAMPLE_FIELDS = ("field_001", "field_011", "field_031")
+EXAMPLE_FIELDS = compaction.EXAMPLE_FIELDS
 
 
 def _as_printed(value: float) -> float | int:
@@ -41,29 +40,50 @@ PAPER_FIELDS = {
 }
 
 
-@cache
-def results() -> dict[str, pd.DataFrame | compaction.RunningGear]:
-    """Running gear of both vehicles and the compaction of the whole corpus (cached)."""
+def paper_numbers() -> dict[str, float]:
+    """The paper's values the chapter quotes beside ours, read from the ledger (units in keys)."""
     return {
-        "tractor": compaction.running_gear("tractor"),
-        "carriage": compaction.running_gear("carriage"),
-        "corpus": compaction.field_compaction(fields_io.corpus()),
+        "paper_pressure_ratio": ledger_number("cmp_pressure_ratio"),
+        "paper_pressure_sq_ratio": ledger_number("cmp_pressure_sq"),
+        "paper_area_ratio": ledger_number("cmp_area_ratio"),
+        "paper_index_ratio": ledger_number("cmp_index_ratio"),
+        "paper_tractor_pct": ledger_number("cmp_field001_tractor"),
+        "c1_area_pct": ledger_number("C1_thresholds", 0),
+        "c1_index_ratio": ledger_number("C1_thresholds", 1),
     }
+
+
+def gear_table() -> pd.DataFrame:
+    """:func:`ctlib.compaction.gear_table` with the paper's mean / max pressures beside ours."""
+    table = compaction.gear_table()
+    printed = ledger()["value"]
+    table["paper mean / max [kPa]"] = [printed["cmp_tractor_mean_p"], printed["cmp_carriage_p"]]
+    return table
+
+
+def example_fields_table(**kwargs: object) -> pd.DataFrame:
+    """:func:`ctlib.compaction.example_fields_table` (keyword arguments passed on) with the
+    paper's tab:compaction row beside ours."""
+    table = compaction.example_fields_table(**kwargs)  # type: ignore[arg-type]
+    index_ratio = _as_printed(ledger_value("cmp_index_ratio"))
+    table["paper (tractor / carriage / reduction / index)"] = [
+        " / ".join(str(v) for v in (*PAPER_FIELDS[f], index_ratio)) for f in table.index
+    ]
+    return table
 
 
 def claim_checks() -> list[ClaimCheck]:
     """Our value of each claim owned by this chapter."""
-    r = results()
-    tractor, carriage, corpus = r["tractor"], r["carriage"], r["corpus"]
+    s = compaction.summary()
     checks = [
         reproduced(
             "cmp_tractor_mean_p",
-            tractor.mean_pressure_kpa,
-            note=f"{tractor.mass_kg:,.0f} kg on 4 wheels (data.md §9, at the printed precision)",
+            s["tractor_mean_kpa"],
+            note=f"{s['tractor_mass_kg']:,.0f} kg on 4 wheels (data.md §9, at the printed precision)",
             parts=[
                 part(
                     "maximum pressure [kPa]",
-                    tractor.max_pressure_kpa,
+                    s["tractor_max_kpa"],
                     paper=ledger_number("cmp_tractor_mean_p", 1),
                     abs_tol=ledger_value("cmp_tractor_mean_p", "abs_tol"),
                 )
@@ -72,12 +92,12 @@ def claim_checks() -> list[ClaimCheck]:
         ),
         reproduced(
             "cmp_carriage_p",
-            carriage.mean_pressure_kpa,
-            note=f"{carriage.mass_kg:.0f} kg on 2 rollers",
+            s["carriage_mean_kpa"],
+            note=f"{s['carriage_mass_kg']:.0f} kg on 2 rollers",
             parts=[
                 part(
                     "maximum pressure [kPa]",
-                    carriage.max_pressure_kpa,
+                    s["carriage_max_kpa"],
                     paper=ledger_number("cmp_carriage_p", 1),
                     abs_tol=ledger_value("cmp_carriage_p", "abs_tol"),
                 )
@@ -86,38 +106,37 @@ def claim_checks() -> list[ClaimCheck]:
         ),
         reproduced(
             "cmp_pressure_ratio",
-            tractor.mean_pressure_kpa / carriage.mean_pressure_kpa,
+            s["pressure_ratio"],
             arithmetic=True,
         ),
         reproduced(
             "cmp_pressure_sq",
-            (tractor.mean_pressure_kpa / carriage.mean_pressure_kpa) ** 2,
+            s["pressure_sq_ratio"],
             arithmetic=True,
         ),
         reproduced(
             "cmp_area_ratio",
-            tractor.contact_area_m2 / carriage.contact_area_m2,
+            s["area_ratio"],
             arithmetic=True,
         ),
         reproduced(
             "cmp_index_ratio",
-            float(corpus["index_ratio"].iloc[0]),
+            s["corpus_index_ratio"],
             note="identical on every field: a property of the running gear",
         ),
         input_value("cmp_passes", compaction.PASSES_PER_SEASON, note="input (default)"),
     ]
     for fid in EXAMPLE_FIELDS:
-        row = corpus.loc[fid]
         checks += [
-            reproduced(f"cmp_{fid.replace('_', '')}_tractor", row["tractor_pct"]),
+            reproduced(f"cmp_{fid.replace('_', '')}_tractor", s[f"{fid}_tractor_pct"]),
             reproduced(
                 f"cmp_{fid.replace('_', '')}_carriage",
-                row["carriage_pct"],
+                s[f"{fid}_carriage_pct"],
                 note="one carriage mid-line per 50 m planner band × 0.4 m rollers (D-11)",
             ),
             reproduced(
                 f"cmp_{fid.replace('_', '')}_reduction",
-                row["area_reduction_pct"],
+                s[f"{fid}_area_reduction_pct"],
             ),
         ]
     checks.append(
@@ -128,12 +147,12 @@ def claim_checks() -> list[ClaimCheck]:
             parts=[
                 part(
                     "smallest area reduction [%]",
-                    float(corpus["area_reduction_pct"].min()),
+                    s["red_min_corpus_pct"],
                     low=ledger_value("C1_thresholds", "paper_low"),
                 ),
                 part(
                     "smallest contact-index reduction [×]",
-                    float(corpus["index_ratio"].min()),
+                    s["corpus_min_index_ratio"],
                     low=ledger_number("C1_thresholds", 1),
                 ),
             ],
