@@ -25,7 +25,7 @@ import numpy as np
 import pandas as pd
 
 from ctlib import economics, params, screening
-from ctlib.constants import HA_PER_DECARE
+from ctlib.constants import DECARES_PER_HA, HA_PER_DECARE
 from ctlib.data import read_table
 from ctlib.errors import DataFileError
 from ctlib.params import ReferenceParams
@@ -38,10 +38,15 @@ __all__ = [
     "DIESEL",
     "DIESEL_DRAWBAR_SHARE",
     "DIESEL_KWH_PER_L",
+    "HEADLINE",
+    "OFF_REFERENCE_DESIGNS",
     "cabletract_row",
     "diesel_fuel_kwh_per_ha",
     "diesel_useful_kwh_per_ha",
+    "off_reference",
+    "shown_table",
     "static_rows",
+    "summary",
     "table",
 ]
 
@@ -163,6 +168,107 @@ def diesel_useful_kwh_per_ha(
 
     check_unit_interval("drawbar_share", drawbar_share)
     return diesel_fuel_kwh_per_ha(p) * drawbar_share
+
+
+def summary(p: ReferenceParams | None = None) -> dict[str, float | int | str]:
+    """Every number the competitor chapter quotes, units in the keys.
+
+    Parameters
+    ----------
+    p : ReferenceParams, optional
+        A scalar design (default: the reference).
+
+    Returns
+    -------
+    dict
+        The computed CableTract row: ``ct_energy_kwh_per_ha`` [kWh/ha], ``ct_capex_eur``
+        [EUR], ``ct_payback_yr`` (replacement frame at ``farm_area_ha_per_yr``) [yr],
+        ``ct_power_kw`` (battery limit, D-31), ``motor_cont_kw`` / ``motor_peak_kw`` [kW].
+        The diesel reference: ``diesel_l_per_ha`` [L/ha], ``diesel_kwh_per_l`` [kWh/L],
+        ``diesel_fuel_kwh_per_ha`` (primary fuel) and ``diesel_useful_kwh_per_ha`` (at the
+        drawbar) [kWh/ha], ``drawbar_pct`` [%]; the ratios of the diesel's useful work and of
+        its fuel to CableTract's energy, ``useful_energy_ratio`` and ``fuel_energy_ratio``
+        [-]. The table: ``lowest_name`` (the vehicle of lowest energy per hectare) with
+        ``lowest_energy_kwh_per_ha`` [kWh/ha], ``n_rows`` (rows of tab:competitor).
+    """
+    p = params.reference() if p is None else p
+    t = table(p)
+    ct = cabletract_row(p)
+    fuel = diesel_fuel_kwh_per_ha(p)
+    useful = diesel_useful_kwh_per_ha(p)
+    lowest = t["energy_kwh_per_ha"].idxmin()
+    return {
+        "ct_energy_kwh_per_ha": ct["energy_kwh_per_ha"],
+        "ct_capex_eur": ct["capex_eur"],
+        "ct_payback_yr": ct["payback_yr"],
+        "ct_power_kw": ct["kw"],
+        "motor_cont_kw": ct["motor_continuous_kw"],
+        "motor_peak_kw": ct["motor_peak_kw"],
+        "farm_area_ha_per_yr": p.farm_area_ha_per_yr,
+        "diesel_l_per_ha": DECARES_PER_HA * p.diesel_l_per_decare,
+        "diesel_kwh_per_l": DIESEL_KWH_PER_L,
+        "diesel_fuel_kwh_per_ha": fuel,
+        "diesel_useful_kwh_per_ha": useful,
+        "drawbar_pct": 100 * DIESEL_DRAWBAR_SHARE,
+        "useful_energy_ratio": useful / ct["energy_kwh_per_ha"],
+        "fuel_energy_ratio": fuel / ct["energy_kwh_per_ha"],
+        "lowest_name": lowest,
+        "lowest_energy_kwh_per_ha": t.loc[lowest, "energy_kwh_per_ha"],
+        "n_rows": len(t),
+    }
+
+
+#: Headline table of the chapter (the nbval baseline pins it): row name -> summary key.
+HEADLINE = {
+    "cabletract_energy_kwh_per_ha": "ct_energy_kwh_per_ha",
+    "cabletract_capex_eur": "ct_capex_eur",
+    "cabletract_payback_yr": "ct_payback_yr",
+    "cabletract_power_kw": "ct_power_kw",
+    "diesel_useful_kwh_per_ha": "diesel_useful_kwh_per_ha",
+    "ratio_useful_work": "useful_energy_ratio",
+}
+
+
+def shown_table(p: ReferenceParams | None = None) -> pd.DataFrame:
+    """tab:competitor as the book shows it: text cells at the paper's precision, units in the
+    column names (the CableTract row's power and energy carry more digits)."""
+    t = table(p)
+
+    def number(column: str, digits: str) -> list[str]:
+        return [f"{v:{digits}}" if k == CABLETRACT else f"{v:g}" for k, v in t[column].items()]
+
+    return pd.DataFrame(
+        {
+            "form factor": t["form_factor"],
+            "powertrain": t["powertrain"],
+            "kW": number("kw", ".1f"),
+            "energy [kWh/ha]": number("energy_kwh_per_ha", ".2f"),
+            "capex [EUR]": [f"{v:,.0f}" for v in t["capex_eur"]],
+            "payback [yr]": [v if isinstance(v, str) else f"{v:.2f}" for v in t["payback_yr"]],
+            "off grid": t["off_grid"],
+        },
+        index=t.index,
+    )
+
+
+#: Fixed designs of the chapter's off-reference regression table (inputs that differ from
+#: the reference).
+OFF_REFERENCE_DESIGNS = {
+    "span_m": (30.0, 80.0, 120.0),
+    "draft_n": (2500.0, 1200.0, 4000.0),
+    "battery_wh": (4000.0, 9000.0, 20000.0),
+}
+
+
+def off_reference() -> tuple[pd.DataFrame, pd.DataFrame]:
+    """CableTract's row at :data:`OFF_REFERENCE_DESIGNS`: (inputs, outputs) frames.
+
+    The outputs are ``kw`` [kW], ``energy_kwh_per_ha`` [kWh/ha], ``capex_eur`` [EUR] and
+    ``payback_yr`` [yr], one row per design; the chapter's regression table joins the two.
+    """
+    inputs = pd.DataFrame({k: list(v) for k, v in OFF_REFERENCE_DESIGNS.items()})
+    rows = [cabletract_row(params.reference(**r)) for r in inputs.to_dict("records")]
+    return inputs, pd.DataFrame(rows)[["kw", "energy_kwh_per_ha", "capex_eur", "payback_yr"]]
 
 
 guard_params(globals())

@@ -139,3 +139,63 @@ def test_bad_data_file_raises(tmp_path, monkeypatch, column, value, match):
     finally:
         monkeypatch.delenv("CTLIB_DATA")
         competitors._static.cache_clear()
+
+
+def test_summary_equals_the_direct_calls():
+    s = competitors.summary()
+    ct = competitors.cabletract_row()
+    assert s["ct_energy_kwh_per_ha"] == ct["energy_kwh_per_ha"]
+    assert s["ct_capex_eur"] == ct["capex_eur"]
+    assert s["ct_payback_yr"] == ct["payback_yr"]
+    assert s["ct_power_kw"] == competitors.CABLETRACT_POWER_KW
+    assert s["diesel_useful_kwh_per_ha"] == competitors.diesel_useful_kwh_per_ha()
+    assert s["diesel_fuel_kwh_per_ha"] == pytest.approx(120.0)
+    assert s["useful_energy_ratio"] == pytest.approx(
+        competitors.diesel_useful_kwh_per_ha() / ct["energy_kwh_per_ha"]
+    )
+    assert s["lowest_name"] == "EcoRobotix ARA"
+    assert s["n_rows"] == len(competitors.table())
+    # every float key carries a unit or is a ratio/count
+    for key in s:
+        assert key.split("_")[-1] in {"ha", "eur", "yr", "kw", "l", "pct", "ratio", "name", "rows"}
+
+
+def test_summary_follows_an_override():
+    ref = competitors.summary()
+    moved = competitors.summary(params.reference(draft_n=2500.0))
+    assert moved["ct_energy_kwh_per_ha"] > ref["ct_energy_kwh_per_ha"]
+    assert moved["useful_energy_ratio"] < ref["useful_energy_ratio"]
+    assert moved["diesel_fuel_kwh_per_ha"] == ref["diesel_fuel_kwh_per_ha"]
+
+
+def test_summary_rejects_a_bad_parameter_set():
+    with pytest.raises(ParameterError, match="p"):
+        competitors.summary({"draft_n": 1800.0})
+
+
+def test_shown_table_formats_the_cabletract_row():
+    shown = competitors.shown_table()
+    row = shown.loc[competitors.CABLETRACT]
+    assert row["energy [kWh/ha]"] == f"{competitors.cabletract_row()['energy_kwh_per_ha']:.2f}"
+    assert row["capex [EUR]"] == "35,870"
+    assert list(shown.index) == list(competitors.table().index)
+
+
+def test_off_reference_rows_are_the_designs():
+    inputs, outputs = competitors.off_reference()
+    assert len(inputs) == len(outputs) == 3
+    first = competitors.cabletract_row(params.reference(**inputs.iloc[0].to_dict()))
+    assert outputs.iloc[0]["energy_kwh_per_ha"] == first["energy_kwh_per_ha"]
+
+
+def test_headline_keys_are_summary_keys():
+    assert set(competitors.HEADLINE.values()) <= set(competitors.summary())
+
+
+def test_paper_values_come_from_the_ledger():
+    from ctlib.audit import competitors as audit_competitors
+    from ctlib.audit import ledger_value
+
+    v = audit_competitors.paper_values()
+    assert v["paper_ct_energy"] == ledger_value("comp_cabletract")
+    assert v["paper_ct_capex"] == "35 870"

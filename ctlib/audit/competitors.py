@@ -11,6 +11,7 @@ from ctlib import competitors
 from ctlib.audit import (
     ClaimCheck,
     input_value,
+    ledger_number,
     reproduced,
 )
 
@@ -61,3 +62,17 @@ def claim_checks() -> list[ClaimCheck]:
         )
     )
     return checks
+
+
+def paper_values() -> dict[str, float | str]:
+    """The paper's numbers the chapter quotes beside ours, read from the ledger.
+
+    ``paper_ct_energy`` [kWh/ha], ``paper_ct_capex`` (text, thin-space thousands) [EUR],
+    ``paper_ct_payback`` [yr] of the CableTract row, ``paper_diesel_useful`` [kWh/ha].
+    """
+    return {
+        "paper_ct_energy": ledger_number("comp_cabletract", index=2),
+        "paper_ct_capex": f"{ledger_number('comp_cabletract', index=3):,.0f}".replace(",", " "),
+        "paper_ct_payback": ledger_number("comp_cabletract", index=4),
+        "paper_diesel_useful": ledger_number("comp_diesel_useful"),
+    }
