@@ -44,12 +44,19 @@ from ctlib.validation import (
 __all__ = [
     "ALPHA",
     "AREA_RANGE_HA_PER_YR",
+    "FLAT_WIND_KWH_PER_YR",
     "GHI_RANGE_KWH_M2",
     "GRID_SIZE",
+    "HEADLINE",
     "HOURS_PER_YEAR",
+    "IDLE_KWH_PER_YR",
     "IDLE_POWER_W",
     "INVESTOR_THRESHOLD_YR",
+    "OFF_REFERENCE_DESIGNS",
+    "OFF_SEASON_IDLE_KWH_PER_YR",
+    "REFERENCE_CHOICES",
     "SITE_AREA_HA_PER_YR",
+    "SITE_TABLE_FORMATS",
     "EnvelopeResult",
     "annual_demand_kwh",
     "annual_harvest_kwh",
@@ -57,8 +64,11 @@ __all__ = [
     "energy_kwh_per_ha",
     "energy_positive_ghi_kwh_m2",
     "ghi_axis",
+    "off_reference",
     "single_unit_capacity_ha_per_yr",
+    "site_balance_table",
     "site_points",
+    "summary",
     "sweep",
 ]
 
@@ -75,6 +85,15 @@ GRID_SIZE = 60
 #: Idle housekeeping load charged all year (D-33). [W]
 IDLE_POWER_W = 50.0
 HOURS_PER_YEAR = 8760.0
+#: The idle load over the year, 50 W × 8760 h (D-33). [kWh/yr]
+IDLE_KWH_PER_YR = IDLE_POWER_W * HOURS_PER_YEAR / WH_PER_KWH
+#: D-33's alternative idle load, charged outside the working season only. [kWh/yr]
+OFF_SEASON_IDLE_KWH_PER_YR = 234.0
+#: D-33's alternative flat annual yield of the wind turbine. [kWh/yr]
+FLAT_WIND_KWH_PER_YR = 876.0
+#: The modelling choices of the paper's envelope (eq:harvest PV only, idle all year, D-33/D-44):
+#: the chapter checks the paper's values only at these.
+REFERENCE_CHOICES = {"alpha": ALPHA, "idle_kwh_per_yr": IDLE_KWH_PER_YR, "wind_kwh_per_yr": 0.0}
 #: Payback threshold of an investor, drawn as a contour in fig:f21. [yr]
 INVESTOR_THRESHOLD_YR = 2.0
 #: Annual area at which the six sites are placed in fig:f21. [ha/yr]
@@ -244,7 +263,7 @@ def sweep(
     ghi_kwh_m2: ArrayLike | None = None,
     area_ha_per_yr: ArrayLike | None = None,
     alpha: float = ALPHA,
-    idle_kwh_per_yr: float = IDLE_POWER_W * HOURS_PER_YEAR / WH_PER_KWH,
+    idle_kwh_per_yr: float = IDLE_KWH_PER_YR,
     wind_kwh_per_yr: float = 0.0,
     throughput_mode: Literal["energy", "min"] = "energy",
 ) -> EnvelopeResult:
@@ -313,7 +332,7 @@ def site_points(
     *,
     area_ha_per_yr: float = SITE_AREA_HA_PER_YR,
     alpha: float = ALPHA,
-    idle_kwh_per_yr: float = IDLE_POWER_W * HOURS_PER_YEAR / WH_PER_KWH,
+    idle_kwh_per_yr: float = IDLE_KWH_PER_YR,
 ) -> pd.DataFrame:
     """The bundled climate sites placed in the envelope at their published annual GHI.
 
@@ -369,6 +388,200 @@ def energy_positive_ghi_kwh_m2(
     check_positive("area_ha_per_yr", area_ha_per_yr, unit="ha/yr")
     demand = float(annual_demand_kwh(area_ha_per_yr, energy_kwh_per_ha(p)))
     return demand / (ALPHA * float(p.pv_area_m2))
+
+
+def summary(
+    p: ReferenceParams | None = None,
+    *,
+    alpha: float = ALPHA,
+    idle_kwh_per_yr: float = IDLE_KWH_PER_YR,
+    wind_kwh_per_yr: float = 0.0,
+) -> dict[str, float | int | str]:
+    """Every number the envelope chapter quotes, units in the keys.
+
+    Parameters
+    ----------
+    p : ReferenceParams, optional
+        Scalar design (default: the reference).
+    alpha : float
+        Harvest coefficient of eq:harvest. [-]
+    idle_kwh_per_yr, wind_kwh_per_yr : float
+        Idle load and flat wind yield of the sweep (D-33). [kWh/yr]
+
+    Returns
+    -------
+    dict
+        *The grid*: ``n_cells``, ``n_ghi_steps``, ``n_area_steps``, its ends
+        ``ghi_lo_kwh_m2``/``ghi_hi_kwh_m2`` [kWh/m²/yr] and ``area_lo_ha_per_yr``/
+        ``area_hi_ha_per_yr`` [ha/yr]. *The cell model*: ``alpha`` (used) and the energy
+        chapter's fit ``alpha_fit`` with its site range ``alpha_fit_lo``/``alpha_fit_hi`` [-],
+        ``pv_area_m2``, ``energy_kwh_per_ha``, the idle load ``idle_kwh_per_yr`` [kWh/yr] and
+        ``idle_w`` [W], the harvest range ``harvest_lo_kwh_per_yr``/``harvest_hi_kwh_per_yr``,
+        the prices and rates ``grid_price_eur_kwh``, ``diesel_price_eur_l``, ``rate_pct``,
+        ``horizon_yr``, the capital at risk ``delta_eur``. *The statistics of the cells* [%]:
+        ``npv_pos_rep_pct``, ``npv_pos_add_pct``, ``energy_pos_pct``, ``payback_2yr_pct``; the
+        paybacks ``payback_min_yr``/``payback_median_yr``/``payback_max_yr``, the NPV range
+        ``worst_npv_eur``/``best_npv_eur``, the largest farm paying back beyond the investor
+        threshold ``slow_area_max_ha_per_yr``, the smallest farm of positive additive NPV
+        ``add_area_min_ha_per_yr``, the break-even area at the lowest GHI
+        ``breakeven_lowest_ghi_ha_per_yr``, one unit's ``capacity_ha_per_yr``. *The
+        reference farm*: ``net_saving_eur_per_yr``, ``maint_saving_eur_per_yr`` and the years
+        the maintenance saving alone takes to repay the capital at risk, ``maint_payback_yr``.
+        *The sites* at ``site_area_ha_per_yr``: ``n_sites_positive``, the surpluses
+        ``beauce_surplus_kwh``/``ludhiana_surplus_kwh`` [kWh/yr], the sites of lowest and
+        highest surplus ``lowest_surplus_site``/``highest_surplus_site`` with
+        ``lowest_site_surplus_kwh``/``highest_site_surplus_kwh``. *D-33's alternatives*: the
+        off-season idle load ``off_season_idle_kwh_per_yr`` and flat wind yield
+        ``flat_wind_kwh_per_yr``, with ``alt_idle_energy_pos_pct`` (smaller idle load),
+        ``alt_wind_energy_pos_pct``/``alt_wind_npv_rep_pct``/``alt_wind_npv_add_pct`` (both),
+        ``alt_beauce_surplus_kwh``/``alt_ludhiana_surplus_kwh``; ``investor_yr`` is the payback
+        threshold [yr].
+    """
+    from ctlib.energy import harvest_alpha
+
+    p = params.reference() if p is None else p
+    env = sweep(p, alpha=alpha, idle_kwh_per_yr=idle_kwh_per_yr, wind_kwh_per_yr=wind_kwh_per_yr)
+    s = env.summary()
+    sites = site_points(p, alpha=alpha, idle_kwh_per_yr=idle_kwh_per_yr)
+    fit = harvest_alpha()
+    off = {"alpha": alpha, "idle_kwh_per_yr": OFF_SEASON_IDLE_KWH_PER_YR}
+    alt_idle = sweep(p, **off).summary()
+    alt_wind = sweep(p, wind_kwh_per_yr=FLAT_WIND_KWH_PER_YR, **off).summary()
+    alt_sites = site_points(p, **off)
+    cash = economics.annual_cash_flow(p)
+    delta = float(economics.capex_at_risk_eur(p))
+    maint_saving = float(
+        cash.diesel_maintenance_avoided_eur_per_yr + cash.cabletract_maintenance_eur_per_yr
+    )
+    area = np.broadcast_to(env.area_ha_per_yr, env.shape)
+    slow = env.payback_yr > INVESTOR_THRESHOLD_YR
+    lowest, highest = sites["surplus_kwh"].idxmin(), sites["surplus_kwh"].idxmax()
+    return {
+        "n_cells": s["cells"],
+        "ghi_lo_kwh_m2": env.ghi_kwh_m2[0],
+        "ghi_hi_kwh_m2": env.ghi_kwh_m2[-1],
+        "area_lo_ha_per_yr": env.area_ha_per_yr[0],
+        "area_hi_ha_per_yr": env.area_ha_per_yr[-1],
+        "alpha": alpha,
+        "alpha_fit": fit.alpha,
+        "alpha_fit_lo": min(fit.per_site.values()),
+        "alpha_fit_hi": max(fit.per_site.values()),
+        "pv_area_m2": p.pv_area_m2,
+        "energy_kwh_per_ha": env.energy_kwh_per_ha,
+        "idle_kwh_per_yr": idle_kwh_per_yr,
+        "idle_w": idle_kwh_per_yr * WH_PER_KWH / HOURS_PER_YEAR,
+        "harvest_lo_kwh_per_yr": float(env.harvest_kwh.min()),
+        "harvest_hi_kwh_per_yr": float(env.harvest_kwh.max()),
+        "grid_price_eur_kwh": p.grid_price_eur_kwh,
+        "delta_eur": delta,
+        "npv_pos_rep_pct": s["npv_positive_replacement_pct"],
+        "npv_pos_add_pct": s["npv_positive_additive_pct"],
+        "energy_pos_pct": s["energy_positive_pct"],
+        "payback_max_yr": s["payback_max_yr"],
+        "payback_median_yr": s["payback_median_yr"],
+        "payback_min_yr": s["payback_min_yr"],
+        "payback_2yr_pct": s["payback_within_threshold_pct"],
+        "slow_area_max_ha_per_yr": float(area[slow].max()) if slow.any() else 0,
+        "add_area_min_ha_per_yr": float(area[env.npv_additive_eur > 0].min()),
+        "worst_npv_eur": s["worst_npv_replacement_eur"],
+        "best_npv_eur": s["best_npv_replacement_eur"],
+        "capacity_ha_per_yr": single_unit_capacity_ha_per_yr(p),
+        "breakeven_lowest_ghi_ha_per_yr": float(
+            (alpha * p.pv_area_m2 * env.ghi_kwh_m2[0] - idle_kwh_per_yr) / env.energy_kwh_per_ha
+        ),
+        "site_area_ha_per_yr": SITE_AREA_HA_PER_YR,
+        "beauce_surplus_kwh": sites.loc["Beauce_FR", "surplus_kwh"],
+        "ludhiana_surplus_kwh": sites.loc["Ludhiana_IN", "surplus_kwh"],
+        "lowest_surplus_site": lowest,
+        "highest_surplus_site": highest,
+        "lowest_site_surplus_kwh": sites.loc[lowest, "surplus_kwh"],
+        "highest_site_surplus_kwh": sites.loc[highest, "surplus_kwh"],
+        "n_sites_positive": int(sites["energy_positive"].sum()),
+        "alt_idle_energy_pos_pct": alt_idle["energy_positive_pct"],
+        "alt_wind_energy_pos_pct": alt_wind["energy_positive_pct"],
+        "alt_wind_npv_rep_pct": alt_wind["npv_positive_replacement_pct"],
+        "alt_wind_npv_add_pct": alt_wind["npv_positive_additive_pct"],
+        "alt_beauce_surplus_kwh": alt_sites.loc["Beauce_FR", "surplus_kwh"],
+        "alt_ludhiana_surplus_kwh": alt_sites.loc["Ludhiana_IN", "surplus_kwh"],
+        "horizon_yr": p.horizon_yr,
+        "rate_pct": 100 * p.discount_rate,
+        "diesel_price_eur_l": p.diesel_price_eur_l,
+        "net_saving_eur_per_yr": float(cash.net_saving_eur_per_yr),
+        "maint_saving_eur_per_yr": maint_saving,
+        "maint_payback_yr": delta / maint_saving,
+        "n_ghi_steps": len(env.ghi_kwh_m2),
+        "n_area_steps": len(env.area_ha_per_yr),
+        "off_season_idle_kwh_per_yr": OFF_SEASON_IDLE_KWH_PER_YR,
+        "flat_wind_kwh_per_yr": FLAT_WIND_KWH_PER_YR,
+        "investor_yr": INVESTOR_THRESHOLD_YR,
+    }
+
+
+#: Headline table of the chapter (the nbval baseline pins it): row name -> summary key.
+HEADLINE = {
+    "npv_positive_replacement_pct": "npv_pos_rep_pct",
+    "npv_positive_additive_pct": "npv_pos_add_pct",
+    "energy_positive_pct": "energy_pos_pct",
+    "payback_max_yr": "payback_max_yr",
+    "payback_median_yr": "payback_median_yr",
+    "payback_min_yr": "payback_min_yr",
+    "worst_npv_replacement_eur": "worst_npv_eur",
+    "alpha_fit": "alpha_fit",
+    "beauce_surplus_kwh": "beauce_surplus_kwh",
+    "ludhiana_surplus_kwh": "ludhiana_surplus_kwh",
+}
+
+#: Display format of each column of :func:`site_balance_table`.
+SITE_TABLE_FORMATS = {
+    "published GHI [kWh/m²/yr]": "{:,.0f}",
+    "harvest [kWh/yr]": "{:,.0f}",
+    "demand at 25 ha [kWh/yr]": "{:,.0f}",
+    "surplus [kWh/yr]": "{:+,.0f}",
+}
+
+
+def site_balance_table(
+    p: ReferenceParams | None = None,
+    *,
+    alpha: float = ALPHA,
+    idle_kwh_per_yr: float = IDLE_KWH_PER_YR,
+) -> pd.DataFrame:
+    """The sites' annual energy balance at :data:`SITE_AREA_HA_PER_YR`, largest surplus first.
+
+    Index: site name; columns ``published GHI [kWh/m²/yr]``, ``harvest [kWh/yr]``,
+    ``demand at 25 ha [kWh/yr]`` and ``surplus [kWh/yr]`` (numbers; the book formats them with
+    :data:`SITE_TABLE_FORMATS`).
+    """
+    sites = site_points(p, alpha=alpha, idle_kwh_per_yr=idle_kwh_per_yr)
+    table = sites[["name", "ghi_kwh_m2", "harvest_kwh", "demand_kwh", "surplus_kwh"]]
+    return (
+        table.sort_values("surplus_kwh", ascending=False)
+        .set_index("name")
+        .rename(columns=dict(zip(table.columns[1:], SITE_TABLE_FORMATS, strict=True)))
+    )
+
+
+#: Fixed designs of the chapter's off-reference regression table (inputs that differ from
+#: the reference).
+OFF_REFERENCE_DESIGNS = {
+    "span_m": (30.0, 80.0, 120.0),
+    "draft_n": (2500.0, 1200.0, 4000.0),
+    "pv_area_m2": (8.0, 25.0, 40.0),
+}
+
+
+def off_reference() -> tuple[pd.DataFrame, pd.DataFrame]:
+    """One unit's capacity [ha/yr] and the replacement NPV [EUR] at
+    :data:`OFF_REFERENCE_DESIGNS`: (inputs, outputs) frames, one row per design."""
+    inputs = pd.DataFrame({k: list(v) for k, v in OFF_REFERENCE_DESIGNS.items()})
+    designs = [params.reference(**row) for row in inputs.to_dict("records")]
+    outputs = pd.DataFrame(
+        {
+            "capacity_ha_per_yr": [single_unit_capacity_ha_per_yr(q) for q in designs],
+            "npv_replacement_eur": [float(economics.npv_replacement_eur(q)) for q in designs],
+        }
+    )
+    return inputs, outputs
 
 
 guard_params(globals())

@@ -160,3 +160,61 @@ def test_cell_sign_property(ghi, area, alpha, idle):
 def test_bad_input_raises(call, match):
     with pytest.raises(ParameterError, match=match):
         call()
+
+
+def test_summary_equals_the_direct_calls():
+    from ctlib import energy
+
+    s = envelope.summary()
+    stats = envelope.sweep().summary()
+    sites = envelope.site_points()
+    assert s["n_cells"] == stats["cells"] == 3600
+    assert s["npv_pos_rep_pct"] == stats["npv_positive_replacement_pct"]
+    assert s["payback_max_yr"] == stats["payback_max_yr"]
+    assert s["energy_pos_pct"] == stats["energy_positive_pct"]
+    assert s["capacity_ha_per_yr"] == envelope.single_unit_capacity_ha_per_yr()
+    assert s["alpha_fit"] == energy.harvest_alpha().alpha
+    assert s["beauce_surplus_kwh"] == sites.loc["Beauce_FR", "surplus_kwh"]
+    assert s["n_sites_positive"] == int(sites["energy_positive"].sum())
+    assert s["idle_w"] == pytest.approx(envelope.IDLE_POWER_W)
+    assert s["idle_kwh_per_yr"] == envelope.IDLE_KWH_PER_YR == 438.0
+    # the break-even area at the lowest GHI covers exactly its demand
+    demand = envelope.annual_demand_kwh(
+        s["breakeven_lowest_ghi_ha_per_yr"], s["energy_kwh_per_ha"], s["idle_kwh_per_yr"]
+    )
+    harvest = envelope.annual_harvest_kwh(s["ghi_lo_kwh_m2"], s["pv_area_m2"], s["alpha"])
+    assert float(demand) == pytest.approx(float(harvest))
+    assert s["maint_payback_yr"] * s["maint_saving_eur_per_yr"] == pytest.approx(s["delta_eur"])
+
+
+def test_summary_follows_the_choices_and_an_override():
+    ref = envelope.summary()
+    smaller_idle = envelope.summary(idle_kwh_per_yr=envelope.OFF_SEASON_IDLE_KWH_PER_YR)
+    assert smaller_idle["energy_pos_pct"] == ref["alt_idle_energy_pos_pct"]
+    assert smaller_idle["energy_pos_pct"] > ref["energy_pos_pct"]
+    bigger_pv = envelope.summary(params.reference(pv_area_m2=30.0))
+    assert bigger_pv["harvest_hi_kwh_per_yr"] > ref["harvest_hi_kwh_per_yr"]
+    assert bigger_pv["n_cells"] == ref["n_cells"]
+
+
+def test_summary_rejects_bad_input():
+    with pytest.raises(ParameterError, match="wind_kwh_per_yr"):
+        envelope.summary(wind_kwh_per_yr=-1.0)
+    with pytest.raises(ParameterError, match="p"):
+        envelope.summary("reference")
+
+
+def test_site_balance_table_is_sorted_with_units():
+    t = envelope.site_balance_table()
+    assert list(t.columns) == list(envelope.SITE_TABLE_FORMATS)
+    surplus = t["surplus [kWh/yr]"].to_numpy()
+    assert (surplus[:-1] >= surplus[1:]).all()
+    assert len(t) == len(envelope.site_points())
+
+
+def test_off_reference_and_headline():
+    inputs, outputs = envelope.off_reference()
+    assert len(inputs) == len(outputs) == 3
+    q = params.reference(**inputs.iloc[1].to_dict())
+    assert outputs.iloc[1]["capacity_ha_per_yr"] == envelope.single_unit_capacity_ha_per_yr(q)
+    assert set(envelope.HEADLINE.values()) <= set(envelope.summary())

@@ -6,12 +6,14 @@ Owns the ledger rows ``env_*`` and the harvest fit ``site_alpha_fit``.
 from __future__ import annotations
 
 import re
-from functools import cache
 
-from ctlib import energy, envelope
+import pandas as pd
+
+from ctlib import envelope
 from ctlib.audit import (
     ClaimCheck,
     ledger,
+    ledger_tolerance,
     ledger_value,
     part,
     reproduced,
@@ -21,26 +23,10 @@ PREFIXES = ("env_",)
 IDS = ("site_alpha_fit",)
 
 
-@cache
-def _runs() -> dict:
-    sweep = envelope.sweep()
-    cells = sweep.frame()
-    slow = cells.loc[cells["payback_yr"] > envelope.INVESTOR_THRESHOLD_YR, "area_ha_per_yr"]
-    return {
-        "summary": sweep.summary(),
-        "slow_area_max": float(slow.max()) if len(slow) else 0.0,
-        "sites": envelope.site_points(),
-        "alpha": energy.harvest_alpha(),
-    }
-
-
 def claim_checks() -> list[ClaimCheck]:
     """Our value of each claim owned by this chapter."""
-    runs = _runs()
-    s = runs["summary"]
-    sites = runs["sites"]
-    fit = runs["alpha"]
-    lowest, highest = sites["surplus_kwh"].idxmin(), sites["surplus_kwh"].idxmax()
+    s = envelope.summary()
+    lowest, highest = s["lowest_surplus_site"], s["highest_surplus_site"]
     named = re.search(
         r"lowest surplus (\w+), highest (\w+)",
         str(ledger().loc["env_sites_energy_positive", "value"]),
@@ -48,11 +34,11 @@ def claim_checks() -> list[ClaimCheck]:
     return [
         reproduced(
             "env_grid",
-            s["cells"],
+            s["n_cells"],
             note="60 linear GHI values 800-2300 kWh/m2/yr x 60 log areas 1-1000 ha/yr",
             arithmetic=True,
         ),
-        reproduced("env_npv_positive_rep", s["npv_positive_replacement_pct"]),
+        reproduced("env_npv_positive_rep", s["npv_pos_rep_pct"]),
         reproduced(
             "env_payback_max",
             s["payback_max_yr"],
@@ -68,37 +54,37 @@ def claim_checks() -> list[ClaimCheck]:
             parts=[
                 part(
                     "cells within 2 years [%]",
-                    s["payback_within_threshold_pct"],
+                    s["payback_2yr_pct"],
                     low=ledger_value("env_payback_2yr", "paper_low"),
                 ),
                 part(
                     "largest farm beyond 2 years [ha/yr]",
-                    runs["slow_area_max"],
+                    s["slow_area_max_ha_per_yr"],
                     high=ledger_value("env_payback_2yr", "paper_high"),
                 ),
             ],
         ),
         reproduced(
             "env_npv_positive_add",
-            s["npv_positive_additive_pct"],
+            s["npv_pos_add_pct"],
             note="additive frame keeps the diesel-maintenance saving (D-23)",
         ),
         reproduced(
             "env_energy_positive",
-            s["energy_positive_pct"],
+            s["energy_pos_pct"],
             note="PV-only harvest, 438 kWh/yr idle load (D-33)",
         ),
         reproduced(
             "env_worst_cell_npv",
-            s["worst_npv_replacement_eur"],
+            s["worst_npv_eur"],
             note="1 ha/yr; the NPV does not depend on GHI while harvest covers demand",
         ),
         reproduced(
             "env_sites_energy_positive",
-            float(sites["energy_positive"].sum()),
+            float(s["n_sites_positive"]),
             note=f"energy-positive sites at 25 ha/yr (published GHI); lowest surplus "
-            f"{lowest} ({sites.loc[lowest, 'surplus_kwh']:+,.0f} kWh), highest {highest} "
-            f"({sites.loc[highest, 'surplus_kwh']:+,.0f} kWh)",
+            f"{lowest} ({s['lowest_site_surplus_kwh']:+,.0f} kWh), highest {highest} "
+            f"({s['highest_site_surplus_kwh']:+,.0f} kWh)",
             parts=[
                 part(
                     "lowest surplus at the site the paper names", float(named[0] in lowest), low=1
@@ -110,8 +96,32 @@ def claim_checks() -> list[ClaimCheck]:
         ),
         reproduced(
             "site_alpha_fit",
-            fit.alpha,
+            s["alpha_fit"],
             note="median over the six sites of the hourly PV model (ctlib.energy.harvest_alpha, "
             f"D-44); the envelope uses alpha = {envelope.ALPHA}",
         ),
     ]
+
+
+def paper_values() -> dict[str, float]:
+    """The ledger's numbers the chapter quotes: ``alpha_tol``, the tolerance within which the
+    envelope's harvest coefficient must match the energy chapter's fit (D-44). [-]"""
+    return {"alpha_tol": ledger_tolerance("site_alpha_fit")[1]}
+
+
+def comparison_table(s: dict) -> pd.DataFrame:
+    """The chapter's "comparison with the paper" table from its summary
+    (:func:`ctlib.envelope.summary`): quantity, the paper's statement, ours."""
+    rows = [
+        ("cells", "3600", f"{s['n_cells']:.0f}"),
+        ("NPV > 0, replacement frame", "100 %", f"{s['npv_pos_rep_pct']:.0f} %"),
+        ("maximum payback", "3.06 yr", f"{s['payback_max_yr']:.3f} yr"),
+        ("median payback", "1.12 yr", f"{s['payback_median_yr']:.3f} yr"),
+        ("cells within 2 yr", "most", f"{s['payback_2yr_pct']:.1f} %"),
+        ("NPV > 0, additive frame", "≈22 %", f"{s['npv_pos_add_pct']:.2f} %"),
+        ("annually energy-positive cells", "≈85 %", f"{s['energy_pos_pct']:.2f} %"),
+        ("worst-cell NPV", "positive", f"{s['worst_npv_eur']:+,.1f} EUR"),
+        ("sites energy-positive at 25 ha", "all six", f"{s['n_sites_positive']} of 6"),
+        ("harvest coefficient α", "0.169", f"{s['alpha_fit']:.4f} (fit), {s['alpha']} (used)"),
+    ]
+    return pd.DataFrame(rows, columns=["quantity", "paper", "ours"]).set_index("quantity")
