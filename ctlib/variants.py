@@ -33,7 +33,8 @@ from typing import Literal
 import numpy as np
 import pandas as pd
 
-from ctlib import params, screening
+from ctlib import economics, params, screening
+from ctlib.constants import DECARES_PER_HA
 from ctlib.data import read_table
 from ctlib.errors import DataFileError, ParameterError
 from ctlib.params import ReferenceParams
@@ -49,7 +50,9 @@ __all__ = [
     "COMPARED",
     "DRONE_EXTRA_EUR",
     "DRONE_SETUP_SAVING_S",
+    "HEADLINE",
     "OBJECTIVES",
+    "OFF_REFERENCE_BASE",
     "PLUS_CAPEX_MULTIPLIER",
     "PLUS_LOAD_SPLIT",
     "PLUS_MAIN_UNITS",
@@ -68,9 +71,13 @@ __all__ = [
     "drone_alignment",
     "evaluate_variants",
     "non_dominated",
+    "off_reference",
     "plus_itemised_capex_eur",
     "replacement_capex_delta_eur",
+    "shown_table",
     "stacked_params",
+    "status_table",
+    "summary",
     "tension_relief_pct",
     "unidirectional",
 ]
@@ -405,6 +412,180 @@ def tension_relief_pct(load_split: float = PLUS_LOAD_SPLIT) -> float:
     """Per-cable tension relief of two cables sharing the draft, 100 (1 − split). [%]"""
     check_in_range("load_split", load_split, 0.0, 1.0)
     return float(100.0 * (1.0 - load_split))
+
+
+def summary(p: ReferenceParams | None = None) -> dict[str, float | int | str]:
+    """Every number the variants chapter quotes, units in the keys.
+
+    Parameters
+    ----------
+    p : ReferenceParams, optional
+        The scalar base design (default: the reference).
+
+    Returns
+    -------
+    dict
+        *The transforms*: ``load_split_frac``, ``tension_relief_pct``, ``setup_reduction_pct``,
+        ``width_multiplier``, ``capex_multiplier``; the base design's ``draft_n``,
+        ``base_setup_s``, ``base_width_m``, ``eta_effective``, ``eta_one_way``,
+        ``regen_drive_eur``, ``main_unit_eur`` and CableTract+'s ``plus_draft_n``,
+        ``plus_setup_s``, ``plus_width_m``, ``plus_capex_eur`` (2.28 × capex) and
+        ``plus_capex_items_eur`` (itemised). *The comparison* (prefix ``base_``, ``plus_``,
+        ``uni_``): throughput ``*_tp_dec_per_day``, energy ``*_energy_wh_per_decare``, capex
+        ``*_capex_eur``, simple payback ``*_payback_months``, surplus ``*_surplus_w``, implied
+        loaded speed ``*_speed_kmh``; CableTract+'s ratios to the baseline
+        ``plus_tp_ratio``, ``plus_energy_ratio``, ``plus_capex_ratio``, ``plus_payback_ratio``;
+        the unidirectional energy increase ``uni_energy_pct`` and capex saving
+        ``uni_capex_saving_eur``; CableTract+ under the time limit ``plus_tp_min_dec_per_day``
+        and ``plus_tp_min_ratio``; ``n_front`` of ``n_rows`` rows non-dominated. *The
+        replacement frame* at ``farm_area_ha_per_yr``: ``base_delta_capex_eur``,
+        ``plus_delta_capex_eur``, ``npv_base_eur``, ``npv_plus_eur``, ``payback_base_yr``, and
+        one unit's yearly off-grid area ``single_unit_area_ha_per_yr``. *The excluded
+        variants*: ``pulley_tp_pct``, ``drone_tp_pct`` (throughput change), ``pulley_angle_deg``,
+        ``pulley_setup_factor``, ``pulley_extra_eur``, ``drone_saving_s``, ``drone_extra_eur``.
+        The speeds ``speed_ref_kmh``, ``speed_max_kmh`` and the ``sales_margin_pct``.
+    """
+    p = params.reference() if p is None else p
+    _scalar(p)
+    table = compare(p=p)
+    table_min = compare(p=p, throughput_mode="min")
+    modelled = [k for k, v in catalogue().items() if v.transform is not None]
+    table_all = compare(modelled, p=p)
+    base, plus, uni = (table.loc[k] for k in COMPARED)
+    p_plus = cabletract_plus(p)
+    out: dict[str, float | int | str] = {
+        "load_split_frac": PLUS_LOAD_SPLIT,
+        "tension_relief_pct": tension_relief_pct(),
+        "setup_reduction_pct": 100 * PLUS_SETUP_REDUCTION,
+        "width_multiplier": PLUS_WIDTH_MULTIPLIER,
+        "capex_multiplier": PLUS_CAPEX_MULTIPLIER,
+        "plus_draft_n": p_plus.draft_n,
+        "plus_setup_s": p_plus.setup_time_s,
+        "plus_width_m": p_plus.strip_width_m,
+        "base_setup_s": p.setup_time_s,
+        "base_width_m": p.strip_width_m,
+        "draft_n": p.draft_n,
+        "plus_capex_items_eur": plus_itemised_capex_eur(p),
+        "main_unit_eur": p.main_unit_eur,
+        "eta_effective": p.eta_effective,
+        "eta_one_way": p.eta_one_way,
+        "regen_drive_eur": p.regen_drive_eur,
+    }
+    for prefix, row in (("base", base), ("plus", plus), ("uni", uni)):
+        out |= {
+            f"{prefix}_tp_dec_per_day": row["throughput_dec_per_day"],
+            f"{prefix}_energy_wh_per_decare": row["energy_wh_per_decare"],
+            f"{prefix}_capex_eur": row["capex_eur"],
+            f"{prefix}_payback_months": row["simple_payback_months"],
+            f"{prefix}_surplus_w": row["surplus_w"],
+            f"{prefix}_speed_kmh": row["loaded_speed_kmh"],
+        }
+    out |= {
+        "plus_tp_ratio": plus["throughput_dec_per_day_ratio"],
+        "plus_energy_ratio": plus["energy_wh_per_decare_ratio"],
+        "plus_capex_ratio": plus["capex_eur_ratio"],
+        "plus_payback_ratio": plus["simple_payback_months_ratio"],
+        "uni_energy_pct": 100 * (uni["energy_wh_per_decare_ratio"] - 1),
+        "uni_capex_saving_eur": base["capex_eur"] - uni["capex_eur"],
+        "speed_ref_kmh": p.speed_ref_kmh,
+        "speed_max_kmh": p.speed_max_kmh,
+        "plus_tp_min_dec_per_day": table_min.loc["plus", "throughput_dec_per_day"],
+        "plus_tp_min_ratio": table_min.loc["plus", "throughput_dec_per_day_ratio"],
+        "n_front": int(non_dominated(table).sum()),
+        "plus_delta_capex_eur": replacement_capex_delta_eur(plus["capex_eur"], p),
+        "base_delta_capex_eur": replacement_capex_delta_eur(base["capex_eur"], p),
+        "npv_base_eur": float(economics.npv_replacement_eur(p)),
+        "npv_plus_eur": float(economics.npv_replacement_eur(p_plus)),
+        "payback_base_yr": float(economics.discounted_payback_yr(p)),
+        "farm_area_ha_per_yr": p.farm_area_ha_per_yr,
+        "single_unit_area_ha_per_yr": float(base["throughput_dec_per_day"])
+        * p.op_days_per_year
+        / DECARES_PER_HA,
+        "pulley_tp_pct": 100
+        * (table_all.loc["circular_pulley", "throughput_dec_per_day_ratio"] - 1),
+        "drone_tp_pct": 100
+        * (table_all.loc["drone_alignment", "throughput_dec_per_day_ratio"] - 1),
+        "pulley_angle_deg": PULLEY_MAX_ANGLE_DEG,
+        "sales_margin_pct": p.sales_margin_pct,
+        "n_rows": len(table),
+        "pulley_setup_factor": PULLEY_SETUP_FACTOR,
+        "pulley_extra_eur": PULLEY_EXTRA_EUR,
+        "drone_saving_s": DRONE_SETUP_SAVING_S,
+        "drone_extra_eur": DRONE_EXTRA_EUR,
+    }
+    return out
+
+
+#: Headline table of the chapter (the nbval baseline pins it): row name -> summary key.
+HEADLINE = {
+    "base_throughput_dec_per_day": "base_tp_dec_per_day",
+    "plus_throughput_dec_per_day": "plus_tp_dec_per_day",
+    "uni_throughput_dec_per_day": "uni_tp_dec_per_day",
+    "plus_energy_wh_per_decare": "plus_energy_wh_per_decare",
+    "uni_energy_wh_per_decare": "uni_energy_wh_per_decare",
+    "plus_simple_payback_months": "plus_payback_months",
+    "uni_simple_payback_months": "uni_payback_months",
+    "plus_surplus_w": "plus_surplus_w",
+    "uni_surplus_w": "uni_surplus_w",
+    "plus_npv_replacement_eur": "npv_plus_eur",
+}
+
+
+def shown_table(p: ReferenceParams | None = None) -> pd.DataFrame:
+    """tab:variants-numbers as the book shows it: text cells, each variant's ratio to the
+    baseline in brackets, units in the column names; index: the variant names."""
+    table = compare(p=p)
+
+    def with_ratio(column: str, fmt: str) -> list[str]:
+        return [
+            fmt.format(v) if k == "baseline" else f"{fmt.format(v)} ({r:.2f}×)"
+            for k, v, r in zip(table.index, table[column], table[f"{column}_ratio"], strict=True)
+        ]
+
+    return pd.DataFrame(
+        {
+            "throughput [dec/day]": with_ratio("throughput_dec_per_day", "{:.1f}"),
+            "energy [Wh/dec]": with_ratio("energy_wh_per_decare", "{:.0f}"),
+            "capex [EUR]": with_ratio("capex_eur", "{:,.0f}"),
+            "simple payback [months]": with_ratio("simple_payback_months", "{:.1f}"),
+            "surplus [W]": [f"{v:.0f}" for v in table["surplus_w"]],
+        },
+        index=pd.Index(table["name"], name="variant"),
+    )
+
+
+def status_table(p: ReferenceParams | None = None) -> pd.DataFrame:
+    """tab:variants: every variant of the catalogue with its description, status and, where it
+    has a transform, its screening throughput (text, [dec/day]); index: the variant names."""
+    cat = catalogue()
+    table_all = compare([k for k, v in cat.items() if v.transform is not None], p=p)
+    return pd.DataFrame(
+        {
+            "description": [v.description for v in cat.values()],
+            "status": [v.status for v in cat.values()],
+            "screening [dec/day]": [
+                f"{table_all.loc[k, 'throughput_dec_per_day']:.2f}" if k in table_all.index else "–"
+                for k in cat
+            ],
+        },
+        index=pd.Index([v.name for v in cat.values()], name="variant"),
+    )
+
+
+#: Base design of the chapter's off-reference regression table (inputs that differ from the
+#: reference).
+OFF_REFERENCE_BASE = {"span_m": 80.0, "draft_n": 2500.0, "eta_one_way": 0.6}
+
+
+def off_reference() -> tuple[pd.DataFrame, pd.DataFrame]:
+    """The compared variants of :data:`OFF_REFERENCE_BASE`: (inputs, outputs) frames.
+
+    Inputs: the variant keys; outputs: ``throughput_dec_per_day``, ``energy_wh_per_decare``,
+    ``capex_eur``, ``simple_payback_months``, one row per variant.
+    """
+    t = compare(list(COMPARED), params.reference(**OFF_REFERENCE_BASE))
+    columns = ["throughput_dec_per_day", "energy_wh_per_decare", "capex_eur"]
+    return pd.DataFrame({"variant": list(t.index)}), t[[*columns, "simple_payback_months"]]
 
 
 guard_params(globals())

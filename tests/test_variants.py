@@ -206,3 +206,54 @@ def test_unidirectional_energy_ratio_is_the_efficiency_ratio(draft_n, span_m, et
 def test_bad_input_raises(call, match):
     with pytest.raises(ParameterError, match=match):
         call()
+
+
+def test_summary_equals_the_direct_calls():
+    from ctlib import economics
+
+    s = variants.summary()
+    t = variants.compare()
+    assert s["plus_tp_dec_per_day"] == t.loc["plus", "throughput_dec_per_day"]
+    assert s["uni_energy_wh_per_decare"] == t.loc["unidirectional", "energy_wh_per_decare"]
+    assert s["base_payback_months"] == t.loc["baseline", "simple_payback_months"]
+    assert s["plus_capex_eur"] == 81784.0
+    assert s["plus_capex_items_eur"] == variants.plus_itemised_capex_eur()
+    assert s["npv_plus_eur"] == float(
+        economics.npv_replacement_eur(variants.cabletract_plus(params.reference()))
+    )
+    assert s["plus_draft_n"] == pytest.approx(variants.PLUS_LOAD_SPLIT * params.reference().draft_n)
+    assert s["uni_capex_saving_eur"] == pytest.approx(params.reference().regen_drive_eur)
+    assert s["n_front"] == int(variants.non_dominated(t).sum())
+    assert s["n_rows"] == len(variants.COMPARED)
+    minimal = variants.compare(throughput_mode="min")
+    assert s["plus_tp_min_dec_per_day"] == minimal.loc["plus", "throughput_dec_per_day"]
+
+
+def test_summary_follows_an_override():
+    ref = variants.summary()
+    heavy = variants.summary(params.reference(draft_n=2500.0))
+    assert heavy["plus_draft_n"] > ref["plus_draft_n"]
+    assert heavy["base_energy_wh_per_decare"] > ref["base_energy_wh_per_decare"]
+    assert heavy["plus_capex_eur"] == ref["plus_capex_eur"]
+
+
+def test_summary_rejects_bad_input():
+    with pytest.raises(ParameterError):
+        variants.summary(params.reference(draft_n=np.array([1800.0, 2000.0])))
+    with pytest.raises(ParameterError, match="p"):
+        variants.summary("reference")
+
+
+def test_book_tables():
+    shown = variants.shown_table()
+    assert list(shown.index) == [variants.catalogue()[k].name for k in variants.COMPARED]
+    assert shown.iloc[1]["capex [EUR]"].endswith("(2.28×)")
+    status = variants.status_table()
+    assert len(status) == len(variants.catalogue())
+    assert (status["screening [dec/day]"] == "–").sum() == sum(
+        v.transform is None for v in variants.catalogue().values()
+    )
+    inputs, outputs = variants.off_reference()
+    assert list(inputs["variant"]) == list(variants.COMPARED)
+    assert len(outputs) == 3
+    assert set(variants.HEADLINE.values()) <= set(variants.summary())

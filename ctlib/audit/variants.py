@@ -7,11 +7,14 @@ from __future__ import annotations
 
 import math
 
+import pandas as pd
+
 from ctlib import params, variants
 from ctlib.audit import (
     ClaimCheck,
     diverges,
     input_value,
+    ledger_number,
     reproduced,
 )
 
@@ -51,9 +54,7 @@ def claim_checks() -> list[ClaimCheck]:
                     note=note,
                 )
             )
-    base = table.loc["baseline"]
-    plus = table.loc["plus"]
-    uni = table.loc["unidirectional"]
+    s = variants.summary(p)
     checks += [
         input_value(
             "var_plus_params",
@@ -64,7 +65,7 @@ def claim_checks() -> list[ClaimCheck]:
         ),
         reproduced(
             "var_plus_capex_items",
-            variants.plus_itemised_capex_eur(p),
+            s["plus_capex_items_eur"],
             note="itemised 4 Main Units + battery + PV + wind + install; the table uses "
             "round(2.28 x 35 870) = 81 784 (D-22)",
         ),
@@ -78,20 +79,20 @@ def claim_checks() -> list[ClaimCheck]:
         ),
         reproduced(
             "var_uni_energy_increase",
-            100 * (uni["energy_wh_per_decare"] / base["energy_wh_per_decare"] - 1),
+            s["uni_energy_pct"],
         ),
         reproduced(
             "var_uni_capex_saving",
-            base["capex_eur"] - uni["capex_eur"],
+            s["uni_capex_saving_eur"],
         ),
         reproduced(
             "var_plus_delta_capex_replacement",
-            variants.replacement_capex_delta_eur(plus["capex_eur"], p),
+            s["plus_delta_capex_eur"],
             arithmetic=True,
         ),
         diverges(
             "var_base_simple_payback_alt",
-            float(base["simple_payback_months"]),
+            float(s["base_payback_months"]),
             reason="D-05: the table's 121.3 months follows from a 33 % sales margin; 103.7 "
             "matches no consistent formula (it needs a 13.7 % margin)",
             basis="paper_inconsistent",
@@ -99,7 +100,7 @@ def claim_checks() -> list[ClaimCheck]:
         ),
         reproduced(
             "var_single_unit_area",
-            float(base["throughput_dec_per_day"]) * p.op_days_per_year / 10.0,
+            s["single_unit_area_ha_per_yr"],
             note="off-grid throughput over the operating days, in ha/yr",
         ),
         input_value(
@@ -110,3 +111,52 @@ def claim_checks() -> list[ClaimCheck]:
         ),
     ]
     return checks
+
+
+def paper_values() -> dict[str, float]:
+    """The paper's numbers the chapter quotes beside ours, read from the ledger.
+
+    ``paper_plus_tp_ratio`` (CableTract+ throughput over the baseline's) [-], the two baseline
+    paybacks ``paper_payback_alt_months`` (reconciliation paragraph) and
+    ``paper_base_payback_months`` (table) [months], ``paper_plus_energy_wh_per_decare``.
+    """
+    return {
+        "paper_plus_tp_ratio": ledger_number("var_plus_throughput", 1),
+        "paper_payback_alt_months": ledger_number("var_base_simple_payback_alt"),
+        "paper_base_payback_months": ledger_number("var_base_payback"),
+        "paper_plus_energy_wh_per_decare": ledger_number("var_plus_energy"),
+    }
+
+
+def comparison_table(p: params.ReferenceParams | None = None) -> pd.DataFrame:
+    """tab:variants-numbers as the paper prints it beside ours, one row per measure (text,
+    baseline / CableTract+ / unidirectional)."""
+    table = variants.compare(p=p)
+    return pd.DataFrame(
+        {
+            "paper": [
+                "11.6 / 30.2 / 11.5",
+                "889 / 467 / 921",
+                "35 870 / 81 784 / 35 570",
+                "121.3 / 145.3 / 124.6",
+                "249 / 884 / 291",
+            ],
+            "ours": [
+                " / ".join(f"{v:.2f}" for v in table["throughput_dec_per_day"]),
+                " / ".join(f"{v:.1f}" for v in table["energy_wh_per_decare"]),
+                " / ".join(f"{v:,.0f}" for v in table["capex_eur"]),
+                " / ".join(f"{v:.2f}" for v in table["simple_payback_months"]),
+                " / ".join(f"{v:.1f}" for v in table["surplus_w"]),
+            ],
+        },
+        index=pd.Index(
+            [
+                "throughput [dec/day]",
+                "energy [Wh/dec]",
+                "capex [EUR]",
+                "simple payback [months]",
+                "surplus [W]",
+            ],
+            name="baseline / CableTract+ / unidirectional",
+        ),
+    )
