@@ -78,10 +78,10 @@ competitors.shown_table(p)
 #
 # The six bundled rows are the paper's table. The computed CableTract row gives
 # {glue:text}`ct_energy_kwh_per_ha:.3f` kWh/ha, {glue:text}`ct_capex_eur:,.0f` EUR and
-# {glue:text}`ct_payback_yr:.3f` years against the paper's {glue:text}`paper_ct_energy:.2f` kWh/ha,
-# {glue:text}`paper_ct_capex` EUR and {glue:text}`paper_ct_payback:.1f` years, and the diesel
+# {glue:text}`ct_payback_yr:.3f` years against the paper's {glue:text}`paper_ct_energy_kwh_per_ha:.2f` kWh/ha,
+# {glue:text}`paper_ct_capex_eur` EUR and {glue:text}`paper_ct_payback_yr:.1f` years, and the diesel
 # tractor's useful work {glue:text}`diesel_useful_kwh_per_ha:.1f` kWh/ha against its
-# ≈{glue:text}`paper_diesel_useful:.0f`.
+# ≈{glue:text}`paper_diesel_useful_kwh_per_ha:.0f`.
 # Every claim is checked in the {ref}`audit <ch-audit>`.
 
 # %% [markdown]

@@ -197,5 +197,5 @@ def test_paper_values_come_from_the_ledger():
     from ctlib.audit import ledger_value
 
     v = audit_competitors.paper_values()
-    assert v["paper_ct_energy"] == ledger_value("comp_cabletract")
-    assert v["paper_ct_capex"] == "35 870"
+    assert v["paper_ct_energy_kwh_per_ha"] == ledger_value("comp_cabletract")
+    assert v["paper_ct_capex_eur"] == "35 870"

@@ -67,12 +67,12 @@ def claim_checks() -> list[ClaimCheck]:
 def paper_values() -> dict[str, float | str]:
     """The paper's numbers the chapter quotes beside ours, read from the ledger.
 
-    ``paper_ct_energy`` [kWh/ha], ``paper_ct_capex`` (text, thin-space thousands) [EUR],
-    ``paper_ct_payback`` [yr] of the CableTract row, ``paper_diesel_useful`` [kWh/ha].
+    ``paper_ct_energy_kwh_per_ha`` [kWh/ha], ``paper_ct_capex_eur`` (text, thin-space thousands) [EUR],
+    ``paper_ct_payback_yr`` [yr] of the CableTract row, ``paper_diesel_useful_kwh_per_ha`` [kWh/ha].
     """
     return {
-        "paper_ct_energy": ledger_number("comp_cabletract", index=2),
-        "paper_ct_capex": f"{ledger_number('comp_cabletract', index=3):,.0f}".replace(",", " "),
-        "paper_ct_payback": ledger_number("comp_cabletract", index=4),
-        "paper_diesel_useful": ledger_number("comp_diesel_useful"),
+        "paper_ct_energy_kwh_per_ha": ledger_number("comp_cabletract", index=2),
+        "paper_ct_capex_eur": f"{ledger_number('comp_cabletract', index=3):,.0f}".replace(",", " "),
+        "paper_ct_payback_yr": ledger_number("comp_cabletract", index=4),
+        "paper_diesel_useful_kwh_per_ha": ledger_number("comp_diesel_useful"),
     }
