@@ -40,25 +40,36 @@ from ctlib.errors import DataFileError, ParameterError
 from ctlib.params import ReferenceParams
 from ctlib.rng import generator
 from ctlib.screening import ScreeningResult
+from ctlib.validation import guard_params
 
 __all__ = [
     "DRAFT_BIN_EDGES_N",
+    "HEADLINE",
     "MC_SAMPLES",
+    "MC_SAMPLES_LARGE",
     "MC_SEED",
     "PROBLEM_FILES",
+    "PROBLEM_TABLE_FORMATS",
     "SOBOL_BASE_SAMPLES",
+    "SOBOL_CONF_LEVEL",
+    "SOBOL_RESAMPLES",
     "SOBOL_SEED",
     "TARGETS",
     "MonteCarloResult",
     "SobolResult",
     "Target",
     "UncertainProblem",
+    "UncertaintyStudy",
     "binned_percentiles",
     "convergence",
     "monte_carlo",
+    "off_reference",
     "percentiles",
     "problem",
+    "problem_table",
     "sobol_analysis",
+    "study",
+    "summary",
 ]
 
 Seed = int | np.random.Generator
@@ -70,6 +81,12 @@ MC_SEED = 20260407
 SOBOL_SEED = 20260407
 #: Monte Carlo sample size of the paper (sec:mc).
 MC_SAMPLES = 1000
+#: The doubled sample of the convergence check (same seed). [-]
+MC_SAMPLES_LARGE = 2 * MC_SAMPLES
+#: Confidence level of the bootstrap intervals of the Sobol indices. [-]
+SOBOL_CONF_LEVEL = 0.95
+#: Bootstrap resamples of the Sobol confidence intervals.
+SOBOL_RESAMPLES = 100
 #: Saltelli base sample N; with second order on a pass costs N (2 D + 2) evaluations.
 SOBOL_BASE_SAMPLES = 256
 #: Draft bins of fig:f15: ten equal bins over the sampled draft range. [N]
@@ -437,7 +454,7 @@ def monte_carlo(
 def convergence(
     prob: UncertainProblem | Literal["A", "B"] = "A",
     n: int = MC_SAMPLES,
-    n_large: int = 2 * MC_SAMPLES,
+    n_large: int = MC_SAMPLES_LARGE,
     seed: int = MC_SEED,
     key: str = "throughput",
     q: Sequence[float] = (10, 50, 90),
@@ -510,8 +527,8 @@ def sobol_analysis(
     seed: Seed = SOBOL_SEED,
     *,
     targets: Iterable[str] = tuple(TARGETS),
-    num_resamples: int = 100,
-    conf_level: float = 0.95,
+    num_resamples: int = SOBOL_RESAMPLES,
+    conf_level: float = SOBOL_CONF_LEVEL,
     base: ReferenceParams | None = None,
     throughput_mode: Literal["energy", "min"] = "energy",
 ) -> SobolResult:
@@ -578,3 +595,282 @@ def sobol_analysis(
             index=pd.Index(pr.names, name="parameter"),
         )
     return SobolResult(pr, x, res, indices, n_base, seed)
+
+
+def _position(p: ReferenceParams, pr: UncertainProblem) -> dict[str, float]:
+    """Where each sampled field of ``p`` lies in its band, 0 = lower, 1 = upper bound."""
+    return {
+        n: (getattr(p, n) - lo) / (hi - lo)
+        for n, lo, hi in zip(pr.names, pr.lower, pr.upper, strict=True)
+        if hasattr(p, n)
+    }
+
+
+@dataclass(frozen=True, eq=False)
+class UncertaintyStudy:
+    """The runs of the uncertainty chapter for one base design (build it with :func:`study`).
+
+    ``mc`` and ``sobol`` are on the chosen problem, ``sobol_b`` on problem B (throughput and
+    energy only); ``conv`` is the n = 1000 / 2000 convergence table, None when the base design
+    is not the reference (the convergence check is run at the reference only).
+    """
+
+    params: ReferenceParams
+    problem: UncertainProblem
+    problem_b: UncertainProblem
+    mc: MonteCarloResult
+    conv: pd.DataFrame | None
+    sobol: SobolResult
+    sobol_b: SobolResult
+
+    @property
+    def labels(self) -> dict[str, str]:
+        """Readable label of every parameter of both problems, keyed by name."""
+        return self.problem.labels | self.problem_b.labels
+
+    @property
+    def envelope(self) -> pd.DataFrame:
+        """Per-bin P10/P50/P90 of the throughput against the draft (fig:f15)."""
+        return self.mc.envelope()
+
+    @property
+    def reference_decares_per_day(self) -> float:
+        """Throughput of the deterministic base design (the star of fig:f15). [dec/day]"""
+        return float(screening.evaluate(self.params).decares_per_day)
+
+    def position(self) -> dict[str, float]:
+        """Where the base design sits inside each sampled band, 0 = lower and 1 = upper bound."""
+        return _position(self.params, self.problem)
+
+    def summary(self) -> dict[str, float | int | str]:
+        """Every number the uncertainty chapter quotes, units in the keys.
+
+        Returns
+        -------
+        dict
+            *The problems*: ``n_params``, ``n_params_b``, the range ``b_eta_lo``/``b_eta_hi``
+            of the product of problem B's six components [-], ``regen_credit_factor`` [-].
+            *Monte Carlo*: ``n_mc``, ``mc_seed``, ``n_mc_large``; percentiles
+            ``mc_p10_dec_per_day``/``mc_p50_dec_per_day``/``mc_p90_dec_per_day`` and at the
+            doubled sample ``mc_p10_2000_dec_per_day`` ... with their shifts
+            ``shift_p10_pct``/``shift_p50_pct``/``shift_p90_pct`` [%] (NaN off the reference);
+            the bin width ``draft_bin_n`` [N], the medians of the first two bins
+            ``bin1_p50_dec_per_day``/``bin2_p50_dec_per_day``, the P50 line at the base draft
+            ``p50_at_ref_dec_per_day``, the base design's ``ref_draft_n`` [N] and
+            ``ref_tp_dec_per_day`` and how far it lies below that line ``ref_below_p50_pct``;
+            every input at mid-band ``centre_tp_dec_per_day`` and with the base draft
+            ``centre_tp_ref_draft_dec_per_day``; the base design's position in four bands
+            ``pos_width_pct``, ``pos_pv_area_pct``, ``pos_irradiance_pct``, ``pos_shape_pct``
+            [%]; the samples above the speed limit ``speed_exceeded_pct`` (with
+            ``speed_max_kmh``) and with the window exhausted ``window_exhausted_pct`` [%].
+            *Sobol*: ``n_base``, ``n_sobol`` (evaluations), ``n_sobol_targets``, ``sobol_seed``,
+            ``sobol_conf_pct`` [%], ``sobol_resamples``; on throughput the leading parameter
+            ``top_param`` (name) and ``top_name`` (label) with its ``top_st`` [-], the top five
+            ``top5_params`` (names, comma-separated) and ``top5_names`` (labels), their ST range
+            ``top5_st_min``/``top5_st_max``, their share of the summed S1 ``top5_share_pct`` and
+            of the variance ``top5_s1_total_pct`` [%], ``sum_s1``; the other targets'
+            ``energy_top4``, ``payback_top`` with ``payback_top_st``, ``surplus_top2``,
+            ``surplus_sum_s1``; problem B's ``b_top5_names`` and the largest component index
+            ``b_comp_st_tp_max``/``b_comp_st_energy_max`` [-].
+        """
+        p, pr, pr_b, mc, conv = self.params, self.problem, self.problem_b, self.mc, self.conv
+        sobol, sobol_b, labels = self.sobol, self.sobol_b, self.labels
+        env = self.envelope
+        ref_tp = self.reference_decares_per_day
+        q10, q50, q90 = mc.percentiles("throughput")
+        p50_at_ref = float(np.interp(p.draft_n, env["center"], env["p50"]))
+        ranked = sobol.ranked("throughput")
+        top5 = ranked.iloc[:5]
+        comp = pr_b.components
+        position = self.position()
+        mid = 0.5 * (pr.lower + pr.upper)
+        mid_at_ref_draft = mid.copy()
+        if "draft_n" in pr.names:
+            mid_at_ref_draft[pr.names.index("draft_n")] = p.draft_n
+        centre = pr.evaluate(np.vstack([mid, mid_at_ref_draft]), base=p)
+        table_b = pr_b.table.set_index("name")
+
+        def conv_at(row: str, column: str) -> float:
+            return np.nan if conv is None else conv.loc[row, column]
+
+        return {
+            "n_params": pr.num_vars,
+            "n_params_b": pr_b.num_vars,
+            "n_mc": mc.n,
+            "mc_seed": MC_SEED,
+            "mc_p10_dec_per_day": q10,
+            "mc_p50_dec_per_day": q50,
+            "mc_p90_dec_per_day": q90,
+            "mc_p10_2000_dec_per_day": conv_at("P10", "n_large"),
+            "mc_p50_2000_dec_per_day": conv_at("P50", "n_large"),
+            "mc_p90_2000_dec_per_day": conv_at("P90", "n_large"),
+            "shift_p10_pct": conv_at("P10", "shift_pct"),
+            "shift_p50_pct": conv_at("P50", "shift_pct"),
+            "shift_p90_pct": conv_at("P90", "shift_pct"),
+            "bin1_p50_dec_per_day": env.loc[0, "p50"],
+            "bin2_p50_dec_per_day": env.loc[1, "p50"],
+            "p50_at_ref_dec_per_day": p50_at_ref,
+            "ref_draft_n": p.draft_n,
+            "ref_tp_dec_per_day": ref_tp,
+            "ref_below_p50_pct": 100 * (1 - ref_tp / p50_at_ref),
+            "centre_tp_dec_per_day": centre.decares_per_day[0],
+            "centre_tp_ref_draft_dec_per_day": centre.decares_per_day[1],
+            "pos_width_pct": 100 * position.get("strip_width_m", np.nan),
+            "pos_pv_area_pct": 100 * position.get("pv_area_m2", np.nan),
+            "pos_irradiance_pct": 100 * position.get("pv_specific_w_m2", np.nan),
+            "pos_shape_pct": 100 * position.get("shape_efficiency", np.nan),
+            "speed_exceeded_pct": 100 * mc.speed_exceeded_fraction(),
+            "window_exhausted_pct": 100 * mc.window_exhausted_fraction(),
+            "speed_max_kmh": p.speed_max_kmh,
+            "n_base": sobol.n_base,
+            "n_sobol": sobol.n_evaluations,
+            "n_sobol_targets": len(sobol.indices),
+            "sobol_seed": SOBOL_SEED,
+            "top_param": ranked.index[0],
+            "top_name": labels[ranked.index[0]],
+            "top_st": ranked["ST"].iloc[0],
+            "top5_params": ",".join(top5.index),
+            "top5_st_min": top5["ST"].min(),
+            "top5_st_max": top5["ST"].max(),
+            "top5_share_pct": 100 * sobol.top_share("throughput", 5),
+            "sum_s1": ranked["S1"].sum(),
+            "top5_s1_total_pct": 100 * top5["S1"].sum(),
+            "top5_names": ", ".join(labels[n] for n in top5.index),
+            "energy_top4": ", ".join(labels[n] for n in sobol.ranked("energy").index[:4]),
+            "payback_top": labels[sobol.ranked("payback").index[0]],
+            "payback_top_st": sobol.ranked("payback")["ST"].iloc[0],
+            "surplus_top2": " and ".join(labels[n] for n in sobol.ranked("surplus").index[:2]),
+            "surplus_sum_s1": sobol.indices["surplus"]["S1"].sum(),
+            "b_top5_names": ", ".join(labels[n] for n in sobol_b.ranked("throughput").index[:5]),
+            "b_comp_st_tp_max": sobol_b.indices["throughput"].loc[comp, "ST"].max(),
+            "b_comp_st_energy_max": sobol_b.indices["energy"].loc[comp, "ST"].max(),
+            "b_eta_lo": float(np.prod(table_b.loc[comp, "lower"])),
+            "b_eta_hi": float(np.prod(table_b.loc[comp, "upper"])),
+            "regen_credit_factor": p.regen_credit_factor,
+            "n_mc_large": MC_SAMPLES_LARGE,
+            "draft_bin_n": float(np.diff(DRAFT_BIN_EDGES_N)[0]),
+            "sobol_conf_pct": 100 * SOBOL_CONF_LEVEL,
+            "sobol_resamples": SOBOL_RESAMPLES,
+        }
+
+
+def study(
+    p: ReferenceParams | None = None, sobol_problem: Literal["A", "B"] = "A"
+) -> UncertaintyStudy:
+    """Run the uncertainty chapter: Monte Carlo, convergence, Sobol on a problem and on B.
+
+    Parameters
+    ----------
+    p : ReferenceParams, optional
+        Base design: the values of the unsampled parameters (default: the reference).
+    sobol_problem : {"A", "B"}
+        The problem of the Monte Carlo and of the main Sobol pass (decision D-32).
+
+    Returns
+    -------
+    UncertaintyStudy
+        The runs at the spec's sample sizes and seeds (about 10 s on the reference machine).
+    """
+    p = params.reference() if p is None else p
+    pr = problem(sobol_problem)
+    pr_b = problem("B")
+    return UncertaintyStudy(
+        params=p,
+        problem=pr,
+        problem_b=pr_b,
+        mc=monte_carlo(pr, base=p),
+        conv=convergence(pr) if not p.overrides() else None,
+        sobol=sobol_analysis(pr, base=p),
+        sobol_b=sobol_analysis(pr_b, base=p, targets=("throughput", "energy")),
+    )
+
+
+@cache
+def _reference_summary(sobol_problem: str) -> dict[str, float | int | str]:
+    return study(None, sobol_problem).summary()  # type: ignore[arg-type]
+
+
+def summary(
+    p: ReferenceParams | None = None, sobol_problem: Literal["A", "B"] = "A"
+) -> dict[str, float | int | str]:
+    """Every number the uncertainty chapter quotes (:meth:`UncertaintyStudy.summary`).
+
+    The reference's summary (``p`` None) is computed once per process: its Sobol passes take
+    about 10 s.
+
+    Parameters
+    ----------
+    p : ReferenceParams, optional
+        Base design (default: the reference).
+    sobol_problem : {"A", "B"}
+        The problem of the Monte Carlo and of the main Sobol pass.
+
+    Returns
+    -------
+    dict
+        Keys with units, see :meth:`UncertaintyStudy.summary`.
+    """
+    if sobol_problem not in PROBLEM_FILES:
+        raise ParameterError(
+            f"sobol_problem: got {sobol_problem!r}; allowed values are {sorted(PROBLEM_FILES)}"
+        )
+    if p is None:
+        return dict(_reference_summary(sobol_problem))
+    return study(p, sobol_problem).summary()
+
+
+#: Headline table of the chapter (the nbval baseline pins it): row name -> summary key.
+HEADLINE = {
+    "mc_p10_dec_per_day": "mc_p10_dec_per_day",
+    "mc_p50_dec_per_day": "mc_p50_dec_per_day",
+    "mc_p90_dec_per_day": "mc_p90_dec_per_day",
+    "mc_p50_at_ref_draft": "p50_at_ref_dec_per_day",
+    "speed_exceeded_pct": "speed_exceeded_pct",
+    "sobol_evaluations": "n_sobol",
+    "throughput_max_st": "top_st",
+    "throughput_top5_share_pct": "top5_share_pct",
+    "problem_b_max_component_st": "b_comp_st_tp_max",
+}
+
+#: Display format of the numeric columns of :func:`problem_table`.
+PROBLEM_TABLE_FORMATS = {"lower": "{:g}", "upper": "{:g}", "reference": "{:g}"}
+
+
+def problem_table(p: ReferenceParams | None = None, key: Literal["A", "B"] = "A") -> pd.DataFrame:
+    """The uncertainty problem as the chapter shows it, with the base design's place in it.
+
+    Returns
+    -------
+    DataFrame
+        Index: parameter name; columns ``label``, ``lower``, ``upper``, ``unit``,
+        ``reference`` (the base design's value, NaN for a drivetrain component) and
+        ``reference at`` (its position in the band as text, 0 % = lower bound).
+    """
+    p = params.reference() if p is None else p
+    pr = problem(key)
+    position = _position(p, pr)
+    table = pr.table[["name", "label", "lower", "upper", "unit", "source"]].copy()
+    table["reference"] = [getattr(p, n) if hasattr(p, n) else np.nan for n in table["name"]]
+    table["reference at"] = [
+        f"{100 * position[n]:.0f} %" if n in position else "–" for n in table["name"]
+    ]
+    return table.set_index("name")[["label", "lower", "upper", "unit", "reference", "reference at"]]
+
+
+def off_reference() -> tuple[pd.DataFrame, pd.DataFrame]:
+    """The screening model at the corners and the centre of problem A's box.
+
+    Returns
+    -------
+    (DataFrame, DataFrame)
+        Inputs (``corner``: lower, upper, mid) and outputs (``energy_wh_per_decare``,
+        ``decares_per_day_offgrid``, ``simple_payback_months``), one row per corner.
+    """
+    pr = problem("A")
+    x = np.vstack([pr.lower, pr.upper, 0.5 * (pr.lower + pr.upper)])
+    out = pr.evaluate(x).to_frame()
+    columns = ["energy_wh_per_decare", "decares_per_day_offgrid", "simple_payback_months"]
+    return pd.DataFrame({"corner": ["lower", "upper", "mid"]}), out[columns]
+
+
+guard_params(globals())

@@ -134,7 +134,7 @@ def test_mc_envelope_and_reference_star(mc):
     assert len(env) == 10 and env["count"].sum() == 1000
     assert env.loc[0, "p50"] == pytest.approx(13.90, abs=0.01)
     assert env.loc[1, "p50"] == pytest.approx(13.46, abs=0.01)
-    p50_ref = audit_uq.p50_at_reference_draft()
+    p50_ref = uncertainty.summary()["p50_at_ref_dec_per_day"]
     assert p50_ref == pytest.approx(13.7, rel=0.05)
     star = float(screening.evaluate(params.reference()).decares_per_day)
     assert star == pytest.approx(11.5, rel=0.03)
@@ -344,3 +344,74 @@ def test_mc_base_sets_the_unsampled_parameters():
     assert strict.params.speed_max_kmh == 1.0
     assert strict.speed_exceeded_fraction() > loose.speed_exceeded_fraction()
     assert np.array_equal(strict.target("throughput"), loose.target("throughput"))
+
+
+# --- the chapter's summary -------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def summary_a():
+    return uncertainty.summary()
+
+
+def test_summary_equals_the_direct_calls(summary_a, mc, sobol_a, sobol_b):
+    s = summary_a
+    np.testing.assert_array_equal(
+        [s["mc_p10_dec_per_day"], s["mc_p50_dec_per_day"], s["mc_p90_dec_per_day"]],
+        mc.percentiles("throughput"),
+    )
+    conv = uncertainty.convergence()
+    assert s["shift_p50_pct"] == conv.loc["P50", "shift_pct"]
+    assert s["mc_p90_2000_dec_per_day"] == conv.loc["P90", "n_large"]
+    assert s["n_mc"] == uncertainty.MC_SAMPLES and s["n_mc_large"] == 2 * uncertainty.MC_SAMPLES
+    assert s["n_sobol"] == sobol_a.n_evaluations == 10752
+    ranked = sobol_a.ranked("throughput")
+    assert s["top_param"] == ranked.index[0]
+    assert s["top_st"] == ranked["ST"].iloc[0]
+    assert s["top5_params"].split(",") == list(ranked.index[:5])
+    assert s["top5_share_pct"] == 100 * sobol_a.top_share("throughput", 5)
+    comp = uncertainty.problem("B").components
+    assert s["b_comp_st_tp_max"] == sobol_b.indices["throughput"].loc[comp, "ST"].max()
+    ref = float(screening.evaluate(params.reference()).decares_per_day)
+    assert s["ref_tp_dec_per_day"] == ref
+    assert s["ref_below_p50_pct"] == pytest.approx(100 * (1 - ref / s["p50_at_ref_dec_per_day"]))
+    assert s["sobol_conf_pct"] == pytest.approx(100 * uncertainty.SOBOL_CONF_LEVEL)
+    assert s["draft_bin_n"] == pytest.approx(300.0)
+    # the reference's summary is computed once and handed out as a copy
+    s["n_mc"] = -1
+    assert uncertainty.summary()["n_mc"] == uncertainty.MC_SAMPLES
+
+
+def test_summary_follows_an_override(summary_a):
+    moved = uncertainty.summary(params.reference(solar_hours_h=8.0))
+    assert moved["ref_tp_dec_per_day"] != summary_a["ref_tp_dec_per_day"]
+    # solar hours are sampled: the Monte Carlo does not see the base value ...
+    assert moved["mc_p50_dec_per_day"] == summary_a["mc_p50_dec_per_day"]
+    # ... and the convergence check runs at the reference only
+    assert np.isnan(moved["shift_p50_pct"])
+
+
+def test_summary_rejects_bad_input():
+    with pytest.raises(ParameterError, match="sobol_problem"):
+        uncertainty.summary(sobol_problem="C")
+    with pytest.raises(ParameterError, match="p"):
+        uncertainty.summary("reference")
+
+
+def test_problem_table_places_the_reference():
+    t = uncertainty.problem_table()
+    p = params.reference()
+    row = t.loc["draft_n"]
+    assert row["reference"] == p.draft_n
+    frac = (p.draft_n - row["lower"]) / (row["upper"] - row["lower"])
+    assert row["reference at"] == f"{100 * frac:.0f} %"
+    b = uncertainty.problem_table(key="B")
+    assert (b.loc[uncertainty.problem("B").components, "reference at"] == "–").all()
+
+
+def test_off_reference_corners_and_headline(summary_a):
+    inputs, outputs = uncertainty.off_reference()
+    assert list(inputs["corner"]) == ["lower", "upper", "mid"]
+    # every input at its lower bound is the least productive corner
+    assert outputs["decares_per_day_offgrid"].iloc[0] < outputs["decares_per_day_offgrid"].iloc[1]
+    assert set(uncertainty.HEADLINE.values()) <= set(summary_a)
