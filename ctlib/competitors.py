@@ -230,8 +230,11 @@ HEADLINE = {
 
 
 def shown_table(p: ReferenceParams | None = None) -> pd.DataFrame:
-    """tab:competitor as the book shows it: text cells at the paper's precision, units in the
-    column names (the CableTract row's power and energy carry more digits)."""
+    """tab:competitor as the book shows it, units in the column names.
+
+    Text cells at the paper's precision; the CableTract row's power and energy carry more
+    digits.
+    """
     t = table(p)
 
     def number(column: str, digits: str) -> list[str]:

@@ -571,8 +571,11 @@ OFF_REFERENCE_DESIGNS = {
 
 
 def off_reference() -> tuple[pd.DataFrame, pd.DataFrame]:
-    """One unit's capacity [ha/yr] and the replacement NPV [EUR] at
-    :data:`OFF_REFERENCE_DESIGNS`: (inputs, outputs) frames, one row per design."""
+    """One unit's capacity and the replacement NPV at :data:`OFF_REFERENCE_DESIGNS`.
+
+    Returns (inputs, outputs) frames, one row per design: ``capacity_ha_per_yr`` [ha/yr] and
+    ``npv_replacement_eur`` [EUR].
+    """
     inputs = pd.DataFrame({k: list(v) for k, v in OFF_REFERENCE_DESIGNS.items()})
     designs = [params.reference(**row) for row in inputs.to_dict("records")]
     outputs = pd.DataFrame(

@@ -635,7 +635,7 @@ class UncertaintyStudy:
 
     @property
     def reference_decares_per_day(self) -> float:
-        """Throughput of the deterministic base design (the star of fig:f15). [dec/day]"""
+        """Throughput of the deterministic base design, the star of fig:f15 [dec/day]."""
         return float(screening.evaluate(self.params).decares_per_day)
 
     def position(self) -> dict[str, float]:

@@ -159,12 +159,13 @@ def cabletract_plus(
 
 
 def unidirectional(p: ReferenceParams) -> ReferenceParams:
-    """The baseline with a one-way drive (sec:variant-norering): the single input
-    ``regen_drive_fitted = 0``, so that the derived ``eta_effective`` becomes ``eta_one_way`` and
-    the derived capex loses the four-quadrant drive premium ``regen_drive_eur``.
+    """The baseline with a one-way drive (sec:variant-norering).
 
-    A parameter set whose capex or efficiency is pinned keeps the old book-keeping: the pinned
-    value is moved by the same amount."""
+    The single input ``regen_drive_fitted = 0``, so that the derived ``eta_effective`` becomes
+    ``eta_one_way`` and the derived capex loses the four-quadrant drive premium
+    ``regen_drive_eur``. A parameter set whose capex or efficiency is pinned keeps the old
+    book-keeping: the pinned value is moved by the same amount.
+    """
     q = p.replace(regen_drive_fitted=0)
     if "capex_eur" in p.pinned:
         q = q.replace(capex_eur=p.capex_eur - p.regen_drive_eur)
@@ -532,8 +533,10 @@ HEADLINE = {
 
 
 def shown_table(p: ReferenceParams | None = None) -> pd.DataFrame:
-    """tab:variants-numbers as the book shows it: text cells, each variant's ratio to the
-    baseline in brackets, units in the column names; index: the variant names."""
+    """tab:variants-numbers as the book shows it, units in the column names.
+
+    Text cells, each variant's ratio to the baseline in brackets; index: the variant names.
+    """
     table = compare(p=p)
 
     def with_ratio(column: str, fmt: str) -> list[str]:
@@ -555,8 +558,11 @@ def shown_table(p: ReferenceParams | None = None) -> pd.DataFrame:
 
 
 def status_table(p: ReferenceParams | None = None) -> pd.DataFrame:
-    """tab:variants: every variant of the catalogue with its description, status and, where it
-    has a transform, its screening throughput (text, [dec/day]); index: the variant names."""
+    """tab:variants: every variant of the catalogue with its description and status.
+
+    Where a variant has a transform, its screening throughput (text) [dec/day]; index: the
+    variant names.
+    """
     cat = catalogue()
     table_all = compare([k for k, v in cat.items() if v.transform is not None], p=p)
     return pd.DataFrame(

@@ -104,14 +104,20 @@ def claim_checks() -> list[ClaimCheck]:
 
 
 def paper_values() -> dict[str, float]:
-    """The ledger's numbers the chapter quotes: ``alpha_tol``, the tolerance within which the
-    envelope's harvest coefficient must match the energy chapter's fit (D-44). [-]"""
+    """The ledger's numbers the chapter quotes.
+
+    ``alpha_tol``: the tolerance within which the envelope's harvest coefficient must match
+    the energy chapter's fit (D-44) [-].
+    """
     return {"alpha_tol": ledger_tolerance("site_alpha_fit")[1]}
 
 
 def comparison_table(s: dict) -> pd.DataFrame:
-    """The chapter's "comparison with the paper" table from its summary
-    (:func:`ctlib.envelope.summary`): quantity, the paper's statement, ours."""
+    """The chapter's "comparison with the paper" table.
+
+    Built from the chapter's summary (:func:`ctlib.envelope.summary`): quantity, the paper's
+    statement, ours.
+    """
     rows = [
         ("cells", "3600", f"{s['n_cells']:.0f}"),
         ("NPV > 0, replacement frame", "100 %", f"{s['npv_pos_rep_pct']:.0f} %"),

@@ -158,8 +158,11 @@ def paper_values() -> dict[str, float | str]:
 
 
 def comparison_table(s: dict) -> pd.DataFrame:
-    """The chapter's "comparison with the paper" table from its summary
-    (:func:`ctlib.uncertainty.summary`): quantity, the paper's statement, ours."""
+    """The chapter's "comparison with the paper" table.
+
+    Built from the chapter's summary (:func:`ctlib.uncertainty.summary`): quantity, the
+    paper's statement, ours.
+    """
     shifts = (
         "–"
         if math.isnan(s["shift_p50_pct"])

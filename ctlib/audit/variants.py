@@ -129,8 +129,10 @@ def paper_values() -> dict[str, float]:
 
 
 def comparison_table(p: params.ReferenceParams | None = None) -> pd.DataFrame:
-    """tab:variants-numbers as the paper prints it beside ours, one row per measure (text,
-    baseline / CableTract+ / unidirectional)."""
+    """tab:variants-numbers as the paper prints it beside ours, one row per measure.
+
+    Each cell is text: baseline / CableTract+ / unidirectional.
+    """
     table = variants.compare(p=p)
     return pd.DataFrame(
         {
