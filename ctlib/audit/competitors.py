@@ -11,6 +11,7 @@ from ctlib import competitors
 from ctlib.audit import (
     ClaimCheck,
     input_value,
+    ledger_number,
     reproduced,
 )
 
@@ -61,3 +62,17 @@ def claim_checks() -> list[ClaimCheck]:
         )
     )
     return checks
+
+
+def paper_values() -> dict[str, float | str]:
+    """The paper's numbers the chapter quotes beside ours, read from the ledger.
+
+    ``paper_ct_energy_kwh_per_ha`` [kWh/ha], ``paper_ct_capex_eur`` (text, thin-space thousands) [EUR],
+    ``paper_ct_payback_yr`` [yr] of the CableTract row, ``paper_diesel_useful_kwh_per_ha`` [kWh/ha].
+    """
+    return {
+        "paper_ct_energy_kwh_per_ha": ledger_number("comp_cabletract", index=2),
+        "paper_ct_capex_eur": f"{ledger_number('comp_cabletract', index=3):,.0f}".replace(",", " "),
+        "paper_ct_payback_yr": ledger_number("comp_cabletract", index=4),
+        "paper_diesel_useful_kwh_per_ha": ledger_number("comp_diesel_useful"),
+    }
