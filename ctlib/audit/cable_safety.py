@@ -1,56 +1,82 @@
 """Audit of the cable safety and durability chapter (S2, paper sec:v-s2).
 
-Owns the ledger rows ``s2_*``.
+Owns the ledger rows ``s2_*``. A pure consumer: our values are the keys of
+``ctlib.verification.s2_cable.run().summary()`` (the numbers the chapter glues), the paper's
+come from the ledger.
 """
 
 from __future__ import annotations
 
 import numpy as np
+import pandas as pd
 
 from ctlib.audit import (
     ClaimCheck,
     diverges,
     input_value,
+    ledger_number,
     ledger_value,
     not_checkable,
     part,
     reproduced,
 )
-from ctlib.physics.cables import DESIGN_CABLE, cable
-from ctlib.verification.s2_cable import model as cs
+from ctlib.verification import s2_cable
 
 PREFIXES = ("s2_",)
 
-_STEEL = "steel_6x19_iwrc_8mm"
+
+def paper_values(result: s2_cable.Result) -> dict[str, float]:
+    """The paper's numbers the chapter quotes, from the ledger, and the tension at which our
+    galloping band would reach the paper's lower bound (units in the keys)."""
+    gal_lo = ledger_number("s2_galloping")  # paper sec:v-s2, lower end of its band [m/s]
+    return {
+        "paper_gal_lo_m_s": gal_lo,
+        "paper_wave_err_pct": ledger_number("s2_wave_check"),
+        "t_paper_lo_kn": result.galloping_tension_n(gal_lo) / 1e3,
+    }
 
 
-def claim_checks() -> list[ClaimCheck]:
-    """Our value of each claim owned by this chapter."""
-    snap = cs.snap_back_table()
-    wave = cs.wave_check()
-    design = cable(DESIGN_CABLE)
-    repl = cs.replacement_table()
-    life = float(repl.loc[DESIGN_CABLE, "fatigue_life_yr"])
-    lo, hi = cs.galloping_band()
-    winds = cs.site_month_winds()["wind_m_s"]
-    modes = np.asarray(cs.viv_modes(winds.to_numpy()))
+def claim_table(claims: list[ClaimCheck]) -> pd.DataFrame:
+    """The chapter's table of its claims: ours, the paper's, status and note."""
+    return pd.DataFrame(
+        {
+            "ours": ["" if c.ours is None else f"{c.ours:.4g}" for c in claims],
+            "paper": ["" if c.paper is None else f"{c.paper:.4g}" for c in claims],
+            "status": [c.status for c in claims],
+            "note": [c.note for c in claims],
+        },
+        index=pd.Index([c.claim_id for c in claims], name="claim"),
+    )
+
+
+def claim_checks(result: s2_cable.Result | None = None) -> list[ClaimCheck]:
+    """Our value of each claim owned by this chapter, from the S2 study at the reference.
+
+    Parameters
+    ----------
+    result : ctlib.verification.s2_cable.Result, optional
+        A reference run of the study (the chapter passes its own); default: run it.
+    """
+    s = (s2_cable.run() if result is None else result).summary()
+    life = s["life_dy_yr"]
+    lo, hi = s["gal_lo_m_s"], s["gal_hi_m_s"]
     return [
         reproduced(
             "s2_snap_dyneema",
-            float(snap.loc[DESIGN_CABLE, "velocity_m_s"]),
+            s["v_dy_m_s"],
             note="at the rated working load 12 kN (20 % MBL; decision D-41)",
         ),
         reproduced(
             "s2_snap_steel",
-            float(snap.loc[_STEEL, "velocity_m_s"]),
+            s["v_st_m_s"],
             note="at the rated working load 6.48 kN (20 % MBL; decision D-41)",
         ),
         reproduced(
             "s2_wave_check",
-            wave.error_pct,
+            s["wave_err_pct"],
             note=(
                 f"leapfrog, Courant 0.5, dx 0.05 m, Gaussian width 1 m, 20 m at 1800 N: "
-                f"{wave.measured_m_s:.2f} vs {wave.analytic_m_s:.2f} m/s"
+                f"{s['wave_meas_m_s']:.2f} vs {s['wave_c_m_s']:.2f} m/s"
             ),
         ),
         reproduced(
@@ -63,24 +89,24 @@ def claim_checks() -> list[ClaimCheck]:
         ),
         reproduced(
             "s2_working_fraction",
-            100 * cs.FATIGUE_LOAD_N / design.mbl_n,
+            s["fat_load_pct"],
             note="3 kN, top of the 1.8-3 kN operating band; the reference draft 1.8 kN is 3 %",
             arithmetic=True,
         ),
         input_value(
             "s2_replacement",
-            float(repl.loc[DESIGN_CABLE, "interval_yr"]),
+            s["interval_dy_yr"],
             note=(
                 "input (UV/abrasion interval); governing mechanism computed: "
-                f"{repl.loc[DESIGN_CABLE, 'governing']} (fatigue life {life:,.0f} yr)"
+                f"{s['governing_dy']} (fatigue life {life:,.0f} yr)"
             ),
         ),
         input_value(
             "s2_cost",
-            float(repl.loc[DESIGN_CABLE, "eur_per_yr"]),
+            s["cost_dy_eur_per_yr"],
             note=(
                 f"input of the economics chapter; Dyneema shown, steel "
-                f"{repl.loc[_STEEL, 'eur_per_yr']:.0f} EUR/yr (paper 60)"
+                f"{s['cost_st_eur_per_yr']:.0f} EUR/yr (paper 60)"
             ),
         ),
         reproduced(
@@ -88,19 +114,19 @@ def claim_checks() -> list[ClaimCheck]:
             None,
             note=(
                 "'a few kg' read as at most 10 kg/yr for either rope and at least 1 kg/yr for "
-                f"the heavier: 60 m rope every 8 yr gives {repl.loc[_STEEL, 'kg_co2e_per_yr']:.1f}"
-                f" (steel) and {repl.loc[DESIGN_CABLE, 'kg_co2e_per_yr']:.2f} (Dyneema) kg/yr"
+                f"the heavier: 60 m rope every 8 yr gives {s['co2_st_kg_per_yr']:.1f}"
+                f" (steel) and {s['co2_dy_kg_per_yr']:.2f} (Dyneema) kg/yr"
             ),
             parts=[
                 part(
                     "steel rope",
-                    float(repl.loc[_STEEL, "kg_co2e_per_yr"]),
+                    s["co2_st_kg_per_yr"],
                     low=ledger_value("s2_cable_co2", "paper_low"),
                     high=ledger_value("s2_cable_co2", "paper_high"),
                 ),
                 part(
                     "Dyneema rope (no more than a few)",
-                    float(repl.loc[DESIGN_CABLE, "kg_co2e_per_yr"]),
+                    s["co2_dy_kg_per_yr"],
                     high=ledger_value("s2_cable_co2", "paper_high"),
                 ),
             ],
@@ -128,8 +154,8 @@ def claim_checks() -> list[ClaimCheck]:
                     rel_tol=ledger_value("s2_galloping", "rel_tol"),
                 ),
                 part(
-                    f"below all {winds.size} site-month mean winds (slowest, m/s)",
-                    float(winds.min()),
+                    f"below all {s['n_site_months']} site-month mean winds (slowest, m/s)",
+                    s["wind_min_m_s"],
                     low=hi,
                 ),
             ],
@@ -138,7 +164,7 @@ def claim_checks() -> list[ClaimCheck]:
             "s2_viv",
             (
                 f"qualitative: the shedding frequency at the site winds matches taut-string "
-                f"modes {modes.min():.0f}-{modes.max():.0f} at 1.8 kN, inside a dense spectrum, "
+                f"modes {s['viv_lo_ratio']:.0f}-{s['viv_hi_ratio']:.0f} at 1.8 kN, inside a dense spectrum, "
                 "so lock-in is possible and dampers are needed"
             ),
         ),

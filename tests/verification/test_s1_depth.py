@@ -10,55 +10,6 @@ from hypothesis import strategies as st
 from ctlib.errors import ParameterError
 from ctlib.verification.s1_depth import model as dc
 
-# --- cable checks -------------------------------------------------------------------------
-
-
-def test_sag_matches_catenary_s1_sag_check():
-    out = dc.cable_sag_check()
-    assert abs(out["error_pct"]) < 0.1  # s1_sag_check: < 0.1 %
-    assert out["sag_lumped_m"] == pytest.approx(0.0783, abs=5e-4)
-
-
-def test_taut_frequency_discrete_string_limit_s1_freq_check():
-    out = dc.cable_frequency_check()
-    n = dc.CABLE_SEGMENTS
-    x = np.pi / (2 * n)
-    # the lumped taut string's first mode is exactly (N/pi) sin(pi/2N) f1
-    assert out["error_pct"] == pytest.approx(100 * (np.sin(x) / x - 1), abs=1e-5)
-    assert abs(out["error_pct"]) <= 0.05
-    assert out["f_string_hz"] == pytest.approx(1.978, abs=1e-3)
-    # gravity raises the in-plane symmetric mode (Irvine); lambda² ≈ 0.44
-    assert out["f_sagged_hz"] > out["f_lumped_hz"]
-    assert out["irvine_lambda2"] == pytest.approx(0.44, abs=0.01)
-
-
-def test_point_stiffness_is_4t_over_l_s1_cable_stiffness():
-    out = dc.cable_point_stiffness(gravity=False)
-    assert out["stiffness_n_per_m"] == pytest.approx(144.0, rel=0.02)
-    assert out["string_n_per_m"] == pytest.approx(4 * 1800 / 50)
-
-
-def test_point_stiffness_scales_with_tension():
-    lo = dc.cable_point_stiffness(tension_h_n=900.0, gravity=False)["stiffness_n_per_m"]
-    hi = dc.cable_point_stiffness(tension_h_n=3600.0, gravity=False)["stiffness_n_per_m"]
-    assert hi / lo == pytest.approx(4.0, rel=1e-3)
-
-
-def test_energy_drift_below_gate_s1_energy_check():
-    out = dc.cable_energy_check()
-    assert out["dt_s"] < out["axial_cfl_s"]  # explicit scheme inside its stability limit
-    assert 0 <= out["drift_pct"] <= 0.01
-
-
-def test_cable_bad_input():
-    with pytest.raises(ParameterError, match="n_segments"):
-        dc.cable_equilibrium(n_segments=7)
-    with pytest.raises(ParameterError, match="tension_h_n"):
-        dc.cable_equilibrium(-5.0)
-    with pytest.raises(ParameterError, match="ea_n"):
-        dc.cable_equilibrium(ea_n=float("nan"))
-
-
 # --- reduced plant ------------------------------------------------------------------------
 
 
@@ -198,11 +149,90 @@ def test_bad_input():
         dc.minimum_reserve_n(dc.envelope([1600.0], [2.0], duration_s=1.0), 50.0)
 
 
-@pytest.mark.parametrize("tension_h_n", [282.0, 350.0, 470.0])
-def test_cable_equilibrium_at_low_tension_of_fig_f1(tension_h_n):
-    """Fig. f1's range starts at 282 N on the 50 m design rope; the solver used to meet a
-    singular stiffness below about 470 N (slack middle segments of the first guess)."""
-    eq = dc.cable_equilibrium(tension_h_n)
-    assert eq.tension_h_n == pytest.approx(tension_h_n, rel=1e-8)
-    check = dc.cable_sag_check(tension_h_n=tension_h_n)
-    assert abs(check["error_pct"]) < 0.05  # lumped chain vs exact catenary
+# --- the study (Config, run, Result) ------------------------------------------------------
+
+from ctlib import params  # noqa: E402
+from ctlib.verification import cable_model, s1_depth  # noqa: E402
+
+#: A small set-up: short runs, a 2 x 2 envelope, a short energy check.
+SMALL = s1_depth.Config(
+    run_duration_s=(1.0, 1.0, 1.0),
+    energy_duration_s=0.02,
+    envelope_reserve_n=(1250.0, 1750.0),
+    envelope_bandwidth_hz=(2.0, 5.0),
+)
+
+
+@pytest.fixture(scope="module")
+def small():
+    return s1_depth.run(SMALL)
+
+
+def test_study_summary_equals_direct_calls(small):
+    s = small.summary()
+    stiff = cable_model.cable_point_stiffness(tension_h_n=1800.0, gravity=False)
+    assert s["k_cable_n_per_m"] == stiff["stiffness_n_per_m"]
+    assert s["sag_err_pct"] == cable_model.cable_sag_check(tension_h_n=1800.0)["error_pct"]
+    plant = dc.carriage_plant(cable_stiffness_n_per_m=stiff["stiffness_n_per_m"])
+    pid = dc.simulate(plant, "stone", "pid", duration_s=1.0)
+    assert s["pid_peak_mm"] == 1e3 * float(pid.peak_error_m)
+    assert s["pid_lift_s"] == float(pid.liftoff_s)
+    env = dc.envelope([1250.0, 1750.0], [2.0, 5.0])
+    assert s["n0_5hz_kn"] == dc.minimum_reserve_n(env, 5.0) / 1e3
+    assert s["n_env_cells"] == 4 and s["n_runs"] == 9
+    assert s["delta0_mm"] == pytest.approx(1e3 * 1600.0 / 3e5)
+    assert all(np.isfinite(v) for v in small.headline().values())
+
+
+def test_study_frame_one_row_per_run(small):
+    frame = small.frame()
+    assert len(frame) == 9
+    assert list(frame.columns) == [
+        "peak_error_mm",
+        "liftoff_s",
+        "min_contact_kn",
+        "max_actuator_kn",
+    ]
+    assert frame.loc[("carriage PID", "stone"), "peak_error_mm"] == small.summary()["pid_peak_mm"]
+    checks = small.cable_checks_frame()
+    drift = checks.loc["energy drift, free vibration", "ours"]
+    assert drift == float(f"{drift:.1g}")  # one significant digit
+
+
+def test_study_override_moves_dependent_keys(small):
+    p = params.reference(draft_n=3600.0)
+    cfg = s1_depth.Config(
+        run_duration_s=(1.0, 1.0, 1.0),
+        energy_duration_s=0.02,
+        envelope_reserve_n=(1750.0,),
+        envelope_bandwidth_hz=(5.0,),
+        reserve_n=2000.0,
+    )
+    s, ref = s1_depth.run(cfg, p).summary(), small.summary()
+    assert s["tension_n"] == 3600.0
+    assert s["k_cable_n_per_m"] == pytest.approx(2 * ref["k_cable_n_per_m"], rel=1e-3)
+    assert s["delta0_mm"] == pytest.approx(1e3 * 2000.0 / 3e5)
+    assert s["span_m"] == ref["span_m"]
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "field"),
+    [
+        ({"reserve_n": -1.0}, "reserve_n"),
+        ({"bandwidth_hz": float("nan")}, "bandwidth_hz"),
+        ({"dt_s": 1.0}, "dt_s"),
+        ({"run_duration_s": (1.0, 2.0)}, "run_duration_s"),
+        ({"envelope_reserve_n": ()}, "envelope_reserve_n"),
+        ({"carriage_damping_ratio": "0.25"}, "carriage_damping_ratio"),
+    ],
+)
+def test_study_config_bad_input(kwargs, field):
+    with pytest.raises(ParameterError, match=field):
+        s1_depth.Config(**kwargs)
+
+
+def test_study_run_bad_input():
+    with pytest.raises(ParameterError, match="config"):
+        s1_depth.run(config={"reserve_n": 1600.0})  # type: ignore[arg-type]
+    with pytest.raises(ParameterError, match="params"):
+        s1_depth.run(SMALL, params={"draft_n": 1800.0})  # type: ignore[arg-type]

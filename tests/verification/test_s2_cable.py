@@ -99,35 +99,6 @@ def test_snap_back_bad_input(call, field):
         call()
 
 
-# --- finite-difference wave --------------------------------------------------------------------
-
-
-def test_wave_check_paper_value():
-    check = cs.wave_check()
-    assert check.analytic_m_s == pytest.approx(197.8, abs=0.05)  # spec §23 at 1800 N
-    assert check.error_pct <= 0.05  # claim s2_wave_check (≤ 0.05 %)
-
-
-def test_wave_check_exact_at_unit_courant():
-    """The leapfrog scheme is exact on the characteristic grid (Courant number 1)."""
-    assert cs.wave_check(courant=1.0).error_pct < 1e-9
-
-
-def test_wave_check_second_order():
-    coarse = cs.wave_check(dx_m=0.1, pulse_width_m=1.0).error_pct
-    fine = cs.wave_check(dx_m=0.05, pulse_width_m=1.0).error_pct
-    assert 3.5 < coarse / fine < 4.5
-
-
-def test_wave_check_bad_input():
-    with pytest.raises(ParameterError, match="courant"):
-        cs.wave_check(courant=1.2)
-    with pytest.raises(ParameterError, match="pulse_width_m"):
-        cs.wave_check(pulse_width_m=0.1)
-    with pytest.raises(ParameterError, match="tension_n"):
-        cs.wave_check(tension_n=0.0)
-
-
 # --- fatigue and replacement -------------------------------------------------------------------
 
 
@@ -258,3 +229,67 @@ def test_site_month_winds():
     assert len(winds) == 72
     assert winds.groupby("site_id").size().eq(12).all()
     assert winds["wind_m_s"].between(0, 40).all()
+
+
+# --- the study (Config, run, Result) -----------------------------------------------------------
+
+from ctlib import params  # noqa: E402
+from ctlib.verification import cable_model, s2_cable  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def study():
+    return s2_cable.run()
+
+
+def test_study_summary_equals_direct_calls(study):
+    s = study.summary()
+    snap = cs.snap_back_table()
+    assert s["v_dy_m_s"] == snap.loc[DESIGN_CABLE, "velocity_m_s"]
+    assert s["e_st_j"] == snap.loc[STEEL, "energy_j"]
+    wave = cable_model.wave_check(1800.0)
+    assert s["wave_err_pct"] == wave.error_pct and s["n_wave_cells"] == wave.n_cells
+    assert (s["gal_lo_m_s"], s["gal_hi_m_s"]) == cs.galloping_band()
+    assert s["npv_dy_eur"] == cs.npv_with_cable_line("dyneema")["npv_eur"]
+    assert s["npv_ref_eur"] == pytest.approx(
+        float(economics.npv_replacement_eur(params.reference()))
+    )
+    assert s["bends_per_yr"] == pytest.approx(float(cs.bends_per_year()))
+    assert s["n_site_months"] == 72
+    assert study.frame().equals(snap)
+    assert study.galloping_tension_n(s["gal_lo_m_s"]) == pytest.approx(1500.0)
+
+
+def test_study_override_moves_dependent_keys(study):
+    s = s2_cable.run(params=params.reference(span_m=100.0, draft_n=3600.0)).summary()
+    ref = study.summary()
+    assert s["e_dy_j"] == pytest.approx(2 * ref["e_dy_j"])  # T² L / 2EA at the same T
+    assert s["wave_c_m_s"] == pytest.approx(np.sqrt(2) * ref["wave_c_m_s"])
+    assert s["f1_hz"] == pytest.approx(ref["f1_hz"] * np.sqrt(2) / 2)
+    assert s["v_dy_m_s"] == ref["v_dy_m_s"]  # at the rated working load, not the draft
+
+
+def test_study_figure_grids(study):
+    curves = study.snap_back_curves()
+    assert len(curves) == 3 * 120
+    assert study.fatigue_life_grid_yr().shape == (3, 121)
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "field"),
+    [
+        ({"comparator_cable_id": "hemp"}, "comparator_cable_id"),
+        ({"wave_courant": 1.5}, "wave_courant"),
+        ({"wave_dx_m": float("nan")}, "wave_dx_m"),
+        ({"sweep_tension_n": (500.0, 100.0, 10)}, "sweep_tension_n"),
+        ({"sweep_sheave_ratio": (10.0, 40.0, 1)}, "sweep_sheave_ratio"),
+    ],
+)
+def test_study_config_bad_input(kwargs, field):
+    with pytest.raises(ParameterError, match=field):
+        s2_cable.Config(**kwargs)
+
+
+def test_study_run_bad_input():
+    with pytest.raises(ParameterError, match="config"):
+        s2_cable.run(config=1)  # type: ignore[arg-type]

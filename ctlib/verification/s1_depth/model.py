@@ -2,14 +2,11 @@
 
 Two parts.
 
-**Cable checks.** A planar lumped-mass model of the 50 m Dyneema cable (``N`` axial Hookean
-segments, the mass lumped at the nodes, gravity) is validated against four analytic limits:
-the catenary sag at the same horizontal tension (:func:`cable_sag_check`), the taut-string
-first frequency ``f1 = (1/2L) sqrt(T/mu)`` of the gravity-free cable
-(:func:`cable_frequency_check`), energy conservation of velocity-Verlet free vibration
-(:func:`cable_energy_check`) and the midspan point stiffness ``4T/L``
-(:func:`cable_point_stiffness`). The last one is the number the control study needs: the
-cable is some three orders of magnitude softer than the gauge wheel, so the wheel sets depth.
+**Cable.** The cable checks (lumped-mass chain against the catenary sag, the taut-string
+frequency, energy conservation and the midspan point stiffness ``4T/L``) are those of the one
+cable model of S1 and S2, :mod:`ctlib.verification.cable_model`. The point stiffness is the
+number the control study needs: the cable is some three orders of magnitude softer than the
+gauge wheel, so the wheel sets depth.
 
 **Reduced vertical plant.** The depth error ``z`` [m] (+ = tool rises) of a body of mass
 ``m`` obeys
@@ -33,7 +30,6 @@ them); the paper states only 1.5 kN, ±2 cm, 5.6 mm, 0.4 mm, 5.7 kN, <= 0.15 s, 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import cache
 from typing import Literal
 
 import numpy as np
@@ -41,19 +37,12 @@ import scipy.linalg
 import scipy.optimize
 from numpy.typing import ArrayLike, NDArray
 
-from ctlib.constants import GRAVITY_M_S2
 from ctlib.errors import ParameterError
-from ctlib.physics.catenary import sag_exact_m, taut_string_frequency_hz
 from ctlib.validation import as_scalar, check_in_range, check_nonnegative, check_positive
 
 __all__ = [
     "ACTUATOR_MAX_N",
     "ACTUATOR_RATE_N_PER_S",
-    "CABLE_EA_N",
-    "CABLE_MASS_KG_PER_M",
-    "CABLE_SEGMENTS",
-    "CABLE_SPAN_M",
-    "CABLE_TENSION_N",
     "DEPTH_TOLERANCE_M",
     "DISTURBANCES",
     "ENVELOPE_BANDWIDTH_HZ",
@@ -64,17 +53,11 @@ __all__ = [
     "RAMP_N",
     "STONE_DURATION_S",
     "STONE_PEAK_N",
-    "CableEquilibrium",
     "DepthPlant",
     "DepthResult",
     "Envelope",
     "MPCSettings",
     "PIDGains",
-    "cable_energy_check",
-    "cable_equilibrium",
-    "cable_frequency_check",
-    "cable_point_stiffness",
-    "cable_sag_check",
     "carriage_plant",
     "disturbance_n",
     "envelope",
@@ -82,16 +65,6 @@ __all__ = [
     "simulate",
     "tractor_plant",
 ]
-
-GRAVITY_M_PER_S2 = GRAVITY_M_S2  # one constant for the book (ctlib.constants)
-
-#: Cable of the checks: span [m], segments [-], axial stiffness EA [N], linear mass [kg/m],
-#: horizontal tension [N] (models §22).
-CABLE_SPAN_M = 50.0
-CABLE_SEGMENTS = 50
-CABLE_EA_N = 5.014e6
-CABLE_MASS_KG_PER_M = 0.046
-CABLE_TENSION_N = 1800.0
 
 #: Agronomic depth tolerance, ±2 cm (paper). [m]
 DEPTH_TOLERANCE_M = 0.02
@@ -113,373 +86,6 @@ STONE_PEAK_N, STONE_DURATION_S = 1500.0, 0.15
 HARDPAN_N = 800.0
 #: Soil-moisture ramp: lift rising linearly to this value over this time. [N], [s]
 RAMP_N, RAMP_DURATION_S = 500.0, 5.0
-
-
-# ---------------------------------------------------------------------------------------------
-# Lumped-mass cable
-# ---------------------------------------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class CableEquilibrium:
-    """Static equilibrium of the lumped-mass cable.
-
-    Attributes
-    ----------
-    x_m, y_m : numpy.ndarray
-        Node coordinates, ``N + 1`` nodes, ends fixed at (0, 0) and (L, 0); y up. [m]
-    rest_length_m : float
-        Unstretched length of one segment. [m]
-    tension_h_n : float
-        Horizontal tension (the same in every segment at equilibrium). [N]
-    node_mass_kg : float
-        Mass lumped at each interior node, mu L / N. [kg]
-    ea_n : float
-        Axial stiffness EA. [N]
-    gravity_m_per_s2 : float
-        Gravity used (0 for the taut check). [m/s²]
-    """
-
-    x_m: NDArray[np.float64]
-    y_m: NDArray[np.float64]
-    rest_length_m: float
-    tension_h_n: float
-    node_mass_kg: float
-    ea_n: float
-    gravity_m_per_s2: float
-
-    @property
-    def midspan_sag_m(self) -> float:
-        """Sag of the midspan node below the chord (N even). [m]"""
-        return float(-self.y_m[len(self.y_m) // 2])
-
-
-def _segment_forces(
-    x: NDArray[np.float64], y: NDArray[np.float64], rest_m: float, ea_n: float
-) -> tuple[NDArray[np.float64], ...]:
-    dx, dy = np.diff(x), np.diff(y)
-    length = np.hypot(dx, dy)
-    # a cable carries no compression: a segment shorter than its rest length goes slack
-    tension = np.maximum(ea_n * (length / rest_m - 1.0), 0.0)
-    return dx, dy, length, tension
-
-
-def _tangent_stiffness(
-    x: NDArray[np.float64], y: NDArray[np.float64], rest_m: float, ea_n: float
-) -> NDArray[np.float64]:
-    """Global tangent stiffness (2(N+1) square) of the segment chain: material EA/l0 along
-    each segment plus the geometric term t/l across it."""
-    dx, dy, length, tension = _segment_forces(x, y, rest_m, ea_n)
-    nx, ny = dx / length, dy / length
-    k_axial = np.where(length > rest_m, ea_n / rest_m, 0.0)
-    k_geo = tension / length
-    # 2 x 2 block per segment: k_axial n n^T + k_geo (I - n n^T)
-    blocks = np.empty((len(dx), 2, 2))
-    blocks[:, 0, 0] = k_axial * nx * nx + k_geo * (1 - nx * nx)
-    blocks[:, 1, 1] = k_axial * ny * ny + k_geo * (1 - ny * ny)
-    blocks[:, 0, 1] = blocks[:, 1, 0] = (k_axial - k_geo) * nx * ny
-    n_dof = 2 * (len(dx) + 1)
-    stiffness = np.zeros((n_dof, n_dof))
-    seg = np.arange(len(dx))
-    for a_off, b_off, sign in ((0, 0, 1.0), (1, 1, 1.0), (0, 1, -1.0), (1, 0, -1.0)):
-        rows = 2 * (seg + a_off)
-        cols = 2 * (seg + b_off)
-        for i in range(2):
-            for j in range(2):
-                np.add.at(stiffness, (rows + i, cols + j), sign * blocks[:, i, j])
-    return stiffness
-
-
-def _solve_nodes(
-    rest_m: float,
-    n_segments: int,
-    span_m: float,
-    ea_n: float,
-    node_load_n: NDArray[np.float64],
-    y_guess: NDArray[np.float64],
-    x_guess: NDArray[np.float64] | None = None,
-) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """Newton on nodal equilibrium for a given segment rest length; ``node_load_n`` is the
-    external (x, y) load of every node, shape (N + 1, 2)."""
-    x = np.linspace(0.0, span_m, n_segments + 1) if x_guess is None else x_guess.copy()
-    y = y_guess.copy()
-    interior = np.arange(2, 2 * n_segments)  # dof of nodes 1..N-1
-    for _ in range(50):
-        dx, dy, length, tension = _segment_forces(x, y, rest_m, ea_n)
-        fx, fy = tension * dx / length, tension * dy / length
-        residual = node_load_n.copy()
-        residual[:-1, 0] += fx  # each segment pulls its first node towards the second
-        residual[:-1, 1] += fy
-        residual[1:, 0] -= fx
-        residual[1:, 1] -= fy
-        r = residual.reshape(-1)[interior]
-        k = _tangent_stiffness(x, y, rest_m, ea_n)[np.ix_(interior, interior)]
-        step = np.linalg.solve(k, r)
-        x[1:-1] += step[0::2]
-        y[1:-1] += step[1::2]
-        if np.max(np.abs(step)) < 1e-13 * span_m:
-            break
-    return x, y
-
-
-def cable_equilibrium(
-    tension_h_n: float = CABLE_TENSION_N,
-    *,
-    span_m: float = CABLE_SPAN_M,
-    n_segments: int = CABLE_SEGMENTS,
-    ea_n: float = CABLE_EA_N,
-    mass_kg_per_m: float = CABLE_MASS_KG_PER_M,
-    gravity: bool = True,
-    midspan_load_n: float = 0.0,
-) -> CableEquilibrium:
-    """Static shape of the lumped-mass cable hung at a given horizontal tension.
-
-    Newton on the nodal equilibrium (residual = segment forces + node weight + load) for a
-    trial segment rest length, and a secant iteration on that rest length until the
-    horizontal tension equals ``tension_h_n``. The mass ``mu`` is per metre of hung cable, so
-    each interior node carries ``mu L / N`` (the catenary's load per unit length).
-
-    Parameters
-    ----------
-    tension_h_n : float
-        Target horizontal tension T_h, > 0. [N]
-    span_m : float
-        Support spacing L, > 0. [m]
-    n_segments : int
-        Number of segments N, even, >= 2. [-]
-    ea_n : float
-        Axial stiffness EA, > 0. [N]
-    mass_kg_per_m : float
-        Linear mass mu, > 0. [kg/m]
-    gravity : bool
-        Include the self-weight (False: the gravity-free taut cable).
-    midspan_load_n : float
-        Extra downward point load at the midspan node, >= 0. [N]
-    """
-
-    # work limits (a span or mass of 1e300 once ran for ever in the Newton iteration)
-    def lim(
-        name: str, value: float, upper: float, unit: str, lower_inclusive: bool = False
-    ) -> float:
-        checked = check_in_range(
-            name, value, 0.0, upper, lower_inclusive=lower_inclusive, unit=unit
-        )
-        return as_scalar(name, checked)
-
-    t_h = lim("tension_h_n", tension_h_n, 1e8, "N")
-    span = lim("span_m", span_m, 1e4, "m")
-    ea = lim("ea_n", ea_n, 1e12, "N")
-    mu = lim("mass_kg_per_m", mass_kg_per_m, 1e3, "kg/m")
-    load = lim("midspan_load_n", midspan_load_n, 1e7, "N", lower_inclusive=True)
-    if gravity and mu * GRAVITY_M_PER_S2 * span / (2.0 * t_h) > 20.0:
-        raise ParameterError(
-            f"tension_h_n: {t_h:g} N is too low for a {span:g} m rope of {mu:g} kg/m (the "
-            "catenary parameter is below a fortieth of the span: the rope lies on the ground)"
-        )
-    if t_h / ea > 0.5:
-        raise ParameterError(
-            f"tension_h_n: {t_h:g} N stretches the rope by more than 50 % (ea_n = {ea:g} N); "
-            "the lumped-mass model is for taut, slightly elastic ropes"
-        )
-    if not isinstance(n_segments, int | np.integer) or n_segments < 2 or n_segments % 2:
-        raise ParameterError(f"n_segments: got {n_segments!r}; an even integer >= 2 is required")
-    n = int(n_segments)
-    g = GRAVITY_M_PER_S2 if gravity else 0.0
-    node_mass = mu * span / n
-    node_load = np.zeros((n + 1, 2))
-    node_load[1:-1, 1] = -node_mass * g
-    node_load[n // 2, 1] -= load
-    # First guess of the shape: nodes at equal arc length along the exact catenary of the
-    # self-weight at T_h (the chain's segments all have one rest length), plus the triangular
-    # deflection of the point load. With nodes equally spaced in x instead, the flat middle
-    # segments of a low-tension rope started slack and the stiffness was singular (below about
-    # 470 N on the 50 m design rope; fig. f1 starts at 282 N).
-    w_self = mu * g
-    if w_self > 0.0:
-        a = t_h / w_self
-        half_arc = a * np.sinh(span / (2 * a))
-        s = np.linspace(-half_arc, half_arc, n + 1)
-        x0 = span / 2 + a * np.arcsinh(s / a)
-        x0[0], x0[-1] = 0.0, span
-        y_guess = a * (np.cosh((x0 - span / 2) / a) - np.cosh(span / (2 * a)))
-    else:
-        x0 = np.linspace(0.0, span, n + 1)
-        y_guess = np.zeros_like(x0)
-    y_guess = y_guess - load * np.minimum(x0, span - x0) / (2 * t_h)
-
-    def horizontal_tension(rest: float) -> tuple[float, NDArray[np.float64], NDArray[np.float64]]:
-        x, y = _solve_nodes(rest, n, span, ea, node_load, y_guess, x0)
-        dx, _, length, tension = _segment_forces(x, y, rest, ea)
-        return float(np.mean(tension * dx / length)), x, y
-
-    # secant on the rest length; H(l0) is smooth and decreasing. Start from the rest length
-    # that leaves the guess's segments at T = T_h / cos(theta) each.
-    seg = np.hypot(np.diff(x0), np.diff(y_guess))
-    r0 = float(np.mean(seg / (1 + t_h * seg / np.diff(x0) / ea)))
-    r1 = r0 * (1 - 1e-5)
-    h0, x, y = horizontal_tension(r0)
-    h1, x, y = horizontal_tension(r1)
-    for _ in range(30):
-        if abs(h1 - t_h) < 1e-9 * t_h or h1 == h0:
-            break
-        r0, r1 = r1, r1 - (h1 - t_h) * (r1 - r0) / (h1 - h0)
-        h0 = h1
-        h1, x, y = horizontal_tension(r1)
-    return CableEquilibrium(x, y, float(r1), h1, node_mass, ea, g)
-
-
-def cable_sag_check(**kwargs: float) -> dict[str, float]:
-    """Midspan sag of the lumped-mass cable vs the exact catenary at the same horizontal
-    tension (eq:sag-exact, ``ctlib.physics.catenary.sag_exact_m``).
-
-    Returns ``sag_lumped_m``, ``sag_catenary_m`` [m] and ``error_pct`` [%] (signed).
-    Keyword arguments go to :func:`cable_equilibrium`.
-    """
-    eq = cable_equilibrium(**kwargs)
-    span = eq.x_m[-1]
-    weight = eq.node_mass_kg * len(eq.x_m[1:]) / span * eq.gravity_m_per_s2
-    cat = float(sag_exact_m(eq.tension_h_n, weight, span))
-    return {
-        "sag_lumped_m": eq.midspan_sag_m,
-        "sag_catenary_m": cat,
-        "error_pct": 100 * (eq.midspan_sag_m / cat - 1),
-    }
-
-
-def _modes(eq: CableEquilibrium) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """Natural frequencies [Hz] and mass-normalised mode shapes of the interior dof."""
-    n = len(eq.x_m) - 1
-    interior = np.arange(2, 2 * n)
-    k = _tangent_stiffness(eq.x_m, eq.y_m, eq.rest_length_m, eq.ea_n)[np.ix_(interior, interior)]
-    omega2, shapes = scipy.linalg.eigh(k / eq.node_mass_kg)
-    return np.sqrt(omega2) / (2 * np.pi), shapes
-
-
-def cable_frequency_check(
-    tension_h_n: float = CABLE_TENSION_N,
-    *,
-    span_m: float = CABLE_SPAN_M,
-    n_segments: int = CABLE_SEGMENTS,
-    ea_n: float = CABLE_EA_N,
-    mass_kg_per_m: float = CABLE_MASS_KG_PER_M,
-) -> dict[str, float]:
-    """First natural frequency of the lumped-mass cable vs the taut string.
-
-    The gated check uses the gravity-free taut cable, whose first (transverse) mode is
-    ``(N/pi) sin(pi/2N) f1``, i.e. -0.016 % for N = 50. Under gravity the in-plane symmetric
-    mode is raised by the Irvine effect, ``lambda² = (wL/H)² L EA / (H L)``; that frequency
-    and ``lambda²`` are reported, not gated (decision D-40).
-
-    Returns ``f_lumped_hz``, ``f_string_hz``, ``error_pct``, ``f_sagged_hz``, ``irvine_lambda2``.
-    """
-    common = dict(span_m=span_m, n_segments=n_segments, ea_n=ea_n, mass_kg_per_m=mass_kg_per_m)
-    taut = cable_equilibrium(tension_h_n, gravity=False, **common)
-    sagged = cable_equilibrium(tension_h_n, gravity=True, **common)
-    f_taut = float(_modes(taut)[0][0])
-    f_sag = float(_modes(sagged)[0][0])
-    f1 = float(taut_string_frequency_hz(tension_h_n, mass_kg_per_m, span_m))
-    w = mass_kg_per_m * GRAVITY_M_PER_S2
-    lam2 = (w * span_m / tension_h_n) ** 2 * ea_n / tension_h_n
-    return {
-        "f_lumped_hz": f_taut,
-        "f_string_hz": f1,
-        "error_pct": 100 * (f_taut / f1 - 1),
-        "f_sagged_hz": f_sag,
-        "irvine_lambda2": lam2,
-    }
-
-
-def _cable_energy(
-    z: NDArray[np.complex128], v: NDArray[np.complex128], eq: CableEquilibrium
-) -> float:
-    d = np.diff(z)
-    stretch = np.maximum(np.abs(d) - eq.rest_length_m, 0.0)
-    strain = 0.5 * eq.ea_n / eq.rest_length_m * np.sum(stretch**2)
-    kinetic = 0.5 * eq.node_mass_kg * np.sum(np.abs(v) ** 2)
-    potential = eq.node_mass_kg * eq.gravity_m_per_s2 * np.sum(z.imag[1:-1])
-    return float(strain + kinetic + potential)
-
-
-@cache
-def cable_energy_check(
-    amplitude_m: float = 0.01, dt_s: float = 2e-5, duration_s: float = 5.0, sample_every: int = 25
-) -> dict[str, float]:
-    """Energy drift of undamped free vibration of the reference cable (velocity Verlet).
-
-    The gravity-loaded equilibrium is displaced by its first mode scaled to ``amplitude_m``
-    at the largest node and released from rest. The drift is the spread (max - min) of the
-    total energy (strain + kinetic + gravity) over the run, relative to the vibration energy
-    (initial total minus static total), sampled every ``sample_every`` steps. Cached.
-
-    Returns ``drift_pct`` [%], ``vibration_energy_j`` [J], ``axial_cfl_s`` (the explicit
-    stability limit l0 / sqrt(EA/mu) of the axial wave) [s] and ``dt_s``.
-    """
-    amp = as_scalar("amplitude_m", check_positive("amplitude_m", amplitude_m, unit="m"))
-    dt = as_scalar("dt_s", check_in_range("dt_s", dt_s, 0.0, 1e-3, lower_inclusive=False, unit="s"))
-    dur = as_scalar("duration_s", check_positive("duration_s", duration_s, unit="s"))
-    eq = cable_equilibrium()
-    n = len(eq.x_m) - 1
-    _, shapes = _modes(eq)
-    mode = shapes[:, 0].reshape(-1, 2)
-    mode = mode / np.max(np.hypot(mode[:, 0], mode[:, 1])) * amp
-    z0 = eq.x_m + 1j * eq.y_m
-    z = z0.copy()
-    z[1:-1] += mode[:, 0] + 1j * mode[:, 1]
-    v = np.zeros_like(z)
-    e_static = _cable_energy(z0, v, eq)
-    e_start = _cable_energy(z, v, eq)
-    m, ea, rest, g = eq.node_mass_kg, eq.ea_n, eq.rest_length_m, eq.gravity_m_per_s2
-
-    def accel(pos: NDArray[np.complex128]) -> NDArray[np.complex128]:
-        d = pos[1:] - pos[:-1]
-        length = np.abs(d)
-        pull = np.maximum(ea * (length / rest - 1.0), 0.0) / length * d
-        return (pull[1:] - pull[:-1]) / m - 1j * g
-
-    n_steps = round(dur / dt)
-    a = accel(z)
-    energies = [e_start]
-    for step in range(1, n_steps + 1):
-        v[1:-1] += 0.5 * dt * a
-        z[1:-1] += dt * v[1:-1]
-        a = accel(z)
-        v[1:-1] += 0.5 * dt * a
-        if step % sample_every == 0:
-            energies.append(_cable_energy(z, v, eq))
-    e = np.asarray(energies)
-    e_vib = e_start - e_static
-    return {
-        "drift_pct": float(100 * (e.max() - e.min()) / e_vib),
-        "vibration_energy_j": float(e_vib),
-        "axial_cfl_s": float(rest / np.sqrt(ea / CABLE_MASS_KG_PER_M)),
-        "dt_s": dt,
-        "n_segments": float(n),
-    }
-
-
-def cable_point_stiffness(load_n: float = 1.0, **kwargs: float) -> dict[str, float]:
-    """Vertical point stiffness of the hung cable at midspan, from a small extra load.
-
-    ``k = P / (y(0) - y(P))`` at fixed horizontal end positions, so the tension may change as
-    the elastic cable stretches. Compared with the taut-string value ``4 T / L``.
-
-    Returns ``stiffness_n_per_m``, ``string_n_per_m`` [N/m] and ``error_pct`` [%].
-    """
-    p = as_scalar("load_n", check_positive("load_n", load_n, unit="N"))
-    base = cable_equilibrium(**kwargs)
-    n = len(base.x_m) - 1
-    # same rest length, i.e. the same cable, now with the point load
-    node_load = np.zeros((n + 1, 2))
-    node_load[1:-1, 1] = -base.node_mass_kg * base.gravity_m_per_s2
-    node_load[n // 2, 1] -= p
-    _, y = _solve_nodes(base.rest_length_m, n, base.x_m[-1], base.ea_n, node_load, base.y_m)
-    k = p / (base.y_m[n // 2] - y[n // 2])
-    k_string = 4 * base.tension_h_n / base.x_m[-1]
-    return {
-        "stiffness_n_per_m": float(k),
-        "string_n_per_m": k_string,
-        "error_pct": 100 * (k / k_string - 1),
-    }
 
 
 # ---------------------------------------------------------------------------------------------

@@ -7,8 +7,9 @@ decision D-41. Four sub-models, all on the three 8 mm ropes of ``ctlib.physics.c
   ``c = sqrt(EA / m')``; behind it the rope moves at ``v = T / sqrt(EA m')`` (paper), which
   turns all stored strain energy ``T^2 L / (2 EA)`` into kinetic energy ``m' L v^2 / 2``.
   The exclusion radius is the ballistic range of the free end, ``R = min(L, v^2 / g)``
-  [chosen, D-41]. A finite-difference transverse-wave solver checks the wave equation used
-  for the modal estimates (``c = sqrt(T / mu)``).
+  [chosen, D-41]. The transverse wave equation used for the modal estimates
+  (``c = sqrt(T / mu)``) is checked by the one cable model of S1 and S2
+  (:func:`ctlib.verification.cable_model.wave_check`).
 * **Bending fatigue** over the drum and the sheave, Feyrer-type power law [chosen, D-41]:
   ``N_b = N* ((D/d) / 25)^b_D (S* / S)^b_S`` with ``S* = 5 % MBL``, ``N* = 1e9`` cycles.
 * **Replacement.** UV and abrasion retire the rope every 8 yr (paper); the annualised cost
@@ -22,7 +23,6 @@ All model functions broadcast over numpy arrays.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from functools import cache
 
 import numpy as np
@@ -36,7 +36,8 @@ from ctlib.energy.wind import AIR_DENSITY_KG_M3
 from ctlib.errors import DataFileError, ParameterError
 from ctlib.physics.cables import DESIGN_CABLE, GRAVITY_M_S2, cable, cable_table
 from ctlib.physics.catenary import taut_string_frequency_hz
-from ctlib.validation import as_scalar, check_in_range, check_nonnegative, check_positive
+from ctlib.validation import check_in_range, check_nonnegative, check_positive
+from ctlib.verification.cable_model import axial_wave_speed_m_s
 
 __all__ = [
     "BENDS_PER_ROUND",
@@ -54,7 +55,6 @@ __all__ = [
     "REPLACEMENT_SET_LENGTH_M",
     "STROUHAL",
     "STRUCTURAL_DAMPING",
-    "WaveCheck",
     "bending_cycles_to_failure",
     "bends_per_year",
     "exclusion_radius_m",
@@ -76,7 +76,6 @@ __all__ = [
     "stored_energy_j",
     "tension_for_energy_n",
     "viv_modes",
-    "wave_check",
 ]
 
 #: Kinetic energy above which a projectile is taken to injure a person (spec §23). [J]
@@ -290,167 +289,11 @@ def snap_back_table(span_m: float | None = None) -> pd.DataFrame:
             "velocity_m_s": v,
             "energy_j": stored_energy_j(t, ea, span),
             "radius_m": exclusion_radius_m(v, span),
-            "wave_speed_m_s": np.sqrt(ea / m),
+            "wave_speed_m_s": axial_wave_speed_m_s(ea, m),
             "injury_tension_n": tension_for_energy_n(INJURY_THRESHOLD_J, ea, span),
         },
         index=ropes.index,
     )
-
-
-# ----------------------------------------------------------------------------------------------
-# Finite-difference transverse wave
-# ----------------------------------------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class WaveCheck:
-    """Result of :func:`wave_check`.
-
-    Attributes
-    ----------
-    analytic_m_s : float
-        c = sqrt(T / mu). [m/s]
-    measured_m_s : float
-        Distance between the probes over the difference of the pulse-peak arrival times. [m/s]
-    error_pct : float
-        abs(measured / analytic - 1) x 100. [%]
-    n_cells, n_steps : int
-        Grid cells and time steps of the run.
-    distance_m, dx_m, pulse_width_m : float
-        Probe separation, grid spacing and pulse width used. [m]
-    """
-
-    analytic_m_s: float
-    measured_m_s: float
-    error_pct: float
-    n_cells: int
-    n_steps: int
-    distance_m: float
-    dx_m: float
-    pulse_width_m: float
-
-
-def _peak_time_s(series: NDArray[np.float64], dt_s: float) -> float:
-    """Time of the maximum of a sampled pulse, refined by a parabola through three samples."""
-    k = int(np.argmax(series))
-    k = min(max(k, 1), series.size - 2)
-    y0, y1, y2 = series[k - 1 : k + 2]
-    denom = y0 - 2 * y1 + y2
-    shift = 0.5 * (y0 - y2) / denom if denom != 0 else 0.0
-    return (k + shift) * dt_s
-
-
-@cache
-def _wave_check(
-    tension_n: float,
-    mass_kg_per_m: float,
-    dx_m: float,
-    courant: float,
-    distance_m: float,
-    pulse_width_m: float,
-) -> WaveCheck:
-    c = float(np.sqrt(tension_n / mass_kg_per_m))
-    dt = courant * dx_m / c
-    # Domain: the pulse starts 6 widths from the left end, the first probe 4 widths after it,
-    # and the right end lies far enough beyond the second probe that no reflection reaches it.
-    x_start = 6 * pulse_width_m
-    x_probe_a = x_start + 4 * pulse_width_m
-    x_probe_b = x_probe_a + distance_m
-    length = x_probe_b + 12 * pulse_width_m
-    n_cells = round(length / dx_m)
-    x = np.arange(n_cells + 1) * dx_m
-    ia, ib = round(x_probe_a / dx_m), round(x_probe_b / dx_m)
-
-    def pulse(t_s: float) -> NDArray[np.float64]:
-        return np.exp(-0.5 * ((x - x_start - c * t_s) / pulse_width_m) ** 2)
-
-    # Two exact levels of a right-running pulse start the leapfrog scheme.
-    u_prev, u = pulse(0.0), pulse(dt)
-    u_prev[[0, -1]] = 0.0
-    u[[0, -1]] = 0.0
-    n_steps = int(np.ceil((x_probe_b + 6 * pulse_width_m - x_start) / (c * dt)))
-    probe = np.empty((n_steps + 2, 2))
-    probe[0] = u_prev[[ia, ib]]
-    probe[1] = u[[ia, ib]]
-    c2 = courant**2
-    for step in range(n_steps):  # time marching is sequential; space is vectorised
-        u_next = np.empty_like(u)
-        u_next[1:-1] = 2 * u[1:-1] - u_prev[1:-1] + c2 * (u[2:] - 2 * u[1:-1] + u[:-2])
-        u_next[[0, -1]] = 0.0  # fixed rope ends
-        u_prev, u = u, u_next
-        probe[step + 2] = u[[ia, ib]]
-    t_a = _peak_time_s(probe[:, 0], dt)
-    t_b = _peak_time_s(probe[:, 1], dt)
-    measured = (x[ib] - x[ia]) / (t_b - t_a)
-    return WaveCheck(
-        analytic_m_s=c,
-        measured_m_s=float(measured),
-        error_pct=float(100 * abs(measured / c - 1)),
-        n_cells=n_cells,
-        n_steps=n_steps,
-        distance_m=distance_m,
-        dx_m=dx_m,
-        pulse_width_m=pulse_width_m,
-    )
-
-
-def wave_check(
-    tension_n: float = 1800.0,
-    mass_kg_per_m: float | None = None,
-    *,
-    dx_m: float = 0.05,
-    courant: float = 0.5,
-    distance_m: float = 20.0,
-    pulse_width_m: float = 1.0,
-) -> WaveCheck:
-    """Finite-difference check of the transverse wave speed c = sqrt(T / mu) (spec §23).
-
-    Solves u_tt = (T / mu) u_xx with the explicit central (leapfrog) scheme on a rope with
-    fixed ends, launches a right-running Gaussian pulse and times its peak between two probes
-    ``distance_m`` apart.
-
-    Parameters
-    ----------
-    tension_n : float
-        Tension, > 0; default the reference draft 1800 N. [N]
-    mass_kg_per_m : float, optional
-        Linear mass, > 0; default the design rope (Dyneema, 0.046 kg/m). [kg/m]
-    dx_m : float
-        Grid spacing, > 0. [m]
-    courant : float
-        Courant number c dt / dx in (0, 1] (stability of the explicit scheme). [-]
-    distance_m : float
-        Probe separation, > 0. [m]
-    pulse_width_m : float
-        Standard deviation of the Gaussian pulse, at least 4 dx; default 1 m [chosen: 20 cells
-        per width keep the scheme's dispersion, which falls as (dx / width)^2, near 0.02 %]. [m]
-
-    Returns
-    -------
-    WaveCheck
-    """
-    mass = cable(DESIGN_CABLE).mass_kg_per_m if mass_kg_per_m is None else mass_kg_per_m
-    t = as_scalar("tension_n", check_positive("tension_n", tension_n, unit="N"))
-    m = as_scalar("mass_kg_per_m", check_positive("mass_kg_per_m", mass, unit="kg/m"))
-    dx = as_scalar("dx_m", check_positive("dx_m", dx_m, unit="m"))
-    cfl = as_scalar("courant", check_in_range("courant", courant, 0.0, 1.0, lower_inclusive=False))
-    dist = as_scalar("distance_m", check_positive("distance_m", distance_m, unit="m"))
-    width = as_scalar(
-        "pulse_width_m", check_in_range("pulse_width_m", pulse_width_m, 4 * dx, None, unit="m")
-    )
-    if (dist + 22 * width) / dx > 2e5:
-        raise ParameterError(
-            f"dx_m: {dx} m gives more than 200 000 cells over {dist + 22 * width:.1f} m; "
-            "use a coarser grid"
-        )
-    cells = (dist + 22 * width) / dx
-    if cells / cfl > 2e5 or cells * cells / cfl > 2e9:  # work limit: time steps, cell updates
-        raise ParameterError(
-            f"courant: {cfl:g} with dx_m = {dx:g} m needs about {cells / cfl:.2g} time steps "
-            f"and {cells * cells / cfl:.2g} cell updates (limits 2e5 and 2e9); raise courant or "
-            "coarsen dx_m"
-        )
-    return _wave_check(t, m, dx, cfl, dist, width)
 
 
 # ----------------------------------------------------------------------------------------------
