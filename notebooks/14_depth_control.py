@@ -26,7 +26,7 @@
 # compared with a heavy tractor. All constants not given by the paper are the spec's choices
 # (models §22, decision D-40).
 
-# %% tags=["parameters"]
+# %% tags=["parameters", "remove-cell"]
 # Study knobs (papermill): parameter overrides; down-pressure reserve [N] and actuator
 # bandwidth [Hz] of the carriage; paper checks run only at the reference.
 overrides = {}
@@ -35,16 +35,13 @@ reserve_n = 1600.0
 bandwidth_hz = 2.0
 
 # %% tags=["hide-input"]
-import inspect
-
-import numpy as np
 import pandas as pd
 
 from ctlib import params, plotting
 from ctlib.audit import depth_control as audit_depth
-from ctlib.audit import ledger_number
 from ctlib.book import report
-from ctlib.verification.s1_depth import model as dc
+from ctlib.figures import depth_control as figures_dc
+from ctlib.verification import s1_depth
 
 plotting.apply_style()
 pd.set_option("display.max_colwidth", None)
@@ -52,123 +49,16 @@ p = params.reference(**overrides)
 check_reference = (
     check_reference and not p.overrides() and reserve_n == 1600.0 and bandwidth_hz == 2.0
 )
-tension_n = float(p.draft_n)  # the cable runs at the draft load
-sag = dc.cable_sag_check(tension_h_n=tension_n)
-freq = dc.cable_frequency_check(tension_h_n=tension_n)
-energy = dc.cable_energy_check()  # reference cable (cached)
-stiff = dc.cable_point_stiffness(tension_h_n=tension_n, gravity=False)
-stiff_sag = dc.cable_point_stiffness(tension_h_n=tension_n)
-
-carriage = dc.carriage_plant(
-    reserve_n,
-    bandwidth_hz,
-    mass_kg=float(p.carriage_mass_kg),
-    cable_stiffness_n_per_m=stiff["stiffness_n_per_m"],
-)
-tractor = dc.tractor_plant()
-cases = {
-    "carriage PID": (carriage, "pid"),
-    "carriage MPC": (carriage, "mpc"),
-    "heavy tractor": (tractor, "none"),
-}
-runs = {
-    (label, kind): dc.simulate(plant, kind, ctl, duration_s=audit_depth.DURATION_S[kind])
-    for label, (plant, ctl) in cases.items()
-    for kind in dc.DISTURBANCES
-}
-env = dc.envelope()
-fast_hz, mid_hz = 5.0, 3.0  # bandwidths at which the envelope is read
-n0_5hz = dc.minimum_reserve_n(env, fast_hz)
-n0_3hz = dc.minimum_reserve_n(env, mid_hz)
-pid_stone = runs["carriage PID", "stone"]
-mpc_stone = runs["carriage MPC", "stone"]
-tr_stone = runs["heavy tractor", "stone"]
-worst_mm = 1e3 * max(float(r.peak_error_m) for r in runs.values())
-plant_c = carriage.arrays()
-plant_t = tractor.arrays()
-mpc_set = dc.MPCSettings()
-
-
-def defaults(func) -> dict:
-    """Default arguments of a model function (the inputs the prose quotes)."""
-    return {k: v.default for k, v in inspect.signature(func).parameters.items()}
-
-
-report.glue_many(
-    {
-        "span_m": dc.CABLE_SPAN_M,
-        "n_seg": dc.CABLE_SEGMENTS,
-        "ea_mn": dc.CABLE_EA_N / 1e6,
-        "mu_kg_m": dc.CABLE_MASS_KG_PER_M,
-        "tension_n": tension_n,
-        "sag_mm": 1e3 * sag["sag_lumped_m"],
-        "sag_err_pct": sag["error_pct"],
-        "f1_hz": freq["f_string_hz"],
-        "f_lumped_hz": freq["f_lumped_hz"],
-        "f_err_pct": freq["error_pct"],
-        "f_sag_hz": freq["f_sagged_hz"],
-        "irvine": freq["irvine_lambda2"],
-        "drift_pct": energy["drift_pct"],
-        "cfl_us": 1e6 * energy["axial_cfl_s"],
-        "k_cable": stiff["stiffness_n_per_m"],
-        "k_cable_sag": stiff_sag["stiffness_n_per_m"],
-        "k_ratio": float(plant_c["gauge_stiffness_n_per_m"]) / stiff["stiffness_n_per_m"],
-        "mass_kg": float(p.carriage_mass_kg),
-        "reserve_kn": reserve_n / 1e3,
-        "bw_hz": bandwidth_hz,
-        "delta0_mm": 1e3 * reserve_n / float(plant_c["gauge_stiffness_n_per_m"]),
-        "c_g": float(plant_c["gauge_damping_ns_per_m"]),
-        "pid_peak_mm": 1e3 * float(pid_stone.peak_error_m),
-        "pid_lift_s": float(pid_stone.liftoff_s),
-        "pid_lift_ms": 1e3 * float(pid_stone.liftoff_s),
-        "mpc_peak_mm": 1e3 * float(mpc_stone.peak_error_m),
-        "mpc_lift_ms": 1e3 * float(mpc_stone.liftoff_s),
-        "mpc_min_n": float(mpc_stone.min_contact_n),
-        "tr_peak_mm": 1e3 * float(tr_stone.peak_error_m),
-        "tr_nmin_kn": float(tr_stone.min_contact_n) / 1e3,
-        "tr_nmax_kn": float(tr_stone.max_contact_n) / 1e3,
-        "hp_pid_mm": 1e3 * float(runs["carriage PID", "hardpan"].peak_error_m),
-        "ramp_pid_mm": 1e3 * float(runs["carriage PID", "ramp"].peak_error_m),
-        "worst_mm": worst_mm,
-        "n0_5hz_kn": n0_5hz / 1e3,
-        "n0_3hz_kn": n0_3hz / 1e3,
-        "env_max_mm": 1e3 * float(env.peak_error_m.max()),
-        "env_cells": env.liftoff_s.size,
-        "amp_cm": 1e2 * defaults(dc.cable_energy_check)["amplitude_m"],
-        "energy_dur_s": defaults(dc.cable_energy_check)["duration_s"],
-        "energy_dt_us": 1e6 * energy["dt_s"],
-        "load_n": defaults(dc.cable_point_stiffness)["load_n"],
-        "zeta_c": defaults(dc.carriage_plant)["damping_ratio"],
-        "rate_kn_s": dc.ACTUATOR_RATE_N_PER_S / 1e3,
-        "umax_kn": dc.ACTUATOR_MAX_N / 1e3,
-        "mpc_dt_ms": 1e3 * mpc_set.sample_s,
-        "mpc_horizon": mpc_set.horizon,
-        "mpc_iter": mpc_set.max_iterations,
-        "tr_mass_t": float(plant_t["mass_kg"]) / 1e3,
-        "zeta_t": defaults(dc.tractor_plant)["damping_ratio"],
-        "tr_load_kn": float(plant_t["reserve_n"]) / 1e3,
-        "onset_s": dc.ONSET_S,
-        "stone_kn": dc.STONE_PEAK_N / 1e3,
-        "stone_s": dc.STONE_DURATION_S,
-        "hardpan_kn": dc.HARDPAN_N / 1e3,
-        "ramp_kn": dc.RAMP_N / 1e3,
-        "ramp_s": dc.RAMP_DURATION_S,
-        "sim_dt_ms": 1e3 * defaults(dc.simulate)["dt_s"],
-        "tol_mm": 1e3 * dc.DEPTH_TOLERANCE_M,
-        "fast_hz": fast_hz,
-        "mid_hz": mid_hz,
-        "paper_liftoff_s": ledger_number("s1_liftoff_duration"),
-        "paper_n0_kn": ledger_number("s1_reserve_spec", index=0),
-        "paper_bw_hz": ledger_number("s1_reserve_spec", index=-1),
-    }
-)
+result = s1_depth.run(s1_depth.Config(reserve_n=reserve_n, bandwidth_hz=bandwidth_hz), p)
+report.glue_many(result.summary())
+report.glue_many(audit_depth.paper_values())
 
 # %% [markdown]
 # ## The cable: stiff enough to carry, far too soft to hold depth
 #
-# The {glue:text}`span_m:.0f` m Dyneema cable is cut into {glue:text}`n_seg` segments, each an
+# The {glue:text}`span_m:.0f` m Dyneema cable is cut into {glue:text}`n_segments` segments, each an
 # axial spring of stiffness $EA/\ell_0$ ($EA$ = {glue:text}`ea_mn:.3f` MN) that carries tension
-# only; its mass, {glue:text}`mu_kg_m:.3f` kg/m, sits at the nodes and gravity acts on it. The
+# only; its mass, {glue:text}`mu_kg_per_m:.3f` kg/m, sits at the nodes and gravity acts on it. The
 # static shape at a horizontal tension of {glue:text}`tension_n:.0f` N follows from Newton
 # iterations on the force balance of every node, with the rest length adjusted until the
 # tension matches. Before this model is used for anything, it has to pass four checks:
@@ -179,42 +69,21 @@ report.glue_many(
 #   taut-string value $f_1 = \frac{1}{2L}\sqrt{T/\mu}$ = {glue:text}`f1_hz:.4f` Hz
 #   ({glue:text}`f_err_pct:.4f` %, the known discretisation error $\frac{N}{\pi}\sin\frac{\pi}{2N}-1$);
 #   with its sag the in-plane mode rises to {glue:text}`f_sag_hz:.3f` Hz because stretching the
-#   hanging cable adds stiffness (Irvine parameter $\lambda^2$ = {glue:text}`irvine:.2f`), so that
+#   hanging cable adds stiffness (Irvine parameter $\lambda^2$ = {glue:text}`irvine_lambda2_ratio:.2f`), so that
 #   case is reported and not compared with the string formula;
 # * released from a {glue:text}`amp_cm:.0f` cm first-mode shape and integrated for {glue:text}`energy_dur_s:.0f` s with velocity Verlet at
 #   {glue:text}`energy_dt_us:.0f` µs (the axial wave would allow {glue:text}`cfl_us:.0f` µs), the total energy wanders by
 #   {glue:text}`drift_pct:.1e` % of the vibration energy;
 # * a {glue:text}`load_n:.0f` N load at midspan deflects it by the amount of a spring of
-#   {glue:text}`k_cable:.1f` N/m, the string value $4T/L$.
+#   {glue:text}`k_cable_n_per_m:.1f` N/m, the string value $4T/L$.
 #
 # The last number is the one that matters for depth. A gauge wheel on firm soil is a spring
 # of about $3\times10^5$ N/m, {glue:text}`k_ratio:,.0f` times stiffer: the cable carries the
 # carriage along, but the wheel decides how deep the tool runs. (Counting the sag, the elastic
-# cable is slightly stiffer, {glue:text}`k_cable_sag:.1f` N/m; it changes nothing here.)
+# cable is slightly stiffer, {glue:text}`k_cable_sag_n_per_m:.1f` N/m; it changes nothing here.)
 
 # %% tags=["hide-input"]
-report.format_table(
-    pd.DataFrame(
-        {
-            "check": [
-                "sag vs catenary",
-                "first frequency vs taut string",
-                "energy drift, free vibration",
-                "midspan point stiffness",
-            ],
-            "ours": [
-                sag["error_pct"],
-                freq["error_pct"],
-                energy["drift_pct"],
-                stiff["stiffness_n_per_m"],
-            ],
-            "unit": ["%", "%", "%", "N/m"],
-            "paper": ["0.0", "0.03", "0.008", "≈144 (4T/L)"],
-            "gate": ["< 0.1 %", "≤ 0.05 %", "≤ 0.01 %", "±2 %"],
-        }
-    ).set_index("check"),
-    {"ours": "{:.3g}"},
-)
+report.format_table(result.cable_checks_frame(), {"ours": "{:.3g}"})
 
 # %% [markdown]
 # ## The vertical plant
@@ -232,65 +101,29 @@ report.format_table(
 # $$N = \max\bigl(0,\ k_g(\delta_0 - z) - c_g \dot z\bigr) \text{ while } z < \delta_0,
 # \qquad N = 0 \text{ otherwise,}$$
 #
-# with $c_g$ = {glue:text}`c_g:.0f` N s/m (damping ratio {glue:text}`zeta_c:.2f`). When the tool rises by more than
+# with $c_g$ = {glue:text}`c_g_ns_per_m:.0f` N s/m (damping ratio {glue:text}`zeta_carriage_ratio:.2f`). When the tool rises by more than
 # $\delta_0$ the wheel leaves the ground; that is *lift-off*. The controller adds down-pressure
 # $u_a \ge 0$ through an actuator that lags its command with a first-order response of
-# bandwidth $f_\text{bw}$ = {glue:text}`bw_hz:.1f` Hz, slews at most {glue:text}`rate_kn_s:.0f` kN/s and saturates at
+# bandwidth $f_\text{bw}$ = {glue:text}`bw_hz:.1f` Hz, slews at most {glue:text}`rate_kn_per_s:.0f` kN/s and saturates at
 # {glue:text}`umax_kn:.0f` kN. Two controllers are compared:
 #
 # * a **PID** on $z$, $u = \mathrm{clip}(K_p z + K_i\!\int\! z + K_d \dot z,\,0,\,3\,\text{kN})$
 #   with $K_p = 2\times10^5$ N/m, $K_i = 10^6$ N/(m s), $K_d = 10^3$ N s/m;
-# * an **offset-free MPC**: every {glue:text}`mpc_dt_ms:.0f` ms it predicts {glue:text}`mpc_horizon` steps ahead with the linear in-contact
+# * an **offset-free MPC**: every {glue:text}`mpc_dt_ms:.0f` ms it predicts {glue:text}`n_mpc_horizon` steps ahead with the linear in-contact
 #   model and minimises $\sum q z_k^2 + r (u_k-u_{k-1})^2$ over commands bounded to [0, {glue:text}`umax_kn:.0f`] kN;
 #   an estimator of the state and of a constant unknown force (a steady-state Kalman gain)
 #   removes the offset a sustained disturbance would leave. The QP is solved by an
-#   accelerated projected gradient (at most {glue:text}`mpc_iter` iterations, started from the previous plan),
+#   accelerated projected gradient (at most {glue:text}`n_mpc_iter` iterations, started from the previous plan),
 #   which agrees with an exact bounded least-squares solution to a fraction of a micrometre.
 #
 # The **heavy tractor** is the same equation with {glue:text}`tr_mass_t:.0f` t on a $3.5\times10^6$ N/m hitch in
-# parallel with the gauge wheel (damping ratio {glue:text}`zeta_t:.1f`), a {glue:text}`tr_load_kn:.1f` kN wheel load and no controller.
+# parallel with the gauge wheel (damping ratio {glue:text}`zeta_tractor_ratio:.1f`), a {glue:text}`tr_load_kn:.1f` kN wheel load and no controller.
 # Three lifts are applied from $t$ = {glue:text}`onset_s:.1f` s: a buried stone, a {glue:text}`stone_kn:.1f` kN half-sine lasting {glue:text}`stone_s:.2f` s;
 # a hardpan, a sustained {glue:text}`hardpan_kn:.1f` kN step; a moisture change, {glue:text}`ramp_kn:.1f` kN rising over {glue:text}`ramp_s:.0f` s. Every case is
 # integrated explicitly at {glue:text}`sim_dt_ms:.1f` ms.
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Depth error (top) and gauge-wheel contact force (bottom) of the light carriage under PID and MPC and of the heavy tractor, for the buried stone (left) and the hardpan step (right). The grey band is the ±20 mm agronomic tolerance; the shaded interval marks the PID carriage's gauge wheel off the ground. Every trace stays deep inside the band; only the light carriage's wheel unloads, briefly, during the stone.", "name": "fig-depth-control-f23"}}
-styles = {
-    "carriage PID": dict(color=plotting.COLORS["carriage"]),
-    "carriage MPC": dict(color=plotting.COLORS["main_unit"], linestyle="--"),
-    "heavy tractor": dict(color=plotting.COLORS["tractor"]),
-}
-fig, axes = plotting.figure("grid", 2, 2, sharex=True)
-for col, (kind, title) in enumerate(
-    [("stone", "(a) buried stone, 1.5 kN"), ("hardpan", "(b) hardpan step, 0.8 kN")]
-):
-    ax_z, ax_n = axes[0, col], axes[1, col]
-    ax_z.axhspan(-20, 20, color=plotting.COLORS["limit"], alpha=0.12, lw=0, label="±20 mm")
-    for label in cases:
-        res = runs[label, kind]
-        keep = res.t_s <= 2.0
-        ax_z.plot(res.t_s[keep], 1e3 * res.depth_error_m[keep], label=label, **styles[label])
-        ax_n.plot(res.t_s[keep], res.contact_n[keep] / 1e3, label=label, **styles[label])
-    pid = runs["carriage PID", kind]
-    off = (pid.contact_n <= 0) & (pid.t_s <= 2.0)
-    for ax in (ax_z, ax_n):
-        ax.fill_between(
-            pid.t_s,
-            0,
-            1,
-            where=off,
-            transform=ax.get_xaxis_transform(),
-            color=plotting.COLORS["carriage"],
-            alpha=0.25,
-            lw=0,
-        )
-    ax_z.set_ylim(-22, 22)
-    plotting.label(ax_z, "", "Depth error z [mm]", title)
-    plotting.label(ax_n, "Time [s]", "Gauge-wheel force N [kN]")
-axes[1, 0].fill_between(
-    [], [], color=plotting.COLORS["carriage"], alpha=0.25, label="lift-off (PID)"
-)
-_ = axes[0, 1].legend(loc="lower right", ncols=2)
-_ = axes[1, 0].legend(loc="center right")
+fig = figures_dc.time_histories(result)
 
 # %% [markdown]
 # ## What the simulations show
@@ -307,20 +140,14 @@ _ = axes[1, 0].legend(loc="center right")
 # of all nine runs is {glue:text}`worst_mm:.2f` mm, far inside ±{glue:text}`tol_mm:.0f` mm.
 
 # %% tags=["hide-input"]
-rows = []
-for (label, kind), res in runs.items():
-    rows.append(
-        {
-            "controller": label,
-            "disturbance": kind,
-            "peak |z| [mm]": 1e3 * float(res.peak_error_m),
-            "lift-off [s]": float(res.liftoff_s),
-            "min N [kN]": float(res.min_contact_n) / 1e3,
-            "max u_a [kN]": float(res.actuator_max_n) / 1e3,
-        }
-    )
+columns = {
+    "peak_error_mm": "peak |z| [mm]",
+    "liftoff_s": "lift-off [s]",
+    "min_contact_kn": "min N [kN]",
+    "max_actuator_kn": "max u_a [kN]",
+}
 report.format_table(
-    pd.DataFrame(rows).set_index(["controller", "disturbance"]),
+    result.frame().rename(columns=columns),
     {
         "peak |z| [mm]": "{:.2f}",
         "lift-off [s]": "{:.3f}",
@@ -335,38 +162,12 @@ report.format_table(
 # Lift-off depends on two design choices: the steady down-pressure reserve $N_0$ (how far the
 # wheel is pre-compressed) and the actuator bandwidth (how fast extra down-pressure arrives).
 # The map below runs the PID carriage through the stone strike on
-# {glue:text}`env_cells` combinations of the two, all cells advancing together in one
+# {glue:text}`n_env_cells` combinations of the two, all cells advancing together in one
 # vectorised time loop.
 
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "PID carriage in the 1.5 kN stone strike over the steady down-pressure reserve N0 and the actuator bandwidth: (a) time the gauge wheel spends off the ground, with the white staircase above which the wheel stays on the ground at that and every faster bandwidth; (b) peak depth error. The white star is the reference carriage (1.6 kN, 2 Hz). Lift-off vanishes from about 1.6-1.75 kN once the actuator is 3-5 Hz or faster; the depth error stays well inside ±20 mm everywhere.", "name": "fig-depth-control-f24"}}
-def edges(x: np.ndarray, log: bool) -> np.ndarray:
-    """Cell edges halfway between grid values (geometric on a log axis)."""
-    v = np.log(x) if log else x
-    mid = 0.5 * (v[1:] + v[:-1])
-    e = np.r_[2 * v[0] - mid[0], mid, 2 * v[-1] - mid[-1]]
-    return np.exp(e) if log else e
-
-
-fig, (ax_a, ax_b) = plotting.figure("wide", 1, 2)
-bw_e, n0_e = edges(env.bandwidth_hz, True), edges(env.reserve_n / 1e3, False)
-# lower edge of the first reserve cell without lift-off at this and every faster bandwidth
-clean_from = np.array(
-    [n0_e[np.searchsorted(env.reserve_n, dc.minimum_reserve_n(env, b))] for b in env.bandwidth_hz]
-)
-panels = [
-    (ax_a, env.liftoff_s, "Lift-off duration [s]", "(a) gauge-wheel lift-off"),
-    (ax_b, 1e3 * env.peak_error_m, "Peak depth error [mm]", "(b) peak |z|"),
-]
-for ax, values, cbar, title in panels:
-    mesh = ax.pcolormesh(bw_e, n0_e, values, shading="flat")
-    fig.colorbar(mesh, ax=ax, label=cbar)
-    ax.stairs(clean_from, bw_e, baseline=None, color="white", lw=1.8)
-    ax.set_xscale("log")
-    plotting.mark_reference(ax, bandwidth_hz, reserve_n / 1e3, "", color="white")
-    plotting.label(ax, "Actuator bandwidth [Hz]", "Down-pressure reserve N0 [kN]", title)
-_ = ax_a.set_xticks(env.bandwidth_hz, [f"{b:g}" for b in env.bandwidth_hz])
-_ = ax_b.set_xticks(env.bandwidth_hz, [f"{b:g}" for b in env.bandwidth_hz])
+fig = figures_dc.envelope_map(result)
 
 # %% [markdown]
 # With an actuator of {glue:text}`fast_hz:.0f` Hz or faster a reserve of {glue:text}`n0_5hz_kn:.3f` kN is enough to
@@ -394,53 +195,14 @@ _ = ax_b.set_xticks(env.bandwidth_hz, [f"{b:g}" for b in env.bandwidth_hz])
 # claim of the chapter is also listed in the {ref}`audit <ch-audit>`.
 
 # %% tags=["hide-input"]
-report.format_table(
-    pd.DataFrame(
-        {
-            "quantity": [
-                "tractor peak error, stone [mm]",
-                "tractor wheel force [kN]",
-                "carriage PID peak error, stone [mm]",
-                "lift-off, stone [s]",
-                "reserve for no lift-off at ≥ 5 Hz [kN]",
-                "worst error, all runs [mm]",
-            ],
-            "ours": [
-                f"{1e3 * float(tr_stone.peak_error_m):.2f}",
-                f"{float(tr_stone.min_contact_n) / 1e3:.2f}-{float(tr_stone.max_contact_n) / 1e3:.2f}",
-                f"{1e3 * float(pid_stone.peak_error_m):.2f}",
-                f"{float(pid_stone.liftoff_s):.3f}",
-                f"{n0_5hz / 1e3:.3f}",
-                f"{worst_mm:.2f}",
-            ],
-            "paper": ["0.4", "≈5.7", "5.6", "≤ 0.15", "≈1.75", "within ±20"],
-        }
-    ).set_index("quantity"),
-    {},
-)
+report.format_table(result.comparison_frame(), {})
 
 # %% tags=["hide-input"]
-report.headline(
-    {
-        "sag_error_pct": sag["error_pct"],
-        "frequency_error_pct": freq["error_pct"],
-        "energy_drift_pct": energy["drift_pct"],
-        "cable_stiffness_n_per_m": stiff["stiffness_n_per_m"],
-        "tractor_peak_error_mm": 1e3 * float(tr_stone.peak_error_m),
-        "tractor_min_contact_kn": float(tr_stone.min_contact_n) / 1e3,
-        "pid_peak_error_mm": 1e3 * float(pid_stone.peak_error_m),
-        "pid_liftoff_s": float(pid_stone.liftoff_s),
-        "mpc_peak_error_mm": 1e3 * float(mpc_stone.peak_error_m),
-        "hardpan_pid_peak_mm": 1e3 * float(runs["carriage PID", "hardpan"].peak_error_m),
-        "reserve_5hz_kn": n0_5hz / 1e3,
-        "reserve_3hz_kn": n0_3hz / 1e3,
-        "envelope_max_error_mm": 1e3 * float(env.peak_error_m.max()),
-    }
-)
+report.headline(result.headline())
 
 # %% tags=["remove-cell"]
 # Reference-value checks against the paper (skipped when a study overrides parameters).
 if check_reference:
     from ctlib.audit import assert_reproduced
 
-    assert_reproduced(audit_depth.claim_checks())
+    assert_reproduced(audit_depth.claim_checks(result))
