@@ -13,6 +13,7 @@ import time
 import numpy as np
 
 from ctlib.physics.cables import DESIGN_CABLE, cable
+from ctlib.verification import cable_model
 from ctlib.verification.s2_cable import model as cs
 
 N_POINTS = 1_000_000
@@ -35,9 +36,9 @@ def main(n: int = N_POINTS, repeats: int = 3) -> dict[str, float]:
     for k, s in best.items():
         print(f"{k:>10}: {s:.3f} s for {n:,} points -> {n / s:,.0f} points/s (best of {repeats})")
     for dx in (0.05, 0.025):
-        cs._wave_check.cache_clear()
+        cable_model._wave_check.cache_clear()
         t0 = time.perf_counter()
-        check = cs.wave_check(dx_m=dx)
+        check = cable_model.wave_check(dx_m=dx)
         wall = time.perf_counter() - t0
         out[f"wave_check_dx_{dx}_s"] = wall
         print(

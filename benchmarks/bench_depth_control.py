@@ -12,6 +12,7 @@ import time
 
 import numpy as np
 
+from ctlib.verification import cable_model
 from ctlib.verification.s1_depth import model as dc
 
 
@@ -43,8 +44,8 @@ def main() -> dict[str, float]:
     fine_bw = np.geomspace(0.5, 20.0, 40)
     t_fine, _ = _timed(lambda: dc.envelope(fine_n0, fine_bw))
     t_mpc, _ = _timed(lambda: dc.simulate(dc.carriage_plant(), "stone", "mpc", duration_s=3.0))
-    dc.cable_energy_check.cache_clear()
-    t_energy, _ = _timed(dc.cable_energy_check)
+    cable_model.cable_energy_check.cache_clear()
+    t_energy, _ = _timed(cable_model.cable_energy_check)
     out = {
         "envelope_9x8_vectorised_s": t_vec,
         "envelope_9x8_per_cell_s": t_cell,
