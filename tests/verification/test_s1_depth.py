@@ -236,3 +236,8 @@ def test_study_run_bad_input():
         s1_depth.run(config={"reserve_n": 1600.0})  # type: ignore[arg-type]
     with pytest.raises(ParameterError, match="params"):
         s1_depth.run(SMALL, params={"draft_n": 1800.0})  # type: ignore[arg-type]
+
+
+def test_study_seed_validated():
+    with pytest.raises(ParameterError, match="seed"):
+        s1_depth.run(SMALL, seed=-1)

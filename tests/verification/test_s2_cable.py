@@ -293,3 +293,8 @@ def test_study_config_bad_input(kwargs, field):
 def test_study_run_bad_input():
     with pytest.raises(ParameterError, match="config"):
         s2_cable.run(config=1)  # type: ignore[arg-type]
+
+
+def test_study_seed_validated():
+    with pytest.raises(ParameterError, match="seed"):
+        s2_cable.run(seed=1.5)  # type: ignore[arg-type]

@@ -16,6 +16,7 @@ import pandas as pd
 
 from ctlib import params as params_mod
 from ctlib.errors import ParameterError
+from ctlib.rng import check_seed
 from ctlib.validation import check_in_range, check_positive
 from ctlib.verification import cable_model
 from ctlib.verification.s1_depth import model
@@ -320,6 +321,7 @@ def run(
     -------
     Result
     """
+    check_seed(seed)  # validated for the uniform face, not used
     cfg = Config() if config is None else config
     if not isinstance(cfg, Config):
         raise ParameterError(f"config: got {type(cfg).__name__}; a Config is required")

@@ -19,6 +19,7 @@ from ctlib import params as params_mod
 from ctlib.errors import ParameterError
 from ctlib.physics.cables import DESIGN_CABLE, Cable, cable, cable_ids, cable_table
 from ctlib.physics.catenary import taut_string_frequency_hz
+from ctlib.rng import check_seed
 from ctlib.validation import check_in_range
 from ctlib.verification import cable_model
 from ctlib.verification.s2_cable import model
@@ -275,6 +276,7 @@ def run(
     -------
     Result
     """
+    check_seed(seed)  # validated for the uniform face, not used
     cfg = Config() if config is None else config
     if not isinstance(cfg, Config):
         raise ParameterError(f"config: got {type(cfg).__name__}; a Config is required")
