@@ -225,7 +225,8 @@ class Result:
             "f_err_pct": self.frequency["error_pct"],
             "f_sag_hz": self.frequency["f_sagged_hz"],
             "irvine_lambda2_ratio": self.frequency["irvine_lambda2"],
-            "drift_pct": self.energy["drift_pct"],
+            # round-off level; its trailing digits differ between CPUs, so one significant digit
+            "drift_pct": float(f"{self.energy['drift_pct']:.1g}"),
             "cfl_us": 1e6 * self.energy["axial_cfl_s"],
             "amp_cm": 1e2 * cfg.energy_amplitude_m,
             "energy_dur_s": cfg.energy_duration_s,
