@@ -6,9 +6,9 @@ Owns the ledger rows ``lib_*`` (sec:codesign, tab:codesigned-library) and ``drf_
 
 from __future__ import annotations
 
-from functools import cache
+from collections.abc import Mapping
 
-import numpy as np
+import pandas as pd
 
 from ctlib import soil
 from ctlib.audit import (
@@ -44,55 +44,109 @@ PAPER_LIBRARY = {
     for cod_id, stem in _STEMS.items()
 }
 
-#: The speed-dependent co-designed tools (B > 0 or C > 0).
-SPEED_TOOLS = (
-    "narrow_ripper_1shank",
-    "narrow_chisel_4tool",
-    "narrow_disk_1p5m",
-    "narrow_cultivator_6tool",
-    "narrow_sweep_1p5m",
-)
-
 RIPPER = "narrow_ripper_1shank"
-SWEEP = "narrow_sweep_1p5m"
-HOE = "codesign_rotary_hoe_2m"
 #: Closed form of the D497.7 moldboard example, 1.0 (652 + 5.1 · 8²) · 15 per metre. [N/m]
 MOLDBOARD_CLOSED_FORM_N_PER_M = (652 + 5.1 * 8**2) * 15
 
 
-@cache
-def chapter_values() -> dict[str, float]:
-    """The chapter's key numbers (cached; the two seeded runs take a few tens of ms)."""
-    table = soil.library_table()
-    summary = soil.library_summary(table)
-    violin = soil.draft_percentiles("violin")
-    zones = soil.anchor_feasibility(violin)
-    ripper_2, ripper_8 = soil.draft_n(RIPPER, np.array([2.0, 8.0]))
-    moldboard = soil.implement("moldboard_plow")
-    moldboard_n_per_m = float(
-        soil.draft_n("moldboard_plow", 8.0, 15.0, texture="fine") / moldboard["width_count"]
+#: Paper values quoted in the chapter's comparison that are not rows of the claims ledger.
+PAPER_QUOTES = {
+    "sweep_p50_kn": 5.2,
+    "ripper_p90_kn": 3.8,
+    "cultivator_augers": 5,
+    "kheiralla": "±10 %",
+}
+
+
+def paper_values(
+    seed: int = soil.DRAFT_SEED,
+    *,
+    n_samples: int = soil.DEFAULT_SAMPLES,
+    texture: str = "medium",
+    texture_mode: str = "category",
+    moisture_model: str = "quadratic",
+) -> dict[str, float | int]:
+    """The paper's numbers the chapter quotes (from the ledger), and how close the library is.
+
+    Parameters are those of :func:`ctlib.soil.summary`.
+
+    Returns
+    -------
+    dict
+        ``paper_speed_lever_pct`` [%], ``paper_ripper_2_kn`` and ``paper_ripper_8_kn`` [kN],
+        ``paper_ripper_saving_pct`` [%] (ledger values); ``n_p50`` (the P50s of the paper's
+        library table) and ``max_p50_dev_n``, the largest |ours − paper| over them [N].
+    """
+    table = soil.library_table(
+        seed, n=n_samples, texture=texture, texture_mode=texture_mode, moisture_model=moisture_model
     )
-    speed_red = [soil.speed_term_reduction(i) for i in SPEED_TOOLS]
-    depth_ratio = float(soil.draft_n(RIPPER, 2.0, 0.85 * 15.0) / soil.draft_n(RIPPER, 2.0, 15.0))
+    dev_n = [
+        abs(float(table.loc[i, col]) - ref)
+        for i, (conv_ref, cod_ref, _) in PAPER_LIBRARY.items()
+        for col, ref in (("conventional_p50_n", conv_ref), ("p50_n", cod_ref))
+    ]
     return {
-        **summary,
-        "sweep_p50_violin_n": float(violin.loc[SWEEP, "p50_n"]),
-        "sweep_p90_violin_n": float(violin.loc[SWEEP, "p90_n"]),
-        "ripper_p90_violin_n": float(violin.loc[RIPPER, "p90_n"]),
-        "hoe_p50_violin_n": float(violin.loc[HOE, "p50_n"]),
-        "n_restricted": float((zones["zone"] == soil.ZONES[1]).sum()),
-        "n_loose_feasible": float((zones["zone"] == soil.ZONES[0]).sum()),
-        "all_p90_within_magnum": float(zones["p90_within_magnum"].all()),
-        "ripper_2kmh_n": float(ripper_2),
-        "ripper_8kmh_n": float(ripper_8),
-        "ripper_speed_saving_pct": 100.0 * (1.0 - float(ripper_2) / float(ripper_8)),
-        "moldboard_n_per_m": moldboard_n_per_m,
-        "moldboard_error_pct": 100.0 * abs(moldboard_n_per_m / MOLDBOARD_CLOSED_FORM_N_PER_M - 1.0),
-        "speed_lever_median_pct": 100.0 * float(np.median(speed_red)),
-        "speed_lever_linear_pct": 100.0 * min(speed_red),
-        "speed_lever_quadratic_pct": 100.0 * max(speed_red),
-        "depth_lever_pct": 100.0 * (1.0 - depth_ratio),
+        "paper_speed_lever_pct": ledger_value("lib_speed_lever"),
+        "paper_ripper_2_kn": ledger_value("drf_ripper_2kmh"),
+        "paper_ripper_8_kn": ledger_value("drf_ripper_8kmh"),
+        "paper_ripper_saving_pct": ledger_value("drf_ripper_speed_saving"),
+        "n_p50": len(dev_n),
+        "max_p50_dev_n": max(dev_n),
     }
+
+
+def _fmt(value: object) -> str:
+    return f"{value:,.4g}" if isinstance(value, float) else str(value)
+
+
+def comparison_table(v: Mapping[str, float]) -> pd.DataFrame:
+    """Our values beside the paper's where the chapter departs from it or had to choose.
+
+    Parameters
+    ----------
+    v : mapping
+        :func:`ctlib.soil.summary` of the run shown.
+
+    Returns
+    -------
+    DataFrame
+        Indexed by quantity (unit in brackets); columns ``ours``, ``paper`` (text) and
+        ``status``.
+    """
+    q = PAPER_QUOTES
+    lo, hi = soil.SPEED_POINTS_KMH
+    r2, r8 = ledger_value("drf_ripper_2kmh"), ledger_value("drf_ripper_8kmh")
+    rows = [
+        ("median ratio co-designed / conventional [-]", v["median_ratio"],
+         ledger_value("lib_median_ratio"), "reproduced"),
+        ("median co-designed P50 [N]", v["median_cod_p50_n"],
+         ledger_value("lib_codes_median_p50"), "reproduced"),
+        ("narrow sweep P50 / P90 [kN] (fig:f4 run)",
+         f"{v['sweep_p50_kn']:.2f} / {v['sweep_p90_kn']:.2f}",
+         f"{q['sweep_p50_kn']:g} / {ledger_value('drf_sweep_p50_p90'):g}", "reproduced"),
+        ("ripper P90 [kN] (fig:f4 run)", v["ripper_p90_violin_kn"], q["ripper_p90_kn"],
+         "reproduced"),
+        ("cultivator augers, loose sand [-]", v["n_cultivator_augers"], q["cultivator_augers"],
+         "count formula (D-09)"),
+        (f"ripper draft {lo:g} → {hi:g} km/h [kN]",
+         f"{v['ripper_2_kn']:.2f} → {v['ripper_8_kn']:.2f}", f"{r2:.2f} → {r8:.2f}",
+         "diverges (D-08)"),
+        (f"ripper saving {hi:g} → {lo:g} km/h [%]", v["ripper_saving_pct"],
+         ledger_value("drf_ripper_speed_saving"), "diverges (D-08)"),
+        ("speed lever, speed-dependent term [%]",
+         f"{v['speed_lever_linear_pct']:.0f}–{v['speed_lever_quadratic_pct']:.0f}",
+         f"≈{ledger_value('lib_speed_lever'):g}", "reproduced (median within ±15 pp)"),
+        ("P50 with the stated sampler, ripper / sweep [N]",
+         f"{v['stated_ripper_n']:,.0f} / {v['stated_sweep_n']:,.0f}",
+         f"{ledger_value('lib_subsoiler_codes_p50'):,.0f} / "
+         f"{ledger_value('lib_sweep_codes_p50'):,.0f}", "not used (D-07)"),
+        ("agreement with Kheiralla et al. field data", "–", q["kheiralla"],
+         "not reproduced (D-48)"),
+    ]  # fmt: skip
+    out = pd.DataFrame(rows, columns=["quantity", "ours", "paper", "status"]).set_index("quantity")
+    out["ours"] = [_fmt(x) for x in out["ours"]]
+    out["paper"] = [_fmt(x) for x in out["paper"]]
+    return out
 
 
 def _library_checks() -> list[ClaimCheck]:
@@ -125,7 +179,7 @@ def _regime_parts() -> list[Part]:
 
 def claim_checks() -> list[ClaimCheck]:
     """Our value of each claim owned by this chapter."""
-    v = chapter_values()
+    v = soil.summary()
     table = soil.library_table()
     planter = table.loc["codesign_planter_4row"]
     return [
@@ -142,13 +196,13 @@ def claim_checks() -> list[ClaimCheck]:
             f"conventional P50, {planter['conventional_p50_n'] / 1e3:.2f} kN",
         ),
         reproduced("lib_median_ratio", v["median_ratio"]),
-        reproduced("lib_codes_median_p50", v["median_codesigned_p50_n"]),
+        reproduced("lib_codes_median_p50", v["median_cod_p50_n"]),
         reproduced(
             "lib_conv_median_p50",
-            v["median_conventional_p50_n"] / 1e3,
+            v["median_conv_p50_kn"],
             note="S4 (sec:v-s4) sweeps to 5.25 kN instead (decision D-06)",
         ),
-        reproduced("lib_median_factor", v["median_factor"]),
+        reproduced("lib_median_factor", v["median_factor_ratio"]),
         reproduced(
             "lib_speed_lever",
             v["speed_lever_median_pct"],
@@ -174,19 +228,19 @@ def claim_checks() -> list[ClaimCheck]:
         ),
         reproduced(
             "drf_sweep_p50_p90",
-            v["sweep_p90_violin_n"] / 1e3,
+            v["sweep_p90_kn"],
             note="P90 (violin sampler, D-07)",
             parts=[
                 part(
                     "P50 [kN]",
-                    v["sweep_p50_violin_n"] / 1e3,
+                    v["sweep_p50_kn"],
                     paper=ledger_value("drf_sweep_p50_p90", "paper_low"),
                     rel_tol=ledger_value("drf_sweep_p50_p90", "rel_tol"),
                 )
             ],
         ),
-        reproduced("drf_hoe_p50", v["hoe_p50_violin_n"] / 1e3),
-        reproduced("drf_sweep_margin", 18000.0 / v["sweep_p90_violin_n"]),
+        reproduced("drf_hoe_p50", v["hoe_p50_kn"]),
+        reproduced("drf_sweep_margin", v["sweep_margin_ratio"]),
         reproduced(
             "drf_f4_zones",
             v["n_restricted"],
@@ -196,7 +250,7 @@ def claim_checks() -> list[ClaimCheck]:
         ),
         reproduced(
             "drf_moldboard_check",
-            v["moldboard_error_pct"],
+            100.0 * abs(v["moldboard_n_per_m"] / MOLDBOARD_CLOSED_FORM_N_PER_M - 1.0),
             note="error [%] against the closed form 14 676 N/m of the D497.7 coefficients "
             "(the standard's worked example is not bundled; decision D-48)",
         ),
@@ -207,21 +261,21 @@ def claim_checks() -> list[ClaimCheck]:
         ),
         diverges(
             "drf_ripper_2kmh",
-            v["ripper_2kmh_n"] / 1e3,
+            v["ripper_2_kn"],
             expected=2.9733,
             reason="D-08: the ripper's D497 coefficients at T* = 15 cm, θ = 0.20 give 2.97 kN",
             basis="paper_inconsistent",
         ),
         diverges(
             "drf_ripper_8kmh",
-            v["ripper_8kmh_n"] / 1e3,
+            v["ripper_8_kn"],
             expected=4.3503,
             reason="D-08: the ripper's D497 coefficients at T* = 15 cm, θ = 0.20 give 4.35 kN",
             basis="paper_inconsistent",
         ),
         diverges(
             "drf_ripper_speed_saving",
-            v["ripper_speed_saving_pct"],
+            v["ripper_saving_pct"],
             expected=31.652,
             reason="D-08: C/A = 0.008 gives a 32 % drop; 41 % would need C/A ≈ 0.012",
             basis="paper_inconsistent",
