@@ -38,7 +38,8 @@ from matplotlib.colors import Normalize
 from ctlib import params, plotting, screening
 from ctlib.book import report
 from ctlib.data import data_dir
-from ctlib.energy import analysis, battery, figures, pv, sites, tmy, weather, wind
+from ctlib.energy import analysis, battery, pv, sites, tmy, weather, wind
+from ctlib.figures import energy as figures
 
 plotting.apply_style()
 p = params.reference(**overrides)

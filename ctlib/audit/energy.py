@@ -7,20 +7,19 @@ the three screening ``pvw_`` rows to the reference chapter, so ids are listed ex
 
 from __future__ import annotations
 
-from functools import cache
-
-import numpy as np
+import pandas as pd
 
 from ctlib import params
 from ctlib.audit import (
     ClaimCheck,
     diverges,
     input_value,
+    ledger,
     ledger_value,
     part,
     reproduced,
 )
-from ctlib.energy import analysis, battery, sites, weather, wind
+from ctlib.energy import chapter, sites
 
 PREFIXES = ("p3_",)
 SHORT = {
@@ -42,46 +41,70 @@ PAPER_PCTS = {
     sid: tuple(ledger_value(f"p3_{short}_{q}") for q in ("p10", "p50", "p90"))
     for sid, short in SHORT.items()
 }
-#: Area of one extra PV module [m²] for the "one extra panel module" readout (a ~400 Wp
-#: mono-Si module is about 1.9-2.0 m²) [chosen].
-MODULE_AREA_M2 = 2.0
+#: Area of one extra PV module for the "one extra panel module" readout. [m²]
+MODULE_AREA_M2 = chapter.EXTRA_MODULE_AREA_M2
 
 
-@cache
 def results() -> dict:
-    """The chapter's computed numbers for the six bundled sites (cached per process)."""
-    ids = sites.site_ids()
-    ws = [weather.site_weather(s) for s in ids]
-    pcts = {
-        s: analysis.percentiles(analysis.daily_decares(w)) for s, w in zip(ids, ws, strict=True)
+    """The chapter's run as the dict the book's discussion pages read (no cache of its own).
+
+    Kept for ``book/discussion/*`` and :mod:`ctlib.audit.narrative`; new code reads
+    :func:`ctlib.energy.chapter.run` (or its ``summary()``) directly.
+    """
+    r = chapter.run()
+    v = r.summary()
+    week = {
+        s: (r.start_day[s], int(res.grid_hours), float(res.soc_low_wh), float(res.soc_high_wh))
+        for s, (res, _) in r.week.items()
     }
-    week = {}
-    for s, w in zip(ids, ws, strict=True):
-        start = analysis.brightest_window(w)
-        r, _ = analysis.simulate_window(w, start)
-        week[s] = (start, int(r.grid_hours), float(r.soc_low_wh), float(r.soc_high_wh))
-    sweep = analysis.grid_hours_sweep(ws)
-    star = analysis.grid_hours_sweep(
-        ws, [analysis.REFERENCE_PV_AREA_M2], [analysis.REFERENCE_BATTERY_WH]
-    )[:, 0, 0]
-    konya_plus = analysis.simulate_year(
-        ws[ids.index("Konya_TR")], analysis.REFERENCE_PV_AREA_M2 + MODULE_AREA_M2
-    )
     return {
-        "ids": ids,
-        "ghi": {s: w.annual_ghi_kwh_m2 for s, w in zip(ids, ws, strict=True)},
-        "pcts": pcts,
+        "ids": list(r.ids),
+        "ghi": {s: v[f"ghi_{s}_kwh_m2"] for s in r.ids},
+        "pcts": r.pcts,
         "week": week,
-        "sweep": sweep,
-        "min_grid": dict(zip(ids, sweep.min(axis=(1, 2)).tolist(), strict=True)),
-        "star": dict(zip(ids, star.tolist(), strict=True)),
-        "konya_plus_module": int(konya_plus.grid_hours),
+        "sweep": r.sweep,
+        "min_grid": r.min_grid,
+        "star": r.star,
+        "konya_plus_module": r.konya_plus_h,
     }
+
+
+def paper_values() -> dict[str, float]:
+    """The paper's numbers the chapter quotes beside ours (from the ledger).
+
+    Returns
+    -------
+    dict
+        ``paper_min_palencia_h``, ``paper_min_beauce_h`` (the sweep's fewest grid hours),
+        ``paper_star_saopaulo_h``, ``paper_star_konya_h`` (at the reference hardware) [h] and
+        ``paper_alpha_ratio`` (the harvest coefficient α) [-].
+    """
+    return {
+        "paper_min_palencia_h": ledger_value("p3_palencia_min_grid"),
+        "paper_min_beauce_h": ledger_value("p3_beauce_min_grid"),
+        "paper_star_saopaulo_h": ledger_value("p3_saopaulo_grid"),
+        "paper_star_konya_h": ledger_value("p3_konya_grid"),
+        "paper_alpha_ratio": float(ledger().loc["site_alpha_fit", "value"]),
+    }
+
+
+def percentiles_table(r: chapter.EnergyRun) -> pd.DataFrame:
+    """P10/P50/P90 decares a day of each site beside the paper's tab:phase3-pcts (text)."""
+    frame = pd.DataFrame(
+        {
+            "P10": [f"{r.pcts[s][0]:.1f}" for s in r.ids],
+            "P50": [f"{r.pcts[s][1]:.1f}" for s in r.ids],
+            "P90": [f"{r.pcts[s][2]:.1f}" for s in r.ids],
+            "paper P10/P50/P90": ["{:.1f} / {:.1f} / {:.1f}".format(*PAPER_PCTS[s]) for s in r.ids],
+        },
+        index=r.rows.rename("site [decares/day]"),
+    )
+    return frame
 
 
 def claim_checks() -> list[ClaimCheck]:
     """Our value of each claim owned by this chapter."""
-    r = results()
+    v = chapter.summary()
     checks: list[ClaimCheck] = []
     for sid, short in SHORT.items():
         published = sites.load_site(sid).published_ghi_kwh_m2
@@ -90,13 +113,15 @@ def claim_checks() -> list[ClaimCheck]:
             checks.append(
                 reproduced(
                     cid,
-                    r["ghi"][sid],
+                    v[f"ghi_{sid}_kwh_m2"],
                     note="the claim is −10 % ± 3 pp of the published 1894, i.e. 0.90 × 1894",
                 )
             )
         else:
-            checks.append(reproduced(cid, r["ghi"][sid], note=f"published {published:g} kWh/m²/yr"))
-    checks.append(reproduced("pvw_vawt_rated_speed", wind.rated_speed_m_s()))
+            checks.append(
+                reproduced(cid, v[f"ghi_{sid}_kwh_m2"], note=f"published {published:g} kWh/m²/yr")
+            )
+    checks.append(reproduced("pvw_vawt_rated_speed", v["rated_speed_m_s"]))
     p = params.reference()
     checks.append(
         input_value(
@@ -107,23 +132,21 @@ def claim_checks() -> list[ClaimCheck]:
             "use them",
         )
     )
-    _, hour, _ = weather.calendar()
-    load = battery.duty_load_w(hour[:24])
     checks.append(
         reproduced(
             "pvw_daily_energy",
-            float(load[load == load.max()].sum()) / 1e3,
+            v["daily_load_active_kwh"],
             note="2 kW × 6 h; with the 50 W idle draw the day totals 12.9 kWh",
             arithmetic=True,
         )
     )
     for sid, short in SHORT.items():
-        for q, ours in zip(("p10", "p50", "p90"), r["pcts"][sid], strict=True):
-            checks.append(reproduced(f"p3_{short}_{q}", ours))
+        for q in ("p10", "p50", "p90"):
+            checks.append(reproduced(f"p3_{short}_{q}", v[f"{q}_{sid}_decares_per_day"]))
     checks.append(
         reproduced(
             "p3_bestweek_zero_grid",
-            sum(v[1] for v in r["week"].values()),
+            v["week_grid_total_h"],
             note="grid hours summed over the six brightest weeks; SoC stays in 10–95 %",
         )
     )
@@ -134,7 +157,7 @@ def claim_checks() -> list[ClaimCheck]:
     checks.append(
         diverges(
             "p3_saopaulo_grid",
-            r["star"]["SaoPaulo_BR"],
+            v["star_saopaulo_h"],
             reason=d15 + " (São Paulo 919 h, not < 100)",
             basis="paper_inconsistent",
             expected=919,
@@ -143,34 +166,33 @@ def claim_checks() -> list[ClaimCheck]:
     checks.append(
         diverges(
             "p3_konya_grid",
-            r["star"]["Konya_TR"],
+            v["star_konya_h"],
             reason=d15 + " (Konya 1052 h, not ≈ 400)",
             basis="paper_inconsistent",
             expected=1052,
         )
     )
-    checks.append(reproduced("p3_palencia_min_grid", r["min_grid"]["Palencia_ES"]))
-    checks.append(reproduced("p3_beauce_min_grid", r["min_grid"]["Beauce_FR"]))
-    beauce = r["sweep"][r["ids"].index("Beauce_FR")]
+    checks.append(reproduced("p3_palencia_min_grid", v["min_palencia_h"]))
+    checks.append(reproduced("p3_beauce_min_grid", v["min_beauce_h"]))
     checks.append(
         reproduced(
             "p3_beauce_never_offgrid",
-            int(np.count_nonzero(beauce < 100)),
+            v["n_beauce_cells_below_100h"],
             note="number of swept (area, battery) cells with < 100 grid h/yr at Beauce",
         )
     )
     checks.append(
         diverges(
             "p3_fix_konya",
-            r["konya_plus_module"],
+            v["konya_plus_h"],
             reason=f"D-15, D-26: one extra {MODULE_AREA_M2:g} m² module takes Konya from "
-            f"{r['star']['Konya_TR']} to {r['konya_plus_module']} grid h/yr, not off-grid; the "
-            f"sweep's fewest is {r['min_grid']['Konya_TR']} h",
+            f"{v['star_konya_h']} to {v['konya_plus_h']} grid h/yr, not off-grid; the "
+            f"sweep's fewest is {v['min_konya_h']} h",
             basis="spec_decision",
             parts=[
                 part(
                     "Konya off-grid with one more module (grid h/yr below the off-grid bound)",
-                    r["konya_plus_module"],
+                    v["konya_plus_h"],
                     high=ledger_value("p3_fix_konya", "paper_high"),
                 )
             ],

@@ -1,7 +1,9 @@
-"""Panels of the energy figures (fig:f6–f8), shared by the chapter and the site atlas.
+"""Figures of the energy chapter (notebooks/04_energy.py, fig:f6–f8) and their panels.
 
-Each function draws one panel on a given axes in the book's style (``ctlib.plotting``);
-the notebooks arrange the panels and write the captions.
+The ``*_panel`` functions draw one site's panel on a given axes in the book's style
+(``ctlib.plotting``) and are shared with the site atlas; :func:`calendars`, :func:`best_weeks`
+and :func:`grid_hours_maps` arrange the six sites of an
+:class:`~ctlib.energy.chapter.EnergyRun` into the chapter's figures.
 """
 
 from __future__ import annotations
@@ -9,15 +11,21 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.colors import Normalize
+from matplotlib.figure import Figure
 from numpy.typing import ArrayLike
 
 from ctlib import plotting
+from ctlib.energy import analysis
 from ctlib.energy.analysis import calendar_grid
 from ctlib.energy.battery import DispatchResult
+from ctlib.energy.chapter import EnergyRun
 
 __all__ = [
     "MONTH_LABELS",
+    "best_weeks",
     "calendar_panel",
+    "calendars",
+    "grid_hours_maps",
     "grid_hours_panel",
     "week_legend_handles",
     "week_panel",
@@ -121,3 +129,92 @@ def grid_hours_panel(
     )
     plotting.label(ax, "PV area [m²]", "Battery [kWh]", title)
     return image
+
+
+def _tidy_grid_labels(axes: np.ndarray) -> None:
+    """Keep axis labels on the outer panels of a shared 2 × 3 grid only."""
+    for ax in axes[0]:
+        ax.set_xlabel("")
+    for ax in axes[:, 1:].flat:
+        ax.set_ylabel("")
+
+
+def calendars(r: EnergyRun) -> Figure:
+    """Decares a day the harvest alone pays for, as a calendar per site (fig:f6).
+
+    Parameters
+    ----------
+    r : EnergyRun
+        The chapter's run (:func:`ctlib.energy.chapter.run`). [dec/day]
+
+    Returns
+    -------
+    Figure
+        2 × 3 calendar panels on one colour scale (0 to the largest day, rounded up).
+    """
+    vmax = float(np.ceil(max(d.max() for d in r.daily.values())))
+    norm = Normalize(0, vmax)
+    fig, axes = plotting.figure("grid", 2, 3, sharex=True, sharey=True)
+    for ax, s in zip(axes.flat, r.ids, strict=True):
+        image = calendar_panel(ax, r.daily[s], norm, r.names[s])
+    _tidy_grid_labels(axes)
+    fig.colorbar(image, ax=axes, shrink=0.8, label="Daily area on harvest alone [decares/day]")
+    return fig
+
+
+def best_weeks(r: EnergyRun) -> Figure:
+    """Each site's brightest week with the reference hardware (fig:f7).
+
+    Parameters
+    ----------
+    r : EnergyRun
+        The chapter's run (:func:`ctlib.energy.chapter.run`).
+
+    Returns
+    -------
+    Figure
+        2 × 3 panels of :func:`week_panel` (power in kW, state of charge in %), one legend.
+    """
+    fig, axes = plotting.figure("grid", 2, 3, figsize=(11.0, 7.0))
+    for k, (ax, s) in enumerate(zip(axes.flat, r.ids, strict=True)):
+        result, flows = r.week[s]
+        right = week_panel(ax, result, flows, r.battery_wh, r.start_day[s], r.names[s])
+        ax.set_ylim(-3.0, 3.0)
+        if k % 3 != 2:
+            right.set_ylabel("")
+        if k % 3 != 0:
+            ax.set_ylabel("")
+        if k < 3:
+            ax.set_xlabel("")
+    handles, labels = week_legend_handles(axes[0, 0], right)
+    fig.legend(handles, labels, loc="outside lower center", ncol=5)
+    return fig
+
+
+def grid_hours_maps(r: EnergyRun) -> Figure:
+    """Annual grid hours over PV area × battery at each site (fig:f8).
+
+    Parameters
+    ----------
+    r : EnergyRun
+        The chapter's run (:func:`ctlib.energy.chapter.run`). [h]
+
+    Returns
+    -------
+    Figure
+        2 × 3 :func:`grid_hours_panel` maps on one log(1 + h) colour scale, the reference
+        starred with its directly computed value.
+    """
+    areas, caps = analysis.SWEEP_AREAS_M2, analysis.SWEEP_BATTERY_WH
+    norm = Normalize(0, float(np.log1p(r.sweep.max())))
+    fig, axes = plotting.figure("grid", 2, 3, sharex=True, sharey=True)
+    for k, (ax, s) in enumerate(zip(axes.flat, r.ids, strict=True)):
+        image = grid_hours_panel(
+            ax, r.sweep[k], areas, caps, norm, r.star[s], (r.area_m2, r.battery_wh), r.names[s]
+        )
+    _tidy_grid_labels(axes)
+    bar = fig.colorbar(image, ax=axes, shrink=0.8, label="Grid hours per year [h]")
+    ticks = np.array([0, 10, 100, 1000, 3000])
+    bar.set_ticks(np.log1p(ticks))
+    bar.set_ticklabels([f"{t:d}" for t in ticks])
+    return fig
