@@ -31,58 +31,19 @@
 # Greensboro in North Carolina and Sand Point on the Alaska Peninsula, and the TMY2 year of
 # Miami), so all three models see the same real hours.
 
-# %% tags=["parameters"]
+# %% tags=["parameters", "remove-cell"]
 # papermill overrides these: fields of ctlib.energy.validation.Config.
 overrides = {}
 
 # %% tags=["hide-input"]
-import numpy as np
-import pandas as pd
-
-from ctlib import plotting
+import ctlib.figures.energy  # noqa: F401 (loads figures.energy)
+from ctlib import figures, plotting
 from ctlib.book import report
-from ctlib.energy import pv, pvchain, sites, validation, weather
+from ctlib.energy import validation, validation_chapter
 
 plotting.apply_style()
-cfg = validation.Config(**overrides)
-res = validation.run(cfg)
-ann, dec, wd, mon = res.annual, res.decomposition, res.wind, res.monthly
-ids = sites.site_ids()
-names = {k: sites.load_site(k).name.split(",")[0] for k in ids}
-both = {m: validation.site_results(m) for m in pv.PV_MODELS}
-ref, phy = both["paper"], both["pvlib"]
-verdict = validation.site_conclusions(both)
-files = {"Greensboro_NC": "Greensboro", "SandPoint_AK": "Sand Point", "Miami_FL": "Miami"}
-sp = mon.loc["SandPoint_AK"]
-rho = 100 * (wd["windpowerlib_density_kwh"] / wd["ours_kwh"] - 1)
-konya = weather.site_weather("Konya_TR")
-report.glue_many(
-    {
-        **res.ranges(),
-        **validation.site_changes(ref, phy),
-        "capacity_kw": cfg.capacity_kw,
-        "area_m2": cfg.area_m2,
-        "cell_offset": pv.CELL_OFFSET_K,
-        "soiling_pct": 100 * (1 - pv.SOILING_FACTOR),
-        "inv_pct": 100 * pv.INVERTER_EFF,
-        "dc_ac": pvchain.DC_AC_RATIO,
-        "tol_pct": 100 * validation.PVWATTS_AGREEMENT_TOL,
-        "rise_pvw_gso": ann.loc["Greensboro_NC", "pvwatts_cell_rise_k"],
-        "sp_dec_paper": 100 * (sp.loc[12, "paper/pvwatts"] - 1),
-        "sp_dec_chain": 100 * (sp.loc[12, "pvlib/pvwatts"] - 1),
-        "sp_jul_paper": 100 * (sp.loc[7, "paper/pvwatts"] - 1),
-        "wind_rho_sp": rho["SandPoint_AK"],
-        "wind_rho_mia": rho["Miami_FL"],
-        "hub_m": cfg.hub_height_m,
-        "z0_m": cfg.roughness_m,
-        "dhi_share_pct": 100 * konya.dhi_w_m2.sum() / konya.ghi_w_m2.sum(),
-        "beauce_min_paper": ref.loc["Beauce_FR", "min_grid_hours_h"],
-        "beauce_min_chain": phy.loc["Beauce_FR", "min_grid_hours_h"],
-        "n_holds": verdict.attrs["n_hold"],
-        "n_claims": verdict.attrs["n_statements"],
-        "order_word": "is the same" if verdict.attrs["ranking_same"] else "changes",
-    }
-)
+run = validation_chapter.run(validation.Config(**overrides))
+report.glue_many(run.summary())
 
 # %% [markdown]
 # ## Three models on the same hours
@@ -94,7 +55,7 @@ report.glue_many(
 #
 # - **The paper**: $P = G\,A\,0.20\,[1 - 0.004\,(T_c - 25)]\cdot 0.95\cdot 0.96$ with
 #   $T_c = T_a + 25$ K, $G$ the global horizontal irradiance and $T_a$ the air temperature.
-# - **PVWatts v8** (fixed open rack, standard module, DC/AC ratio {glue:text}`dc_ac:.2f`):
+# - **PVWatts v8** (fixed open rack, standard module, DC/AC ratio {glue:text}`dc_ac_ratio:.2f`):
 #   its own thermal model and glass-cover loss curve, the part-load inverter curve.
 # - **Our pvlib chain**: the beam $G - G_d$ reaches the glass at the solar zenith angle and is
 #   reduced by the Fresnel–absorption transmittance of a glass cover (`pvlib.iam.physical`),
@@ -104,7 +65,7 @@ report.glue_many(
 #   file's 10 m wind $v$ (the height that model was fitted at, which is why it is preferred
 #   here to the Faiman model, whose coefficients assume wind at the module); the DC power is
 #   PVWatts' linear temperature law with the paper's −0.4 %/K; and the inverter follows the
-#   PVWatts efficiency curve, clipping at a DC/AC ratio of {glue:text}`dc_ac:.2f`.
+#   PVWatts efficiency curve, clipping at a DC/AC ratio of {glue:text}`dc_ac_ratio:.2f`.
 #
 # The chain can tilt the array too (Hay–Davies sky model), but every number here is for the
 # paper's horizontal one. PVWatts and the chain are independent codes written by different
@@ -116,16 +77,7 @@ report.glue_many(
 # {glue:text}`paper_vs_pvwatts_pct_lo:+.1f` % to {glue:text}`paper_vs_pvwatts_pct_hi:+.1f` % from PVWatts.
 
 # %% tags=["hide-input"]
-tab_annual = pd.DataFrame(
-    {
-        "GHI [kWh/m²/yr]": ann["ghi_kwh_m2"],
-        "paper [kWh/yr]": ann["paper_kwh"],
-        "PVWatts v8 [kWh/yr]": ann["pvwatts_kwh"],
-        "pvlib chain [kWh/yr]": ann["pvlib_kwh"],
-        "paper / PVWatts [%]": 100 * (ann["paper/pvwatts"] - 1),
-        "chain / PVWatts [%]": 100 * (ann["pvlib/pvwatts"] - 1),
-    }
-).rename(index=files)
+tab_annual = run.annual_frame()
 report.format_table(
     tab_annual,
     {c: "{:,.0f}" for c in tab_annual.columns[:4]} | {c: "{:+.1f}" for c in tab_annual.columns[4:]},
@@ -138,10 +90,10 @@ report.format_table(
 # simplifications is small. Switching one effect at a time from the paper's choice to the
 # chain's, starting from the paper's model, shows what each is worth on its own:
 #
-# - **Cell temperature.** A fixed offset of {glue:text}`cell_offset:.0f` K is a rule of thumb
+# - **Cell temperature.** A fixed offset of {glue:text}`cell_offset_k:.0f` K is a rule of thumb
 #   for a sunny noon. Weighted by the irradiance that actually produces energy, PVWatts'
 #   cells run {glue:text}`rise_pvwatts_k_lo:.1f` to {glue:text}`rise_pvwatts_k_hi:.1f` K above the air
-#   ({glue:text}`rise_pvw_gso:.1f` K at Greensboro) and the Sandia model's
+#   ({glue:text}`rise_pvw_gso_k:.1f` K at Greensboro) and the Sandia model's
 #   {glue:text}`rise_pvlib_k_lo:.1f` to {glue:text}`rise_pvlib_k_hi:.1f` K. Cooler cells mean
 #   {glue:text}`temp_pct_lo:.1f` to {glue:text}`temp_pct_hi:.1f` % more energy than the paper books.
 # - **Angle of incidence.** Glass reflects more the flatter the light strikes it, and on a
@@ -157,8 +109,7 @@ report.format_table(
 # cancel.
 
 # %% tags=["hide-input"]
-tab_dec = dec.rename(index=files)
-tab_dec.columns = [f"{c} [%]" for c in tab_dec.columns]
+tab_dec = run.decomposition_frame()
 report.format_table(tab_dec, {c: "{:+.2f}" for c in tab_dec.columns})
 
 # %% [markdown]
@@ -166,23 +117,12 @@ report.format_table(tab_dec, {c: "{:+.2f}" for c in tab_dec.columns})
 # model's monthly energy by PVWatts'. The chain follows PVWatts within
 # {glue:text}`monthly_pvlib_max_pct:.1f` % in every month at every station, while the paper's model
 # swings with the seasons at the high-latitude station: in Sand Point's dark December, when the sun never climbs high and
-# the air is cold, it books {glue:text}`sp_dec_paper:+.0f` % (the chain
-# {glue:text}`sp_dec_chain:+.0f` %), and in July {glue:text}`sp_jul_paper:+.1f` %. For a machine
+# the air is cold, it books {glue:text}`sp_dec_paper_pct:+.0f` % (the chain
+# {glue:text}`sp_dec_chain_pct:+.0f` %), and in July {glue:text}`sp_jul_paper_pct:+.1f` %. For a machine
 # whose battery has to bridge winter days, the winter months are the ones that count.
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Monthly AC energy of the paper's model (orange) and of the pvlib chain (blue) divided by PVWatts v8, for the three typical years and a 3 kW horizontal array. The chain stays near 1 all year; the paper's model sits a few per cent low all year at the two southern stations and swings from slightly low in summer to far too high in winter at Sand Point.", "name": "fig-energy-validation-monthly"}}
-fig, axes = plotting.figure("row", 1, 3, sharey=True)
-months = np.arange(1, 13)
-for ax, (label, title) in zip(axes, files.items(), strict=True):
-    m = mon.loc[label]
-    ax.plot(months, m["paper/pvwatts"], "o-", color=plotting.COLORS["pv"], label="paper")
-    ax.plot(months, m["pvlib/pvwatts"], "s--", color=plotting.COLORS["battery"], label="pvlib")
-    ax.axhline(1.0, color=plotting.COLORS["limit"], lw=0.8)
-    plotting.label(ax, "Month", "Energy / PVWatts v8 [-]", title)
-    ax.set_xticks(months[::2])
-for ax in axes[1:]:
-    ax.set_ylabel("")
-_ = axes[0].legend(loc="upper center")
+fig = figures.energy.validation_monthly(run)
 
 # %% [markdown]
 # ## The wind turbine
@@ -191,8 +131,8 @@ _ = axes[0].legend(loc="upper center")
 # library, computes the same annual energy from the same power curve: the largest
 # difference over the three files is {glue:text}`wind_curve_max_pct:.2f` %. Two of the paper's assumptions move
 # it more. The paper uses sea-level standard air; with the density each hour's pressure and
-# temperature give, the cold Alaskan station yields {glue:text}`wind_rho_sp:+.1f` % and warm
-# Miami {glue:text}`wind_rho_mia:+.1f` %. And the paper puts the rotor at the anemometer's
+# temperature give, the cold Alaskan station yields {glue:text}`wind_rho_sp_pct:+.1f` % and warm
+# Miami {glue:text}`wind_rho_mia_pct:+.1f` %. And the paper puts the rotor at the anemometer's
 # 10 m. If the rotor of a field robot sits at {glue:text}`hub_m:.0f` m instead (our
 # assumption; the paper gives no height), the logarithmic wind profile over crops
 # (roughness {glue:text}`z0_m:.1f` m) takes {glue:text}`hub_loss_pct_lo:.0f` to
@@ -200,15 +140,7 @@ _ = axes[0].legend(loc="upper center")
 # in the PV model, and one the paper's sites would feel in full.
 
 # %% tags=["hide-input"]
-tab_wind = pd.DataFrame(
-    {
-        "mean wind at 10 m [m/s]": wd["mean_wind_m_s"],
-        "paper model [kWh/yr]": wd["ours_kwh"],
-        "windpowerlib, same curve [kWh/yr]": wd["windpowerlib_curve_kwh"],
-        "with the file's air density [kWh/yr]": wd["windpowerlib_density_kwh"],
-        f"and rotor at {cfg.hub_height_m:.0f} m [kWh/yr]": wd["windpowerlib_hub_kwh"],
-    }
-).rename(index=files)
+tab_wind = run.wind_frame()
 report.format_table(tab_wind, {c: "{:,.1f}" for c in tab_wind.columns})
 
 # %% [markdown]
@@ -225,33 +157,20 @@ report.format_table(tab_wind, {c: "{:,.1f}" for c in tab_wind.columns})
 # the chain takes away is low-sun energy, in the early and late hours and in winter, exactly
 # when the battery runs short. The best corner of the sweep needs
 # {glue:text}`sweep_rise_lo_h:.0f` to {glue:text}`sweep_rise_hi_h:.0f` more hours a year (Beauce
-# {glue:text}`beauce_min_paper:.0f` h becomes {glue:text}`beauce_min_chain:.0f` h). The daily
-# percentiles move little, by at most {glue:text}`p50_drop_max:.2f` decares a day at the median
-# and {glue:text}`p10_drop_max:.2f` at the tenth percentile, and the harvest coefficient of the
-# envelope drops from {glue:text}`alpha_paper:.4f` to {glue:text}`alpha_pvlib:.4f`
+# {glue:text}`beauce_min_paper_h:.0f` h becomes {glue:text}`beauce_min_chain_h:.0f` h). The daily
+# percentiles move little, by at most {glue:text}`p50_drop_max_decares_per_day:.2f` decares a day at the median
+# and {glue:text}`p10_drop_max_decares_per_day:.2f` at the tenth percentile, and the harvest coefficient of the
+# envelope drops from {glue:text}`alpha_paper_ratio:.4f` to {glue:text}`alpha_pvlib_ratio:.4f`
 # ({glue:text}`alpha_change_pct:+.1f` %).
 
 # %% tags=["hide-input"]
-tab_sites = validation.site_side_by_side(both).rename(index=names)
+tab_sites = run.sites_frame()
 report.format_table(
     tab_sites, {c: "{:.4f}" if "α" in c else "{:.1f}" for c in tab_sites.columns if "grid" not in c}
 )
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Annual grid hours of the six sites under the paper's PV model (light) and the pvlib chain (dark): at the reference hardware (left) and at the best cell of the PV x battery sweep (right). The chain adds grid hours everywhere; Ludhiana and São Paulo still reach zero in the sweep.", "name": "fig-energy-validation-sites"}}
-fig, axes = plotting.figure("wide", 1, 2)
-x = np.arange(len(ids))
-for ax, col, title in zip(
-    axes,
-    ["grid_hours_ref_h", "min_grid_hours_h"],
-    ["15 m², 9 kWh", "best of the sweep"],
-    strict=True,
-):
-    for k, m in enumerate(both):
-        colors = [plotting.SITE_COLORS[i] for i in ids]
-        ax.bar(x + (k - 0.5) * 0.4, both[m][col], 0.4, color=colors, alpha=0.45 + 0.55 * k, label=m)
-    ax.set_xticks(x, [names[i] for i in ids], rotation=30)
-    plotting.label(ax, "Site", "Grid hours per year [h]", title)
-_ = axes[0].legend(title="PV model")
+fig = figures.energy.validation_sites(run)
 
 # %% [markdown]
 # ## Which conclusions hold
@@ -287,14 +206,7 @@ _ = axes[0].legend(title="PV model")
 # diffuse cover loss; windpowerlib 0.2.2 (Haas, Krien, Schachler and others) for the turbine.
 
 # %% tags=["hide-input"]
-verdict
+run.verdict
 
 # %% tags=["hide-input"]
-report.headline(
-    {
-        **{f"pvlib_over_pvwatts_{k}": ann.loc[k, "pvlib/pvwatts"] for k in files},
-        **{f"paper_over_pvwatts_{k}": ann.loc[k, "paper/pvwatts"] for k in files},
-        **{f"grid_hours_ref_pvlib_{k}": phy.loc[k, "grid_hours_ref_h"] for k in ids},
-        "alpha_pvlib": phy.attrs["alpha_median"],
-    }
-)
+report.headline(run.headline())

@@ -29,3 +29,14 @@ def test_figure_axes_labelled_with_units(name):
     )
     assert any(_has_unit(t) for t in labels)
     plt.close(fig)
+
+
+@pytest.mark.parametrize("name", ["validation_monthly", "validation_sites"])
+def test_validation_figures_labelled(name):
+    from ctlib.energy import validation_chapter
+
+    fig = getattr(figures_energy, name)(validation_chapter.run())
+    ax = fig.axes[0]
+    assert _has_unit(ax.get_ylabel())
+    assert ax.get_xlabel() in ("Month", "Site")  # categorical axes: no unit
+    plt.close(fig)

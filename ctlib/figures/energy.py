@@ -3,7 +3,8 @@
 The ``*_panel`` functions draw one site's panel on a given axes in the book's style
 (``ctlib.plotting``) and are shared with the site atlas; :func:`calendars`, :func:`best_weeks`
 and :func:`grid_hours_maps` arrange the six sites of an
-:class:`~ctlib.energy.chapter.EnergyRun` into the chapter's figures.
+:class:`~ctlib.energy.chapter.EnergyRun` into the chapter's figures; :func:`validation_monthly`
+and :func:`validation_sites` are the figures of the validation chapter (04b).
 """
 
 from __future__ import annotations
@@ -15,10 +16,11 @@ from matplotlib.figure import Figure
 from numpy.typing import ArrayLike
 
 from ctlib import plotting
-from ctlib.energy import analysis
+from ctlib.energy import analysis, sites
 from ctlib.energy.analysis import calendar_grid
 from ctlib.energy.battery import DispatchResult
 from ctlib.energy.chapter import EnergyRun
+from ctlib.energy.validation_chapter import FILE_NAMES, ValidationRun
 
 __all__ = [
     "MONTH_LABELS",
@@ -27,6 +29,8 @@ __all__ = [
     "calendars",
     "grid_hours_maps",
     "grid_hours_panel",
+    "validation_monthly",
+    "validation_sites",
     "week_legend_handles",
     "week_panel",
 ]
@@ -217,4 +221,72 @@ def grid_hours_maps(r: EnergyRun) -> Figure:
     ticks = np.array([0, 10, 100, 1000, 3000])
     bar.set_ticks(np.log1p(ticks))
     bar.set_ticklabels([f"{t:d}" for t in ticks])
+    return fig
+
+
+def validation_monthly(r: ValidationRun) -> Figure:
+    """Monthly AC energy of the paper's model and of the pvlib chain over PVWatts v8.
+
+    Parameters
+    ----------
+    r : ValidationRun
+        The validation chapter's run (:func:`ctlib.energy.validation_chapter.run`).
+
+    Returns
+    -------
+    Figure
+        One panel per typical year: the two ratios [-] by month, 1 marked.
+    """
+    fig, axes = plotting.figure("row", 1, 3, sharey=True)
+    months = np.arange(1, 13)
+    mon = r.result.monthly
+    for ax, (label, title) in zip(axes, FILE_NAMES.items(), strict=True):
+        m = mon.loc[label]
+        ax.plot(months, m["paper/pvwatts"], "o-", color=plotting.COLORS["pv"], label="paper")
+        ax.plot(months, m["pvlib/pvwatts"], "s--", color=plotting.COLORS["battery"], label="pvlib")
+        ax.axhline(1.0, color=plotting.COLORS["limit"], lw=0.8)
+        plotting.label(ax, "Month", "Energy / PVWatts v8 [-]", title)
+        ax.set_xticks(months[::2])
+    for ax in axes[1:]:
+        ax.set_ylabel("")
+    axes[0].legend(loc="upper center")
+    return fig
+
+
+def validation_sites(r: ValidationRun) -> Figure:
+    """Annual grid hours of the six sites under both PV models.
+
+    Parameters
+    ----------
+    r : ValidationRun
+        The validation chapter's run (:func:`ctlib.energy.validation_chapter.run`). [h]
+
+    Returns
+    -------
+    Figure
+        Bars per site and model: at the reference hardware (left) and the sweep's best (right).
+    """
+    ids = sites.site_ids()
+    names = r.names
+    fig, axes = plotting.figure("wide", 1, 2)
+    x = np.arange(len(ids))
+    for ax, col, title in zip(
+        axes,
+        ["grid_hours_ref_h", "min_grid_hours_h"],
+        ["15 m², 9 kWh", "best of the sweep"],
+        strict=True,
+    ):
+        for k, m in enumerate(r.both):
+            colors = [plotting.SITE_COLORS[i] for i in ids]
+            ax.bar(
+                x + (k - 0.5) * 0.4,
+                r.both[m][col],
+                0.4,
+                color=colors,
+                alpha=0.45 + 0.55 * k,
+                label=m,
+            )
+        ax.set_xticks(x, [names[i] for i in ids], rotation=30)
+        plotting.label(ax, "Site", "Grid hours per year [h]", title)
+    axes[0].legend(title="PV model")
     return fig
