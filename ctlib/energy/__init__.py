@@ -10,7 +10,10 @@ spec models §8–§10. The modules:
 * ``ctlib.energy.pvchain`` — the physical PV chain (pvlib), chosen with ``pv_model="pvlib"``;
 * ``ctlib.energy.validation`` — the paper's PV model against PVWatts v8 and the chain;
 * ``ctlib.energy.battery`` — duty load and the vectorised dispatch;
-* ``ctlib.energy.analysis`` — fig:f6–f8, tab:phase3-pcts and the harvest fit α.
+* ``ctlib.energy.analysis`` — fig:f6–f8, tab:phase3-pcts and the harvest fit α;
+* ``ctlib.energy.chapter``, ``ctlib.energy.validation_chapter`` — the energy and the
+  energy-validation chapters' ``run()``/``summary()`` and tables (their figures are in
+  ``ctlib.figures.energy``).
 
 ``harvest_alpha()`` is the entry point of the envelope chapter.
 """
