@@ -56,9 +56,11 @@ sys-deps: ## install the Debian TeX set for the PDF (as root; about 360 MB)
 	  texlive-latex-recommended texlive-latex-extra texlive-fonts-recommended \
 	  texlive-xetex latexmk fonts-freefont-otf make
 
-lint: env ## ruff check and ruff format --check
+lint: env ## ruff check, ruff format --check, the import layers and the notebook shape
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
+	$(BIN)/python scripts/check_layers.py
+	$(BIN)/python scripts/notebook_stats.py --check
 
 format: env ## apply ruff's formatter and autofixes
 	$(BIN)/ruff check --fix .

@@ -38,7 +38,7 @@ from matplotlib.colors import Normalize
 from ctlib import params, plotting, screening
 from ctlib.book import report
 from ctlib.data import data_dir
-from ctlib.energy import analysis, battery, pv, sites, tmy, weather, wind
+from ctlib.energy import analysis, battery, pvchain, sites, tmy, weather, wind
 from ctlib.figures import energy as figures
 
 plotting.apply_style()
@@ -119,7 +119,7 @@ pd.DataFrame({"value": rows.values()}, index=pd.Index(list(rows), name=name))
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Monthly energy: PV and wind harvest against the duty load of the machine. Where the bars fall short of the line the battery cannot carry the month and the grid steps in."}}
 months = np.arange(1, 13)
-pv_month = np.bincount(wx.month - 1, weights=pv.weather_pv_w(wx, pv_area_m2, pv_model))
+pv_month = np.bincount(wx.month - 1, weights=pvchain.weather_pv_w(wx, pv_area_m2, pv_model))
 wind_month = np.bincount(wx.month - 1, weights=wind.wind_power_w(wx.wind_m_s))
 load_month = np.bincount(wx.month - 1, weights=load)
 fig, ax = plotting.figure()

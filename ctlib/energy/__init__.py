@@ -28,8 +28,8 @@ from ctlib.energy.analysis import (
     simulate_year,
 )
 from ctlib.energy.battery import DispatchResult, dispatch, duty_load_w
-from ctlib.energy.pv import PV_MODELS, pv_power_w, weather_pv_w
-from ctlib.energy.pvchain import pv_chain
+from ctlib.energy.pv import PV_MODELS, pv_power_w
+from ctlib.energy.pvchain import pv_chain, weather_pv_w
 from ctlib.energy.sites import Site, load_site, site_ids, site_table
 from ctlib.energy.weather import Weather, site_weather, synthesise
 from ctlib.energy.wind import wind_power_w

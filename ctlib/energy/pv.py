@@ -1,6 +1,6 @@
 """Photovoltaic power of a horizontal array (paper sec:pvwindbat; spec models §9).
 
-``pv_power_w`` is the paper's one-line model. ``weather_pv_w`` runs either it or the
+``pv_power_w`` is the paper's one-line model. ``ctlib.energy.pvchain.weather_pv_w`` runs either it or the
 physical chain of ``ctlib.energy.pvchain`` on a weather year, chosen by ``pv_model``
 (``"paper"``, the default, or ``"pvlib"``); the hourly analyses pass the switch through.
 """
@@ -23,7 +23,6 @@ __all__ = [
     "cell_efficiency",
     "check_pv_model",
     "pv_power_w",
-    "weather_pv_w",
 ]
 
 #: Module efficiency at 25 °C [-], temperature coefficient [1/K] (paper sec:pvwindbat).
@@ -100,27 +99,3 @@ def check_pv_model(pv_model: str) -> str:
     if not isinstance(pv_model, str) or pv_model not in PV_MODELS:
         raise ParameterError(f"pv_model: got {pv_model!r}; allowed {PV_MODELS}")
     return pv_model
-
-
-def weather_pv_w(weather: object, area_m2: ArrayLike = 1.0, pv_model: str = "paper") -> NDArray:
-    """Hourly AC power of the array on a weather year [W], shape ``(8760, *np.shape(area_m2))``.
-
-    Parameters
-    ----------
-    weather : ctlib.energy.weather.Weather
-        The hourly year.
-    area_m2 : array_like
-        Array area [m²].
-    pv_model : {"paper", "pvlib"}
-        ``"paper"``: ``pv_power_w(GHI, T_air, A)``, the paper's model, unchanged;
-        ``"pvlib"``: ``ctlib.energy.pvchain.weather_pv_power_w`` with its defaults (horizontal,
-        SAPM cell temperature, physical AOI loss, PVWatts inverter curve).
-    """
-    check_pv_model(pv_model)
-    area = np.asarray(area_m2, dtype=float)
-    if pv_model == "paper":
-        per_m2 = pv_power_w(weather.ghi_w_m2, weather.temp_air_c, 1.0)  # type: ignore[attr-defined]
-        return per_m2.reshape((-1,) + (1,) * area.ndim) * check_nonnegative("area_m2", area, "m2")
-    from ctlib.energy.pvchain import weather_pv_power_w
-
-    return weather_pv_power_w(weather, area)  # type: ignore[arg-type]

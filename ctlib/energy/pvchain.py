@@ -51,6 +51,8 @@ from ctlib.energy.pv import (
     MODULE_EFF,
     SOILING_FACTOR,
     TEMP_COEFF_PER_K,
+    check_pv_model,
+    pv_power_w,
 )
 from ctlib.energy.weather import HOURS_PER_YEAR, Weather, check_weather, cos_zenith
 from ctlib.errors import DataFileError, ParameterError
@@ -71,6 +73,7 @@ __all__ = [
     "synthetic_geometry",
     "weather_geometry",
     "weather_pv_power_w",
+    "weather_pv_w",
 ]
 
 TEMPERATURE_MODELS = ("sapm", "faiman", "paper")
@@ -429,3 +432,25 @@ def weather_pv_power_w(
     area = check_nonnegative("area_m2", area_m2, "m2")
     per_m2 = pv_chain(weather, **chain).ac_w_per_m2  # type: ignore[arg-type]
     return per_m2.reshape((-1,) + (1,) * area.ndim) * area
+
+
+def weather_pv_w(weather: object, area_m2: ArrayLike = 1.0, pv_model: str = "paper") -> NDArray:
+    """Hourly AC power of the array on a weather year [W], shape ``(8760, *np.shape(area_m2))``.
+
+    Parameters
+    ----------
+    weather : ctlib.energy.weather.Weather
+        The hourly year.
+    area_m2 : array_like
+        Array area [m²].
+    pv_model : {"paper", "pvlib"}
+        ``"paper"``: ``pv_power_w(GHI, T_air, A)``, the paper's model, unchanged;
+        ``"pvlib"``: ``ctlib.energy.pvchain.weather_pv_power_w`` with its defaults (horizontal,
+        SAPM cell temperature, physical AOI loss, PVWatts inverter curve).
+    """
+    check_pv_model(pv_model)
+    area = np.asarray(area_m2, dtype=float)
+    if pv_model == "paper":
+        per_m2 = pv_power_w(weather.ghi_w_m2, weather.temp_air_c, 1.0)  # type: ignore[attr-defined]
+        return per_m2.reshape((-1,) + (1,) * area.ndim) * check_nonnegative("area_m2", area, "m2")
+    return weather_pv_power_w(weather, area)  # type: ignore[arg-type]

@@ -197,7 +197,7 @@ def test_pvlib_switch_runs_the_chain(konya):
     chain = pvchain.weather_pv_power_w(konya, 15.0)
     harvest = analysis.harvest_w(konya, 15.0, pv_model="pvlib")
     np.testing.assert_allclose(harvest - chain, wind.wind_power_w(konya.wind_m_s), atol=1e-9)
-    np.testing.assert_allclose(pv.weather_pv_w(konya, 15.0, "pvlib"), chain)
+    np.testing.assert_allclose(pvchain.weather_pv_w(konya, 15.0, "pvlib"), chain)
     _, flows = analysis.simulate_window(konya, 170, 7, 15.0, 9000.0, pv_model="pvlib")
     np.testing.assert_allclose(flows["pv_w"], chain[24 * 169 : 24 * 176])
     fit = analysis.harvest_alpha(("Konya_TR",), 15.0, pv_model="pvlib")
