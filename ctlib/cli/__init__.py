@@ -6,6 +6,7 @@ evaluate    screening model at the reference, with ``name=value`` overrides
 layout      coverage planner on a GeoJSON farm (see ``ctlib layout --help``)
 studies     papermill runs of study matrices; ``studies execute|baseline`` for notebooks
 atlas       execute the site atlas into the book's atlas pages
+assess      one farm's report from its weather file and its fields (``ctlib assess --help``)
 
 Each command is a module of this package with a ``main(argv)``; the CLI is the top layer and
 imports the models and the book layer, never the reverse. Every failure is one line on stderr
@@ -27,6 +28,7 @@ COMMANDS: dict[str, tuple[str, str, str]] = {
     "layout": ("ctlib.cli.layout", "main", "coverage planner and time budget of a GeoJSON farm"),
     "studies": ("ctlib.cli.studies", "main", "papermill runs of study matrices (YAML)"),
     "atlas": ("ctlib.cli.atlas", "main", "execute the site atlas into the book's atlas pages"),
+    "assess": ("ctlib.cli.assess", "main", "one farm's report from its weather file and fields"),
 }
 
 
