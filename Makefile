@@ -20,7 +20,7 @@ export CTLIB_CHECKOUT := $(CURDIR)
 export PYTHONPATH := $(CURDIR)$(if $(PYTHONPATH),:$(PYTHONPATH))
 
 .DEFAULT_GOAL := help
-.PHONY: help env book html pdf sys-deps test unit lint format nbval book-check studies atlas baseline nb bench clean page lock wheel-check doctor copycheck new-chapter scaffold-check dem
+.PHONY: help env book html pdf sys-deps test unit lint format nbval book-check studies atlas baseline nb bench clean page lock wheel-check doctor copycheck new-chapter scaffold-check dem assess
 
 help: ## list the targets
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/' | awk -F'\t' '{printf "  make %-10s %s\n", $$1, $$2}'
@@ -113,6 +113,11 @@ scaffold-check: env ## scaffold a throw-away chapter in a temporary copy and run
 
 dem: env ## regenerate the S3 3-D DEM artefact data/dem3d (45-70 min; FORCE=1 to replace it)
 	nice -n 10 $(BIN)/python -m ctlib.verification.s3_soil_tool.sweep --out data/dem3d/ $(if $(FORCE),--force)
+
+WEATHER ?= data/examples/723170TYA.CSV
+FIELDS ?= data/fields/farm_5field.geojson
+assess: env ## one farm's report: WEATHER=file FIELDS=file.geojson [OUT=dir] [ARGS="--set pv_area_m2=20 --pdf"]
+	$(BIN)/python -m ctlib assess --weather $(WEATHER) --fields $(FIELDS) --out $(or $(OUT),_build/assess) $(ARGS)
 
 lock: ## regenerate constraints.txt from a fresh environment resolved from the registries
 	$(PYTHON) scripts/lock.py --out constraints.txt

@@ -22,7 +22,7 @@
 # %% tags=["parameters", "remove-cell"]
 # papermill sets these (ctlib assess; ctlib.book.assess.run_assess)
 weather_file = "../data/examples/723170TYA.CSV"
-fields_file = "../data/examples/example_farm.geojson"
+fields_file = "../data/fields/farm_5field.geojson"
 overrides = {}
 season_days = None
 hours_per_day = None
@@ -78,7 +78,7 @@ report.glue_many({**s, "fields_file": Path(fields_file).name})
 # %% [markdown]
 # ## The site
 #
-# | | |
+# | quantity | value |
 # |---|---|
 # | station | {glue:text}`site_name` |
 # | file format | {glue:text}`site_format` |

@@ -84,7 +84,8 @@ blockquote { margin: 1rem 0; padding: .8rem 1.2rem; background: #eef8f4;
   border-left: 6px solid #009E73; border-radius: 4px; }
 blockquote.verdict-no { background: #fdf0ea; border-left-color: #D55E00; }
 blockquote p { margin: .4rem 0; }
-table { border-collapse: collapse; margin: .8rem 0; font-size: .92rem; }
+table { border-collapse: collapse; margin: .8rem 0; font-size: .92rem; display: block;
+  overflow-x: auto; border: none; }
 th, td { border-bottom: 1px solid #ddd; padding: .25rem .7rem; text-align: left; }
 th { background: #f4f4f4; }
 td:not(:first-child) { font-variant-numeric: tabular-nums; }

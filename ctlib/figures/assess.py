@@ -69,9 +69,11 @@ def farm_map(
     strips : sequence of MultiLineString, optional
         Strip lines of each field (:func:`ctlib.farm.strip_lines`).
     """
-    fig, ax = plotting.figure("tall")
-    xy0 = shapely.get_coordinates(shapely.centroid(np.asarray(fields["geometry"].to_numpy())))
-    origin = xy0.min(axis=0)
+    geoms = np.asarray(fields["geometry"].to_numpy())
+    x0, y0, x1, y1 = shapely.total_bounds(geoms)
+    height_in = float(np.clip(8.0 * (y1 - y0) / max(x1 - x0, 1.0) + 2.0, 3.5, 9.0))
+    fig, ax = plotting.figure("wide", figsize=(9.0, height_in))
+    origin = np.array([x0, y0])
     hours = np.asarray(hours_h, dtype=float)
 
     def shift(g: object) -> object:
@@ -128,7 +130,7 @@ def farm_map(
     ]
     if strips is not None:
         handles.append(Line2D([], [], color=plotting.COLORS["limit"], lw=0.6, label="strips"))
-    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=2)
+    fig.legend(handles=handles, loc="outside lower center", ncol=len(handles))
     return fig
 
 
