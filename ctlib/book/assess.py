@@ -73,7 +73,7 @@ TOOL = "ctlib.book.assess"
 TEMPLATE = "studies/assess_report.py"
 #: Files the runner writes (and only these are ever replaced in an output folder).
 OUTPUT_FILES = ("report.html", "summary.json", "summary.csv", "report.ipynb", "report.pdf")
-_GLUE = re.compile(r"\{glue(?::text)?\}`([A-Za-z_][A-Za-z0-9_]*)(?::([^`]*))?`")
+_GLUE = re.compile(r"\{glue(?::text|:)?\}`([A-Za-z_][A-Za-z0-9_]*)(?::([^`]*))?`")
 _HIDDEN_TAGS = {"parameters", "injected-parameters", "remove-cell"}
 _CSS = """
 body { font-family: "DejaVu Sans", "Helvetica Neue", Arial, sans-serif; color: #1d1d1d;
@@ -140,7 +140,13 @@ def substitute_glue(text: str, values: Mapping[str, Any], where: str = "markdown
         except (ValueError, TypeError) as exc:
             raise DataFileError(f"{where}: glue {name!r} with format {spec!r}: {exc}") from None
 
-    return _GLUE.sub(one, text)
+    out = _GLUE.sub(one, text)
+    if "{glue" in out:
+        role = out[out.index("{glue") :].split("`")[0]
+        raise DataFileError(
+            f"{where}: unsupported glue role {role!r} (use {{glue:text}}`name:fmt`)"
+        )
+    return out
 
 
 def _markdown() -> Any:
