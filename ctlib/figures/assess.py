@@ -230,15 +230,14 @@ def season_days(
     mask = np.asarray(season_mask, dtype=bool)
     day = np.arange(1, daily.size + 1)
     fig, ax = plotting.figure("wide", figsize=(9.0, 3.2))
-    ax.bar(
-        day[~mask],
-        daily[~mask],
-        width=1.0,
-        color=plotting.COLORS["limit"],
-        alpha=0.4,
-        label="outside the season",
-    )
-    ax.bar(day[mask], daily[mask], width=1.0, color=plotting.COLORS["pv"], label="season day")
+    # two filled step curves rather than 365 bars (one artist each: fast to draw)
+    for where, color, text, alpha in (
+        (~mask, plotting.COLORS["limit"], "outside the season", 0.4),
+        (mask, plotting.COLORS["pv"], "season day", 1.0),
+    ):
+        ax.fill_between(
+            day, daily, where=where, step="mid", color=color, alpha=alpha, lw=0, label=text
+        )
     ax.axhline(
         time_dec_per_day,
         color=plotting.COLORS["reference"],
