@@ -266,15 +266,34 @@ def _have_latex() -> bool:
 
 def _build_pdf(executed: Path, staging: Path) -> Path:
     """The executed report as a PDF: a one-page Jupyter Book with the LaTeX builder."""
+    import nbformat
+
+    from ctlib.book.studies import _nb_text
+
     book = staging / "pdfbook"
     book.mkdir()
-    shutil.copy(executed, book / "report.ipynb")
+    nb = nbformat.read(executed, as_version=4)
+    for cell in nb.cells:  # the PDF shows results, not the papermill parameters
+        tags = cell.metadata.get("tags", [])
+        if _HIDDEN_TAGS & set(tags) and "remove-cell" not in tags:
+            cell.metadata["tags"] = [*tags, "remove-cell"]
+    (book / "report.ipynb").write_text(_nb_text(nb))
     config = {
         "title": "Farm assessment",
         "author": "ctlib assess",
+        "only_build_toc_files": True,
         "execute": {"execute_notebooks": "off"},
-        "latex": {"latex_engine": "xelatex", "latex_documents": {"targetname": "report.tex"}},
-        "sphinx": {"config": {"suppress_warnings": ["mystnb.unknown_mime_type"]}},
+        "latex": {
+            "latex_engine": "xelatex",
+            "use_jupyterbook_latex": True,
+            "latex_documents": {"targetname": "report.tex"},
+        },
+        "sphinx": {
+            "config": {
+                "suppress_warnings": ["mystnb.unknown_mime_type"],
+                "latex_use_xindy": False,
+            }
+        },
     }
     (book / "_config.yml").write_text(json.dumps(config))
     (book / "_toc.yml").write_text(json.dumps({"format": "jb-book", "root": "report"}))
