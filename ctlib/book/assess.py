@@ -278,6 +278,11 @@ def _build_pdf(executed: Path, staging: Path) -> Path:
         if _HIDDEN_TAGS & set(tags) and "remove-cell" not in tags:
             cell.metadata["tags"] = [*tags, "remove-cell"]
     (book / "report.ipynb").write_text(_nb_text(nb))
+    extra = []
+    sty = template_path().parents[1] / "book" / "_latex" / "bbm.sty"  # jupyterbook-latex needs it
+    if sty.is_file():
+        shutil.copy(sty, book / sty.name)
+        extra.append(sty.name)
     config = {
         "title": "Farm assessment",
         "author": "ctlib assess",
@@ -292,6 +297,7 @@ def _build_pdf(executed: Path, staging: Path) -> Path:
             "config": {
                 "suppress_warnings": ["mystnb.unknown_mime_type"],
                 "latex_use_xindy": False,
+                "latex_additional_files": extra,
             }
         },
     }
