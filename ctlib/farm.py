@@ -616,18 +616,19 @@ class Assessment:
         return dict(self._summary)
 
     def fields_frame(self) -> pd.DataFrame:
-        """Per field: area [ha], best orientation [deg], shape efficiency [-], Anchor setups,
-        rounds and hours in both accountings [h]."""
+        """Per field: area [ha], best orientation [deg], shape efficiency ``eta_frac`` [-],
+        Anchor setups, rounds and hours in both accountings (``per_round_h``, ``paper_h``)
+        [h]."""
         cols = {
             "area_ha": "area_ha",
             "best_angle_deg": "best_angle_deg",
-            "eta": "shape_efficiency_frac",
+            "eta": "eta_frac",
             "pieces": "n_anchor_setups",
             "rounds": "n_rounds",
         }
         out = self.per_field[list(cols)].rename(columns=cols)
         for acc in ACCOUNTINGS:
-            out[f"hours_{acc}_h"] = self.per_field[f"hours_{acc}"]
+            out[f"{acc}_h"] = self.per_field[f"hours_{acc}"]
         return out
 
 

@@ -179,9 +179,9 @@ report.format_table(
     {
         "area_ha": "{:.2f}",
         "best_angle_deg": "{:.0f}",
-        "shape_efficiency_frac": "{:.3f}",
-        "hours_per_round_h": "{:.1f}",
-        "hours_paper_h": "{:.1f}",
+        "eta_frac": "{:.3f}",
+        "per_round_h": "{:.1f}",
+        "paper_h": "{:.1f}",
     },
 )
 

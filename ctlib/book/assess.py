@@ -296,6 +296,7 @@ def _build_pdf(executed: Path, staging: Path) -> Path:
         "sphinx": {
             "config": {
                 "suppress_warnings": ["mystnb.unknown_mime_type"],
+                "nb_render_markdown_format": "myst",  # the tables' markdown outputs
                 "latex_use_xindy": False,
                 "latex_additional_files": extra,
             }
