@@ -58,7 +58,7 @@ report.glue_many({**s, "fields_file": Path(fields_file).name})
 # %% [markdown]
 # ## Verdict
 #
-# > **Can CableTract do this farm's work off grid this season? {glue:text}`verdict`.**
+# > **Can CableTract do this farm's work off grid this season?**
 # >
 # > {glue:text}`verdict_text`
 # >

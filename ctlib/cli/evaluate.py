@@ -70,6 +70,7 @@ def _with_weather(
 def main(argv: Sequence[str]) -> int:
     parser = argparse.ArgumentParser(
         prog="ctlib evaluate",
+        usage="ctlib evaluate [-h] [options] [name=value ...]",
         description="Evaluate the screening model at the reference design, with overrides "
         "such as span_m=75 draft_n=2500. Derived entries (capex_eur, eta_effective) follow "
         "their inputs; pin one with --pin NAME to set it directly.",
