@@ -88,6 +88,7 @@ table { border-collapse: collapse; margin: .8rem 0; font-size: .92rem; display: 
   overflow-x: auto; border: none; }
 th, td { border-bottom: 1px solid #ddd; padding: .25rem .7rem; text-align: left; }
 th { background: #f4f4f4; }
+table.dataframe th, table.dataframe td { border: none; border-bottom: 1px solid #ddd; }
 td:not(:first-child) { font-variant-numeric: tabular-nums; }
 img { max-width: 100%; height: auto; display: block; margin: 1rem auto .2rem; }
 figure { margin: 0; }
