@@ -43,6 +43,7 @@ from pathlib import Path
 from typing import Any
 
 import pandas as pd
+from tqdm import tqdm
 
 from ctlib.book.studies import (
     GLUE_PREFIX,
@@ -356,8 +357,8 @@ def run_assess(
     :func:`ctlib.fields_io.read_fields`, the parameters), so a bad file or value fails at
     once with its one-line message, before a kernel starts. Parameters as
     :func:`ctlib.farm.assess`; ``pdf`` asks for ``report.pdf`` (skipped with a note on
-    stderr when xelatex or latexmk is missing); ``progress`` shows papermill's cell progress
-    bar on stderr.
+    stderr when xelatex or latexmk is missing); ``progress`` shows progress bars on stderr
+    (papermill's, over the cells, then one over the files written).
 
     Raises
     ------
@@ -409,16 +410,29 @@ def run_assess(
             progress_bar=progress,
             log_output=False,
         )
-        values = glued_values(executed)
-        write_atomic(staging / "report.html", render_html(executed, values))
-        write_atomic(staging / "summary.json", json.dumps(values, indent=2) + "\n")
-        frame = pd.DataFrame({"name": list(values), "value": list(values.values())})
-        write_atomic(staging / "summary.csv", frame.to_csv(index=False))
-        made = ["report.html", "summary.json", "summary.csv", "report.ipynb"]
-        if pdf and _have_latex():
-            shutil.copy(_build_pdf(executed, staging), staging / "report.pdf")
-            made.append("report.pdf")
-        elif pdf:
+        latex = pdf and _have_latex()
+        with tqdm(
+            total=3 if latex else 2,
+            desc="Writing",
+            unit="step",
+            file=sys.stderr,
+            disable=not progress,
+        ) as bar:
+            values = glued_values(executed)
+            bar.set_postfix_str("report.html")
+            write_atomic(staging / "report.html", render_html(executed, values))
+            bar.update()
+            write_atomic(staging / "summary.json", json.dumps(values, indent=2) + "\n")
+            frame = pd.DataFrame({"name": list(values), "value": list(values.values())})
+            write_atomic(staging / "summary.csv", frame.to_csv(index=False))
+            bar.update()
+            made = ["report.html", "summary.json", "summary.csv", "report.ipynb"]
+            if latex:
+                bar.set_postfix_str("report.pdf (LaTeX)")
+                shutil.copy(_build_pdf(executed, staging), staging / "report.pdf")
+                made.append("report.pdf")
+                bar.update()
+        if pdf and not latex:
             print("ctlib assess: xelatex or latexmk not found: PDF skipped", file=sys.stderr)
         out_dir.mkdir(parents=True, exist_ok=True)
         for name in made:
