@@ -48,7 +48,7 @@ def main(repeats: int = 7) -> dict[str, float]:
     cold_s = time.perf_counter() - t0
     out: dict[str, float] = {"cold_first_chain_s": cold_s}
     cases = {
-        "pv per m2, one site-year": lambda m: pv.weather_pv_w(konya, 1.0, m),
+        "pv per m2, one site-year": lambda m: pvchain.weather_pv_w(konya, 1.0, m),
         "simulate_year, one site": lambda m: analysis.simulate_year(konya, pv_model=m),
         "grid_hours_sweep, 600 cells": lambda m: analysis.grid_hours_sweep(ws, pv_model=m),
     }

@@ -48,7 +48,7 @@ from shapely.geometry import LineString, MultiLineString
 
 from ctlib import compaction, economics, fields_io, layout, lca, screening
 from ctlib.constants import DECARES_PER_HA, WH_PER_KWH
-from ctlib.energy import analysis, pv, tmy, wind
+from ctlib.energy import analysis, pvchain, tmy, wind
 from ctlib.energy.battery import DispatchResult
 from ctlib.energy.weather import Weather
 from ctlib.errors import DataFileError, ParameterError
@@ -314,7 +314,7 @@ def screening_harvest(
         :meth:`ReferenceParams.replace`.
     """
     mask = np.repeat(season.mask(), 24)
-    pv_per_m2_w = np.asarray(pv.weather_pv_w(weather, 1.0, pv_model), dtype=float).reshape(-1)
+    pv_per_m2_w = np.asarray(pvchain.weather_pv_w(weather, 1.0, pv_model), dtype=float).reshape(-1)
     wind_w = np.asarray(wind.wind_power_w(weather.wind_m_s), dtype=float)
     pv_wh_per_m2_day = float(pv_per_m2_w[mask].sum()) / season.days
     wind_wh_day = float(wind_w[mask].sum()) / season.days

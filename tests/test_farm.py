@@ -12,7 +12,7 @@ from shapely.geometry import box
 from ctlib import compaction, economics, farm, fields_io, layout, lca, params, screening
 from ctlib.constants import DECARES_PER_HA
 from ctlib.data import data_path
-from ctlib.energy import analysis, pv, wind
+from ctlib.energy import analysis, pvchain, wind
 from ctlib.errors import DataFileError, ParameterError
 
 WEATHER = data_path("examples/723170TYA.CSV")
@@ -108,7 +108,9 @@ def test_screening_harvest_reproduces_the_season_mean(site):
     p = params.reference()
     s = farm.season_window(weather, 170, 10.0)
     h = farm.screening_harvest(weather, s, p)
-    hourly = pv.weather_pv_w(weather, float(p.pv_area_m2)) + wind.wind_power_w(weather.wind_m_s)
+    hourly = pvchain.weather_pv_w(weather, float(p.pv_area_m2)) + wind.wind_power_w(
+        weather.wind_m_s
+    )
     mean_day_wh = hourly[np.repeat(s.mask(), 24)].sum() / 170
     r = screening.evaluate(p.replace(**h)).scalar()
     assert r["harvest_wh_per_day"] == pytest.approx(mean_day_wh, rel=1e-12)

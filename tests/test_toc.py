@@ -28,7 +28,7 @@ def test_every_book_page_is_in_the_toc_and_exists():
     pages = sorted(
         p.relative_to(ROOT).with_suffix("").as_posix()
         for pattern in ("book/*.py", "book/*.md", "book/concept/*.py", "book/discussion/*.py",
-                        "book/atlas/*.md")
+                        "book/atlas/*.md", "book/guide/*.py")
         for p in ROOT.glob(pattern)
     )  # fmt: skip
     for page in pages:

@@ -1,7 +1,7 @@
 """Figures of the farm assessment report (``ctlib assess``; template ``studies/assess_report.py``).
 
 One function per figure, each returning the Figure; the energy panels are those of the book's
-energy chapter and site atlas (:mod:`ctlib.energy.figures`).
+energy chapter and site atlas (:mod:`ctlib.figures.energy`).
 """
 
 from __future__ import annotations
@@ -21,8 +21,8 @@ from numpy.typing import ArrayLike
 
 from ctlib import layout, plotting
 from ctlib.energy import analysis
-from ctlib.energy import figures as energy_figures
 from ctlib.energy.battery import DispatchResult
+from ctlib.figures import energy as energy_figures
 
 __all__ = [
     "calendar",
