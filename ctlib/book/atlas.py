@@ -30,6 +30,10 @@ __all__ = ["ATLAS_STUDY", "build_atlas", "title_page"]
 ATLAS_STUDY = "studies/site_atlas.yaml"
 #: ``tool`` of the atlas's manifest in its output folder.
 TOOL = "ctlib.book.atlas"
+#: Tool ids this atlas recognises as its own in a run.json: its id, and the ids it had before
+#: ctlib 0.1.0 moved the atlas and the study runner into ctlib.book (so earlier runs stay ours).
+ATLAS_TOOL_IDS = (TOOL, "ctlib.energy.atlas")
+STUDIES_TOOL_IDS = ("ctlib.book.studies", "ctlib.studies")
 _TITLE = re.compile(r"^# Site report[ \t]*$", re.MULTILINE)
 
 
@@ -66,10 +70,12 @@ def title_page(executed: str | Path, out: str | Path) -> Path:
     return out
 
 
-def _owned(folder: Path, tool: str, legacy: set[str] | frozenset[str] = frozenset()) -> bool:
+def _owned(
+    folder: Path, tools: tuple[str, ...], legacy: set[str] | frozenset[str] = frozenset()
+) -> bool:
     """Whether the atlas may write into ``folder``.
 
-    True when it is absent, empty, holds a manifest written by ``tool``, or holds nothing but
+    True when it is absent, empty, holds a manifest written by one of ``tools``, or holds nothing but
     the ``legacy`` entries (what a run of an older ctlib, before manifests, left).
     """
     if not folder.exists():
@@ -78,7 +84,7 @@ def _owned(folder: Path, tool: str, legacy: set[str] | frozenset[str] = frozense
         raise DataFileError(f"{folder} exists and is not a folder")
     manifest = read_manifest(folder)
     if manifest is not None:
-        return manifest.get("tool") == tool
+        return manifest.get("tool") in tools
     return {p.name for p in folder.iterdir()} <= set(legacy)
 
 
@@ -126,7 +132,7 @@ def build_atlas(
     if out_dir.exists() and not out_dir.is_dir():
         raise DataFileError(f"--out {out_dir} exists and is not a folder")
     old = read_manifest(out_dir) if out_dir.is_dir() else None
-    old = old if old is not None and old.get("tool") == TOOL else None
+    old = old if old is not None and old.get("tool") in ATLAS_TOOL_IDS else None
     own = set(old.get("pages", [])) if old else set()
     if old is None and out_dir.is_dir():  # pages of an atlas run before manifests existed
         own = {p.name for p in out_dir.glob("*.ipynb") if _is_atlas_page(p)}
@@ -141,7 +147,7 @@ def build_atlas(
             f"--out {out_dir}: its {RUN_MANIFEST} is not an atlas manifest; pass --force or "
             "choose another --out"
         )
-    work_force = force or _owned(work_dir, "ctlib.book.studies", {study_file.stem, "headlines.csv"})
+    work_force = force or _owned(work_dir, STUDIES_TOOL_IDS, {study_file.stem, "headlines.csv"})
     run_studies([study_file], work_dir, force=work_force)
     executed_dir = work_dir / study_file.stem
     out_dir.parent.mkdir(parents=True, exist_ok=True)

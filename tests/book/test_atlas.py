@@ -181,3 +181,16 @@ def test_pages_of_an_older_atlas_run_are_recognised(tmp_path):
     assert atlas._is_atlas_page(page)
     (tmp_path / "notes.ipynb").write_text("{}")
     assert not atlas._is_atlas_page(tmp_path / "notes.ipynb")
+
+
+def test_runs_of_the_atlas_before_its_move_stay_its_own(tmp_path):
+    """A run.json written under the atlas's earlier tool id is recognised; another tool's is not."""
+    import json
+
+    from ctlib.book import atlas as book_atlas
+
+    for tool, ours in (("ctlib.energy.atlas", True), ("ctlib.book.atlas", True), ("other", False)):
+        folder = tmp_path / tool
+        folder.mkdir()
+        (folder / "run.json").write_text(json.dumps({"tool": tool}))
+        assert book_atlas._owned(folder, book_atlas.ATLAS_TOOL_IDS) is ours
