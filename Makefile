@@ -37,6 +37,7 @@ env: $(STAMP) ## create the virtual environment in .venv (once)
 
 book: env atlas ## execute every notebook, build the HTML report (and the PDF if xelatex is present)
 	$(BIN)/python scripts/api_page.py
+	$(BIN)/python scripts/code_map.py
 	$(BIN)/python scripts/cache_key.py _build
 	$(JB) build . --builder html -W -n --keep-going
 	@echo "HTML report: _build/html/index.html"

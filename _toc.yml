@@ -50,3 +50,4 @@ parts:
       - file: book/audit
       - file: book/reproducibility
       - file: book/api
+      - file: book/code_map
