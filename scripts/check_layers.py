@@ -60,7 +60,8 @@ def layer_of(module: str) -> str | None:
         prefix = ".".join(parts[:n])
         if prefix in PREFIX_LAYER:
             return PREFIX_LAYER[prefix]
-    return None
+    # a new model module (what `make new-chapter` adds) needs no entry: models is the default
+    return "models" if parts[0] == "ctlib" else None
 
 
 def module_name(path: Path, package_root: Path) -> str:
@@ -159,11 +160,10 @@ def cycles(deps: Mapping[str, Iterable[str]]) -> list[list[str]]:
 
 
 def check(package_root: Path = ROOT) -> list[str]:
-    """Every problem as a line: upward imports, cycles, modules with no layer."""
+    """Every problem as a line: upward imports and import cycles."""
     deps = graph(package_root)
     problems = upward_imports(deps)
     problems += [f"import cycle: {' -> '.join(c)}" for c in cycles(deps)]
-    problems += [f"{m}: no layer (add it to PREFIX_LAYER)" for m in sorted(deps) if not layer_of(m)]
     return problems
 
 

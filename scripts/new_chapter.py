@@ -133,7 +133,7 @@ NOTEBOOK = """\
 #
 # <What question this chapter answers, and for whom, in two or three sentences of your own.>
 
-# %% tags=["parameters"]
+# %% tags=["parameters", "remove-cell"]
 # papermill overrides these; the paper's values are checked only when nothing is overridden.
 overrides = {{}}
 check_reference = True

@@ -76,6 +76,14 @@ def test_relative_imports_are_resolved():
     assert "ctlib.audit.ledger" in deps and "ctlib.audit" in deps
 
 
-def test_a_module_outside_every_layer_is_reported(tmp_path):
-    root = _tree(tmp_path, {"ctlib/__init__.py": "", "ctlib/newthing.py": ""})
-    assert check_layers.check(root) == ["ctlib.newthing: no layer (add it to PREFIX_LAYER)"]
+def test_a_new_top_level_module_is_a_model_and_may_not_import_upward(tmp_path):
+    root = _tree(
+        tmp_path,
+        {"ctlib/__init__.py": "", "ctlib/newthing.py": "from ctlib.book import report\n",
+         "ctlib/book/__init__.py": "", "ctlib/book/report.py": ""},
+    )  # fmt: skip
+    assert check_layers.layer_of("ctlib.newthing") == "models"
+    assert check_layers.check(root) == [
+        "ctlib.newthing (models) imports ctlib.book (book)",
+        "ctlib.newthing (models) imports ctlib.book.report (book)",
+    ]
