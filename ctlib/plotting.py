@@ -22,9 +22,13 @@ import matplotlib.pyplot as plt
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
+from ctlib.errors import ParameterError
+from ctlib.validation import as_scalar, check_finite, check_integer
+
 __all__ = [
     "COLORS",
     "LINESTYLES",
+    "MAX_PANELS_PER_SIDE",
     "SITE_COLORS",
     "SIZES",
     "annotate_value",
@@ -89,6 +93,9 @@ LINESTYLES: dict[str, Any] = {
     "span_100": "-.",
 }
 
+#: Most panels along one side of a figure grid (a larger grid is refused before it is built).
+MAX_PANELS_PER_SIDE = 12
+
 #: Figure sizes in inches: single column, wide, a row of panels, a 2 x 3 grid.
 SIZES: dict[str, tuple[float, float]] = {
     "single": (6.4, 4.0),
@@ -141,12 +148,20 @@ def figure(
     kind : {"single", "wide", "tall", "row", "grid"}
         Size preset from :data:`SIZES`.
     nrows, ncols : int
-        Panel grid, as in :func:`matplotlib.pyplot.subplots`.
+        Panel grid, as in :func:`matplotlib.pyplot.subplots`; each in
+        [1, :data:`MAX_PANELS_PER_SIDE`].
     **kwargs
         Passed to :func:`~matplotlib.pyplot.subplots` (e.g. ``sharey=True``).
+
+    Raises
+    ------
+    ParameterError
+        For an unknown ``kind`` or a grid size that is not an integer in range.
     """
-    if kind not in SIZES:
-        raise ValueError(f"kind: got {kind!r}; allowed are {sorted(SIZES)}")
+    if not isinstance(kind, str) or kind not in SIZES:
+        raise ParameterError(f"kind: got {kind!r}; allowed are {sorted(SIZES)}")
+    nrows = check_integer("nrows", nrows, 1, MAX_PANELS_PER_SIDE)
+    ncols = check_integer("ncols", ncols, 1, MAX_PANELS_PER_SIDE)
     apply_style()
     return plt.subplots(nrows, ncols, figsize=kwargs.pop("figsize", SIZES[kind]), **kwargs)
 
@@ -160,6 +175,10 @@ def label(ax: Axes, xlabel: str, ylabel: str, title: str | None = None) -> Axes:
     return ax
 
 
+def _point(x: float, y: float) -> tuple[float, float]:
+    return as_scalar("x", check_finite("x", x)), as_scalar("y", check_finite("y", y))
+
+
 def mark_reference(
     ax: Axes,
     x: float,
@@ -169,7 +188,12 @@ def mark_reference(
     color: str | None = None,
     **kwargs: Any,
 ) -> None:
-    """Mark the co-designed reference point with a star and a short label."""
+    """Mark the co-designed reference point with a star and a short label.
+
+    ``x`` and ``y`` are single finite numbers in data units (a NaN or an infinite position
+    would silently draw nothing); a :class:`ParameterError` names the bad one.
+    """
+    x, y = _point(x, y)
     c = color or COLORS["reference"]
     ax.plot(
         [x],
@@ -188,7 +212,8 @@ def mark_reference(
 
 
 def annotate_value(ax: Axes, x: float, y: float, text: str, **kwargs: Any) -> None:
-    """Small text label next to a data point."""
+    """Small text label next to a data point (``x``, ``y`` single finite numbers)."""
+    x, y = _point(x, y)
     ax.annotate(
         text,
         (x, y),

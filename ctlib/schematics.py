@@ -22,11 +22,12 @@ from matplotlib.patches import Circle, FancyArrowPatch, FancyBboxPatch, Polygon,
 
 from ctlib import plotting
 from ctlib.errors import ParameterError
-from ctlib.validation import as_scalar, check_in_range, check_positive
+from ctlib.validation import as_scalar, check_in_range, check_integer, check_positive
 
 __all__ = [
     "FIELD_COLOR",
     "GROUND_COLOR",
+    "MAX_AUGERS",
     "concept_scene",
     "coverage_comparison",
     "module_diagram",
@@ -38,6 +39,8 @@ FIELD_COLOR = "#CDB891"
 #: Ground line and headland strips.
 GROUND_COLOR = "#8C6D46"
 _SUBSYSTEM = "#F2F2F2"
+#: Most augers a module diagram draws per module (a larger count is refused).
+MAX_AUGERS = 100
 
 
 def _blank(ax: Axes, xlim: tuple[float, float], ylim: tuple[float, float]) -> Axes:
@@ -224,22 +227,24 @@ def module_diagram(
         Main battery capacity [kWh].
     mu_augers, anchor_augers : int
         Parallel auger drives of the Main Unit and the Anchor (the Anchor's in a square
-        cluster when the count is a square).
+        cluster when the count is a square), each in [1, :data:`MAX_AUGERS`].
 
     Returns
     -------
     matplotlib.figure.Figure
     """
-    for name, value in (
-        ("mu_mass_kg", mu_mass_kg),
-        ("anchor_mass_kg", anchor_mass_kg),
-        ("pv_area_m2", pv_area_m2),
-        ("wind_power_w", wind_power_w),
-        ("battery_kwh", battery_kwh),
-        ("mu_augers", mu_augers),
-        ("anchor_augers", anchor_augers),
-    ):
-        check_positive(name, value)
+    mu_mass_kg, anchor_mass_kg, pv_area_m2, wind_power_w, battery_kwh = (
+        as_scalar(name, check_positive(name, value, unit=unit))
+        for name, value, unit in (
+            ("mu_mass_kg", mu_mass_kg, "kg"),
+            ("anchor_mass_kg", anchor_mass_kg, "kg"),
+            ("pv_area_m2", pv_area_m2, "m²"),
+            ("wind_power_w", wind_power_w, "W"),
+            ("battery_kwh", battery_kwh, "kWh"),
+        )
+    )
+    mu_augers = check_integer("mu_augers", mu_augers, 1, MAX_AUGERS)
+    anchor_augers = check_integer("anchor_augers", anchor_augers, 1, MAX_AUGERS)
     c = plotting.COLORS
     fig, ax = plotting.figure("wide", figsize=(10.0, 4.8))
     _blank(ax, (-3.2, 17.0), (-2.6, 5.2))
@@ -338,9 +343,12 @@ def operating_round(
     """
     span = as_scalar("span_m", check_positive("span_m", span_m, unit="m"))
     width = as_scalar("strip_width_m", check_positive("strip_width_m", strip_width_m, unit="m"))
-    lo, hi = (
-        as_scalar("speed_kmh", check_positive("speed_kmh", v, unit="km/h")) for v in speed_kmh
-    )
+    speeds = check_positive("speed_kmh", speed_kmh, unit="km/h")
+    if speeds.shape != (2,):
+        raise ParameterError(
+            f"speed_kmh: expected a pair (low, high) of speeds in km/h, got shape {speeds.shape}"
+        )
+    lo, hi = (float(v) for v in speeds)
     if lo > hi:
         raise ParameterError(f"speed_kmh: got ({lo}, {hi}); the low speed must not exceed the high")
     c = plotting.COLORS
@@ -419,7 +427,7 @@ def coverage_comparison(
         "carriage_fraction_pct",
         check_in_range("carriage_fraction_pct", carriage_fraction_pct, 0.0, 100.0),
     )
-    n = int(check_in_range("n_strips", n_strips, 2, 40))
+    n = check_integer("n_strips", n_strips, 2, 40)
     mass = as_scalar(
         "carriage_mass_kg", check_positive("carriage_mass_kg", carriage_mass_kg, unit="kg")
     )

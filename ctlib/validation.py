@@ -20,6 +20,7 @@ __all__ = [
     "broadcast_shapes_named",
     "check_finite",
     "check_in_range",
+    "check_integer",
     "check_nonnegative",
     "check_positive",
     "check_unit_interval",
@@ -253,3 +254,43 @@ def as_scalar(name: str, value: ArrayLike) -> float:
     if arr.ndim != 0 and arr.size != 1:
         raise ParameterError(f"{name}: expected a single number, got an array of shape {arr.shape}")
     return float(arr.reshape(()))
+
+
+def check_integer(
+    name: str, value: object, lower: int | None = None, upper: int | None = None
+) -> int:
+    """Check ``value`` is an integer (a count, an index, a grid size) in ``[lower, upper]``.
+
+    Python and numpy integers (and a 0-d integer array) are accepted; booleans, floats
+    (``2.0`` included: a count is not a measurement), strings, ``None`` and arrays of another
+    shape are refused. Give ``upper`` wherever the work grows with the value, so that a huge
+    count is refused before any work is done.
+
+    Returns
+    -------
+    int
+        ``value`` as a Python int.
+
+    Raises
+    ------
+    ParameterError
+        Naming the argument, the value received and the allowed range.
+    """
+    lo = "-inf" if lower is None else f"{lower:d}"
+    hi = "inf" if upper is None else f"{upper:d}"
+    interval = f"[{lo}, {hi}]"
+    if isinstance(value, np.ndarray) and value.ndim == 0:
+        value = value[()]
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
+        if isinstance(value, np.ndarray):
+            got = f"an array of shape {value.shape}"
+        elif value is None or isinstance(value, (numbers.Number, str)):
+            got = repr(value)
+        else:
+            got = type(value).__name__
+        raise ParameterError(f"{name}: expected an integer in {interval}, got {got}")
+    n = int(value)
+    if (lower is not None and n < lower) or (upper is not None and n > upper):
+        shown = f"{n}" if abs(n) < 10**15 else f"about {'-' if n < 0 else ''}2^{n.bit_length() - 1}"
+        raise ParameterError(f"{name}: value {shown} is outside the allowed range {interval}")
+    return n

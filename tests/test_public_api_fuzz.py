@@ -3,7 +3,8 @@
 The harness enumerates the public functions (``__all__``) of every ctlib module, except the
 file readers and run tooling owned elsewhere (``EXCLUDED``) and the claims audit. For each
 function it first finds a *valid call* from a registry of sensible values by argument name
-(``VALID``); a function whose required arguments are not in the registry, or whose valid call
+(``_valid_values``, with a few per-function entries in ``_valid_for`` where one name means
+another type elsewhere); a function whose required arguments are not in the registry, or whose valid call
 fails or takes too long, is counted as not covered. Then each numeric argument in turn gets each
 bad value of ``BAD`` (NaN, +-inf, negative, zero, huge, wrong type, empty, mis-shaped, None),
 the others keeping their valid value (``tiny``, 1e-3, is legal for most arguments: it checks the
@@ -60,11 +61,16 @@ BASELINE_FILE = Path(__file__).with_name("fuzz_baseline.json")
 
 
 def _valid_values() -> dict[str, Any]:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
     from shapely.geometry import box
 
     from ctlib import params
 
     p = params.reference()
+    _, ax = plt.subplots()
     return {
         "params": p,
         "p": p,
@@ -146,6 +152,26 @@ def _valid_values() -> dict[str, Any]:
         "theta": 0.2,
         "polygons": [box(0.0, 0.0, 100.0, 60.0)],
         "polygon": box(0.0, 0.0, 100.0, 60.0),
+        "ax": ax,
+        "x": 1.0,
+        "y": 2.0,
+        "text": "label",
+        "tractor_fraction_pct": 47.0,
+        "carriage_fraction_pct": 1.3,
+        "soil_id": "loose",
+        "row_multipliers": np.array([0.8, 0.4, 0.3]),
+    }
+
+
+def _valid_for() -> dict[str, dict[str, Any]]:
+    """Valid values of single functions whose argument name means another type elsewhere."""
+    import pandas as pd
+
+    drafts = pd.DataFrame({"p50_n": [1800.0, 2500.0], "p90_n": [3000.0, 4000.0]}, index=["a", "b"])
+    return {
+        "ctlib.schematics.operating_round": {"speed_kmh": np.array([1.0, 2.5])},
+        "ctlib.physics.motor.implement_motor_power": {"drafts": drafts},
+        "ctlib.physics.anchor.auger_table": {"loads_n": pd.Series({"a": 1800.0, "b": 2500.0})},
     }
 
 
@@ -238,6 +264,7 @@ def run(verbose: bool = False, only: set[str] | None = None) -> dict[str, Any]:
 
     warnings.simplefilter("ignore")
     valid = _valid_values()
+    valid_for = _valid_for()
     counts = dict.fromkeys(
         ("functions", "covered", "cases", "hang", "dependency", "silent_nan", "unhelpful"), 0
     )
@@ -251,10 +278,13 @@ def run(verbose: bool = False, only: set[str] | None = None) -> dict[str, Any]:
         kwargs: dict[str, Any] = {}
         fuzzable = []
         skip = False
+        own = valid_for.get(qualname, {})
         for par in sig.parameters.values():
             if par.kind in (par.VAR_POSITIONAL, par.VAR_KEYWORD):
                 continue
-            if par.name in valid:
+            if par.name in own:
+                kwargs[par.name] = own[par.name]
+            elif par.name in valid:
                 kwargs[par.name] = valid[par.name]
             elif par.default is not inspect.Parameter.empty:
                 kwargs[par.name] = par.default

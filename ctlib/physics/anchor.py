@@ -10,7 +10,13 @@ from numpy.typing import ArrayLike, NDArray
 
 from ctlib.data import read_table
 from ctlib.errors import DataFileError, ParameterError
-from ctlib.validation import check_in_range, check_nonnegative, check_positive
+from ctlib.validation import (
+    as_scalar,
+    check_in_range,
+    check_integer,
+    check_nonnegative,
+    check_positive,
+)
 
 __all__ = [
     "ANCHOR_AUGERS",
@@ -144,7 +150,7 @@ def anchor_zone(
     load_n : array_like
         Anchor load (P50 draft of an implement, or its anchor tension). [N]
     installed_augers : int
-        Augers on the Anchor; default 9.
+        Augers on the Anchor, >= 1; default 9.
     worst_case_n, nominal_n : float, optional
         Per-auger capacities; default the Khand 400 N and Magnum 2000 N references. [N]
     safety_factor : float
@@ -155,14 +161,23 @@ def anchor_zone(
     numpy.ndarray of str
         One of :data:`ZONES` per load.
     """
-    worst = auger_capacity_n(WORST_CASE) if worst_case_n is None else worst_case_n
-    nominal = auger_capacity_n(NOMINAL) if nominal_n is None else nominal_n
+    installed = check_integer("installed_augers", installed_augers, 1, None)
+    worst = (
+        auger_capacity_n(WORST_CASE)
+        if worst_case_n is None
+        else as_scalar("worst_case_n", check_positive("worst_case_n", worst_case_n, unit="N"))
+    )
+    nominal = (
+        auger_capacity_n(NOMINAL)
+        if nominal_n is None
+        else as_scalar("nominal_n", check_positive("nominal_n", nominal_n, unit="N"))
+    )
     n_worst = augers_required(load_n, worst, safety_factor)
     n_nominal = augers_required(load_n, nominal, safety_factor)
     return np.where(
-        n_worst <= installed_augers,
+        n_worst <= installed,
         ZONES[0],
-        np.where(n_nominal <= installed_augers, ZONES[1], ZONES[2]),
+        np.where(n_nominal <= installed, ZONES[1], ZONES[2]),
     )
 
 
@@ -174,14 +189,22 @@ def auger_table(loads_n: pd.Series, safety_factor: float = AUGER_SAFETY_FACTOR) 
     loads_n : pandas.Series
         Loads indexed by name (implement, reference point). [N]
     safety_factor : float
-        Working safety factor; default 1.15.
+        Working safety factor, a single number >= 1; default 1.15.
 
     Returns
     -------
     pandas.DataFrame
         Columns ``load_n``, ``augers_<reference>`` for each reference, ``zone``.
     """
-    load = check_nonnegative("loads_n", loads_n.to_numpy(dtype=float), unit="N")
+    if not isinstance(loads_n, pd.Series):
+        raise ParameterError(
+            f"loads_n: expected a pandas Series of loads in N indexed by name, "
+            f"got {type(loads_n).__name__}"
+        )
+    load = check_nonnegative("loads_n", loads_n.to_numpy(), unit="N")
+    safety_factor = as_scalar(
+        "safety_factor", check_in_range("safety_factor", safety_factor, 1.0, None)
+    )
     out = pd.DataFrame({"load_n": load}, index=loads_n.index)
     for ref, cap in _capacity_table()["capacity_n"].items():
         out[f"augers_{ref}"] = augers_required(load, cap, safety_factor)

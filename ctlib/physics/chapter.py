@@ -17,7 +17,7 @@ from ctlib.params import ReferenceParams, reference
 from ctlib.physics import anchor, cables, catenary, drafts, drivetrain, motor, regen, tension
 from ctlib.physics.invariants import check_invariants
 from ctlib.physics.work import work_split
-from ctlib.validation import check_params
+from ctlib.validation import as_scalar, check_params, check_positive
 
 __all__ = [
     "EXAMPLE_GRADE_PCT",
@@ -95,7 +95,9 @@ def _name_list(labels: pd.Series, index: pd.Index, none: str) -> str:
     return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]
 
 
-def _check(p: ReferenceParams | None, cable_id: str, motor_speed_kmh: float) -> ReferenceParams:
+def _check(
+    p: ReferenceParams | None, cable_id: str, motor_speed_kmh: float
+) -> tuple[ReferenceParams, float]:
     p = reference() if p is None else p
     check_params("p", p)
     if p.shape != ():
@@ -107,11 +109,10 @@ def _check(p: ReferenceParams | None, cable_id: str, motor_speed_kmh: float) -> 
         raise ParameterError(
             f"cable_id: got {cable_id!r}; allowed values are {list(cables.cable_ids())}"
         )
-    if not np.isfinite(motor_speed_kmh) or motor_speed_kmh <= 0:
-        raise ParameterError(
-            f"motor_speed_kmh: got {motor_speed_kmh!r} km/h; allowed range is (0, inf) km/h"
-        )
-    return p
+    speed = as_scalar(
+        "motor_speed_kmh", check_positive("motor_speed_kmh", motor_speed_kmh, unit="km/h")
+    )
+    return p, speed
 
 
 def summary(
@@ -169,7 +170,7 @@ def summary(
         ``carriage_kg``, ``eta_regen_frac``, ``mu_r_ratio``; ``n_invariants`` and
         ``n_invariants_hold``.
     """
-    p = _check(p, cable_id, motor_speed_kmh)
+    p, motor_speed_kmh = _check(p, cable_id, motor_speed_kmh)
     rope = cables.cable(cable_id)
     steel = cables.cable(STEEL_CABLE)
     w = rope.weight_n_per_m
@@ -368,7 +369,7 @@ def anchor_frame(
     loose-sand count on the solver's Anchor tension ``400 N on T_anchor`` [-]; indexed by
     implement label.
     """
-    p = _check(p, cable_id, motor.MOTOR_SPEED_KMH)
+    p, _ = _check(p, cable_id, motor.MOTOR_SPEED_KMH)
     cd = chapter_drafts()
     khand_n = anchor.auger_capacity_n(anchor.WORST_CASE)
     loads_p50 = cd.table["p50_n"].rename("load_n")
@@ -398,7 +399,7 @@ def motor_frame(
 ) -> pd.DataFrame:
     """tab:motor as the chapter shows it: ``Continuous [kW]`` (P50 draft) and ``Peak [kW]``
     (P90) per drivetrain, labelled with its printed efficiency."""
-    p = _check(p, cables.DESIGN_CABLE, motor_speed_kmh)
+    p, motor_speed_kmh = _check(p, cables.DESIGN_CABLE, motor_speed_kmh)
     tab = motor.motor_table(p.draft_n, motor.REFERENCE_P90_DRAFT_N, motor_speed_kmh)
     frame = tab.rename(
         index={

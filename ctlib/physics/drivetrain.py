@@ -16,7 +16,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from ctlib.data import read_table
 from ctlib.errors import DataFileError, ParameterError
-from ctlib.validation import check_in_range, check_unit_interval
+from ctlib.validation import check_in_range, check_integer, check_unit_interval
 
 __all__ = [
     "COMPONENTS",
@@ -96,7 +96,7 @@ def chain_efficiency(efficiencies: ArrayLike, axis: int = -1) -> NDArray[np.floa
     efficiencies : array_like
         Component efficiencies, each in (0, 1], along ``axis``. [-]
     axis : int
-        Axis holding the components.
+        Axis holding the components, in [-ndim, ndim - 1] of ``efficiencies``.
 
     Returns
     -------
@@ -108,6 +108,7 @@ def chain_efficiency(efficiencies: ArrayLike, axis: int = -1) -> NDArray[np.floa
         raise ParameterError(
             "efficiencies: expected an array of component efficiencies, got a scalar"
         )
+    axis = check_integer("axis", axis, -eff.ndim, eff.ndim - 1)
     prod = np.prod(eff, axis=axis)
     return float(prod) if np.ndim(prod) == 0 else prod
 

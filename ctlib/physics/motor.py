@@ -14,7 +14,7 @@ from numpy.typing import ArrayLike, NDArray
 from ctlib.constants import KMH_PER_MS
 from ctlib.errors import ParameterError
 from ctlib.physics.drivetrain import PRESETS, one_way_efficiency
-from ctlib.validation import check_nonnegative, check_unit_interval
+from ctlib.validation import as_scalar, check_nonnegative, check_unit_interval
 
 __all__ = [
     "KMH_PER_MS",
@@ -67,6 +67,11 @@ def _efficiencies(presets: tuple[str, ...], printed: bool) -> dict[str, float]:
     return {p: one_way_efficiency(p, printed=printed) for p in presets}
 
 
+def _speed(speed_kmh: float) -> float:
+    """The one carriage speed of a table (a single number >= 0). [km/h]"""
+    return as_scalar("speed_kmh", check_nonnegative("speed_kmh", speed_kmh, unit="km/h"))
+
+
 def motor_table(
     continuous_force_n: float = REFERENCE_P50_DRAFT_N,
     peak_force_n: float = REFERENCE_P90_DRAFT_N,
@@ -80,9 +85,10 @@ def motor_table(
     Parameters
     ----------
     continuous_force_n, peak_force_n : float
-        Draft for the continuous (P50, 1800 N) and the peak (P90, 3000 N) rating. [N]
+        Draft for the continuous (P50, 1800 N) and the peak (P90, 3000 N) rating, single
+        numbers >= 0. [N]
     speed_kmh : float
-        Carriage speed; default 1.5 km/h. [km/h]
+        Carriage speed, a single number >= 0; default 1.5 km/h. [km/h]
     presets : tuple of str
         Drivetrain presets.
     printed : bool
@@ -93,13 +99,18 @@ def motor_table(
     pandas.DataFrame
         Index preset; columns ``eta``, ``continuous_kw``, ``peak_kw``.
     """
+    cont_n = as_scalar(
+        "continuous_force_n", check_nonnegative("continuous_force_n", continuous_force_n, unit="N")
+    )
+    peak_n = as_scalar("peak_force_n", check_nonnegative("peak_force_n", peak_force_n, unit="N"))
+    v_kmh = _speed(speed_kmh)
     eta = _efficiencies(presets, printed)
     etas = np.array(list(eta.values()))
     return pd.DataFrame(
         {
             "eta": etas,
-            "continuous_kw": np.asarray(motor_power_w(continuous_force_n, speed_kmh, etas)) / 1e3,
-            "peak_kw": np.asarray(motor_power_w(peak_force_n, speed_kmh, etas)) / 1e3,
+            "continuous_kw": np.asarray(motor_power_w(cont_n, v_kmh, etas)) / 1e3,
+            "peak_kw": np.asarray(motor_power_w(peak_n, v_kmh, etas)) / 1e3,
         },
         index=pd.Index(list(eta), name="preset"),
     )
@@ -120,7 +131,7 @@ def implement_motor_power(
         Indexed by implement, with columns ``p50_n`` and ``p90_n`` (e.g.
         ``ctlib.soil.draft_percentiles(sampler="violin")``). [N]
     speed_kmh : float
-        Carriage speed, the same for both ratings (decision D-50). [km/h]
+        Carriage speed, the same for both ratings, a single number >= 0 (decision D-50). [km/h]
     presets : tuple of str
         Drivetrain presets.
     printed : bool
@@ -131,15 +142,21 @@ def implement_motor_power(
     pandas.DataFrame
         Long table: columns ``implement``, ``preset``, ``eta``, ``continuous_kw``, ``peak_kw``.
     """
+    if not isinstance(drafts, pd.DataFrame):
+        raise ParameterError(
+            f"drafts: expected a DataFrame with columns p50_n and p90_n in N, "
+            f"got {type(drafts).__name__}"
+        )
     missing = [c for c in ("p50_n", "p90_n") if c not in drafts.columns]
     if missing:
         raise ParameterError(f"drafts: missing column(s) {missing}; need p50_n and p90_n in N")
+    v_kmh = _speed(speed_kmh)
     eta = _efficiencies(presets, printed)
     etas = np.array(list(eta.values()))[None, :]  # presets along the second axis
-    p50 = drafts["p50_n"].to_numpy(dtype=float)[:, None]
-    p90 = drafts["p90_n"].to_numpy(dtype=float)[:, None]
-    cont = np.asarray(motor_power_w(p50, speed_kmh, etas)) / 1e3
-    peak = np.asarray(motor_power_w(p90, speed_kmh, etas)) / 1e3
+    p50 = check_nonnegative("drafts['p50_n']", drafts["p50_n"].to_numpy(), unit="N")[:, None]
+    p90 = check_nonnegative("drafts['p90_n']", drafts["p90_n"].to_numpy(), unit="N")[:, None]
+    cont = np.asarray(motor_power_w(p50, v_kmh, etas)) / 1e3
+    peak = np.asarray(motor_power_w(p90, v_kmh, etas)) / 1e3
     n_imp, n_pre = cont.shape
     return pd.DataFrame(
         {

@@ -241,7 +241,7 @@ def test_capacity_table():
 @pytest.mark.parametrize(
     ("call", "match"),
     [
-        (lambda: pile.soil("clay"), r"soil: unknown soil 'clay'"),
+        (lambda: pile.soil("clay"), r"soil_id: unknown soil 'clay'"),
         (lambda: pile.derived_auger_capacity_n("dense"), r"soil: unknown soil 'dense'"),
         (lambda: pile.solve_head_load(-5.0, "loose"), r"head_load_n: value -5 N .*\[0, 1e\+07\]"),
         (lambda: pile.pushover(0.0, "loose"), r"head_deflection_m: value 0 .*\(0, 1\]"),

@@ -43,13 +43,20 @@ from ctlib.constants import DECARES_PER_HA, WH_PER_KWH
 from ctlib.errors import ParameterError
 from ctlib.params import ReferenceParams, reference
 from ctlib.physics import anchor, cables, tension
-from ctlib.validation import as_scalar, check_in_range, check_positive, guard_params
+from ctlib.validation import (
+    as_scalar,
+    check_in_range,
+    check_integer,
+    check_positive,
+    guard_params,
+)
 from ctlib.verification.s7_pile import model as pile
 
 __all__ = [
     "CAPACITY_COLORS",
     "CAPACITY_LABELS",
     "DRAFT_MAX_N",
+    "MAX_SWEEP_POINTS",
     "N_SWEEP",
     "SHORTFALL_FRACTION",
     "CodesignSweep",
@@ -70,6 +77,8 @@ DRAFT_MAX_N = 5250.0
 SHORTFALL_FRACTION = 0.60
 #: Evenly spaced sweep points between the reference and the endpoint (spec models §20).
 N_SWEEP = 24
+#: Most points of a sweep (the screening, tension and NPV chain runs once per point).
+MAX_SWEEP_POINTS = 100_000
 #: Short legend labels of the capacity references of :func:`default_capacities_n`.
 CAPACITY_LABELS: dict[str, str] = {
     anchor.WORST_CASE: "Khand (loose)",
@@ -185,18 +194,21 @@ def sweep_drafts_n(
     """Drafts of the S4 sweep: ``n_points`` evenly spaced from D_ref to D_max plus the
     shortfall points D(f) of ``fractions``, sorted and without duplicates. [N]
 
+    ``draft_ref_n`` and ``draft_max_n`` are single numbers (D_max > D_ref > 0), ``n_points``
+    an integer in [2, :data:`MAX_SWEEP_POINTS`] and ``fractions`` values in [0, 1].
+
     Examples
     --------
     >>> d = sweep_drafts_n()
     >>> d.size, float(d[0]), float(d[-1]), bool(3180.0 in d)
     (25, 1800.0, 5250.0, True)
     """
-    if int(n_points) != n_points or n_points < 2:
-        raise ParameterError(f"n_points: got {n_points!r}; an integer >= 2 is required")
-    marked = shortfall_draft_n(
-        np.atleast_1d(np.asarray(fractions, dtype=float)), draft_ref_n, draft_max_n
-    )
-    grid = np.linspace(float(draft_ref_n), float(draft_max_n), int(n_points))
+    n = check_integer("n_points", n_points, 2, MAX_SWEEP_POINTS)
+    d_ref = as_scalar("draft_ref_n", check_positive("draft_ref_n", draft_ref_n, unit="N"))
+    d_max = as_scalar("draft_max_n", check_positive("draft_max_n", draft_max_n, unit="N"))
+    f = np.atleast_1d(check_in_range("fractions", fractions, 0.0, 1.0))
+    marked = shortfall_draft_n(f, d_ref, d_max)
+    grid = np.linspace(d_ref, d_max, n)
     return np.unique(np.concatenate([grid, np.ravel(marked)]))
 
 
@@ -391,10 +403,15 @@ def shortfall_point(
     *,
     draft_max_n: float = DRAFT_MAX_N,
 ) -> dict[str, float]:
-    """The sweep row at delivered fraction f (default the paper's 0.60x point, 3180 N)."""
+    """The sweep row at delivered fraction f (default the paper's 0.60x point, 3180 N).
+
+    ``fraction`` (in [0, 1]) and ``draft_max_n`` (above the design's draft) are single numbers.
+    """
     p = _scalar_params(params)
-    d = float(shortfall_draft_n(fraction, p.draft_n, draft_max_n))
-    return run_sweep([d], p, draft_max_n=draft_max_n).at(d)
+    f = as_scalar("fraction", check_in_range("fraction", fraction, 0.0, 1.0))
+    d_max = as_scalar("draft_max_n", check_positive("draft_max_n", draft_max_n, unit="N"))
+    d = float(shortfall_draft_n(f, p.draft_n, d_max))
+    return run_sweep([d], p, draft_max_n=d_max).at(d)
 
 
 def energy_penalty_ratio(sweep: CodesignSweep) -> float:

@@ -21,7 +21,7 @@ from ctlib.errors import ParameterError
 from ctlib.params import ReferenceParams, reference
 from ctlib.physics import anchor, cables, drafts
 from ctlib.rng import check_seed
-from ctlib.validation import check_in_range
+from ctlib.validation import check_in_range, check_integer
 from ctlib.verification.s4_codesign import model
 
 __all__ = ["CASE_COLUMNS", "DEFAULT_SEED", "Config", "Result", "run"]
@@ -79,11 +79,8 @@ class Config:
     def __post_init__(self) -> None:
         check_in_range("draft_max_n", self.draft_max_n, 100.0, 1e6, unit="N")
         check_in_range("shortfall_fraction", self.shortfall_fraction, 0.0, 1.0)
-        for name, lo in (("n_sweep", 2), ("n_dense", 2)):
-            value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, int | np.integer):
-                raise ParameterError(f"{name}: expected an integer, got {value!r}")
-            check_in_range(name, value, lo, 100_000)
+        for name in ("n_sweep", "n_dense"):
+            check_integer(name, getattr(self, name), 2, model.MAX_SWEEP_POINTS)
         check_in_range("plough_lo_n", self.plough_lo_n, 1.0, 1e6, unit="N")
         check_in_range("plough_hi_n", self.plough_hi_n, self.plough_lo_n, 1e6, unit="N")
         check_in_range("check_draft_n", self.check_draft_n, 1.0, 1e6, unit="N")

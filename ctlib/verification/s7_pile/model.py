@@ -38,7 +38,14 @@ from scipy.linalg import solve_banded
 from ctlib.data import read_table
 from ctlib.errors import DataFileError, ParameterError
 from ctlib.physics import anchor
-from ctlib.validation import as_scalar, check_in_range, check_nonnegative, check_positive
+from ctlib.validation import (
+    as_scalar,
+    broadcast_shapes_named,
+    check_in_range,
+    check_integer,
+    check_nonnegative,
+    check_positive,
+)
 
 __all__ = [
     "DEFLECTION_LIMIT_M",
@@ -210,8 +217,9 @@ def soil(soil_id: str | SandSoil) -> SandSoil:
     if isinstance(soil_id, SandSoil):
         return soil_id
     soils = _soils()
-    if soil_id not in soils:
-        raise ParameterError(f"soil: unknown soil {soil_id!r}; known are {sorted(soils)}")
+    if not isinstance(soil_id, str) or soil_id not in soils:
+        got = repr(soil_id) if isinstance(soil_id, str | int | float) else type(soil_id).__name__
+        raise ParameterError(f"soil_id: unknown soil {got}; known are {sorted(soils)}")
     return soils[soil_id]
 
 
@@ -337,7 +345,8 @@ def py_curve_n_per_m(
     """
     y = check_in_range("deflection_m", deflection_m, -10.0, 10.0, unit="m")
     z = check_nonnegative("depth_m", depth_m, unit="m")
-    kz, apu = _spring_constants(z, soil(soil_id), float(diameter_m))
+    d = as_scalar("diameter_m", check_positive("diameter_m", diameter_m, unit="m"))
+    kz, apu = _spring_constants(z, soil(soil_id), d)
     return _spring(*np.broadcast_arrays(y, kz, apu))[0]
 
 
@@ -483,13 +492,8 @@ def _newton(
     return u, head, it, converged
 
 
-def _check_elements(n_elements: int) -> None:
-    if isinstance(n_elements, bool) or not isinstance(n_elements, int | np.integer):
-        raise ParameterError(f"n_elements: expected an integer, got {n_elements!r}")
-    if not 10 <= n_elements <= 5000:
-        raise ParameterError(
-            f"n_elements: value {n_elements} is outside the allowed range [10, 5000]"
-        )
+def _check_elements(n_elements: int) -> int:
+    return check_integer("n_elements", n_elements, 10, 5000)
 
 
 def _profiles(
@@ -556,9 +560,12 @@ def solve_head_load(
         If Newton does not converge (the load exceeds what the soil can carry).
     """
     load = as_scalar("head_load_n", check_in_range("head_load_n", head_load_n, 0.0, 1e7, unit="N"))
-    pm = check_in_range("p_multiplier", p_multiplier, 0.0, 1.0, lower_inclusive=False)
+    pm = as_scalar(
+        "p_multiplier",
+        check_in_range("p_multiplier", p_multiplier, 0.0, 1.0, lower_inclusive=False),
+    )
     s = soil(soil_id)
-    z, kz, apu = _profiles(s, pile, n_elements, np.atleast_1d(pm))
+    z, kz, apu = _profiles(s, pile, n_elements, np.array([pm]))
     ei = pile.bending_stiffness_n_m2
     y_all, _, it, ok = _newton(
         kz, apu, ei, pile.embedment_m, bool(fixed_head), head_load_n=np.array([load])
@@ -566,7 +573,8 @@ def solve_head_load(
     if not ok:
         raise ConvergenceError(
             f"head_load_n: no equilibrium found for H = {load:g} N in {s.id} sand "
-            f"({'fixed' if fixed_head else 'free'} head); the load likely exceeds the soil's capacity"
+            f"({'fixed' if fixed_head else 'free'} head, p_multiplier = {pm:g}); the load "
+            "likely exceeds the soil's capacity"
         )
     return _solution(z, y_all[0], kz[0], apu[0], ei, load, it)
 
@@ -601,6 +609,10 @@ def pushover(
     """
     y0 = check_in_range("head_deflection_m", head_deflection_m, 0.0, 1.0, lower_inclusive=False)
     pm = check_in_range("p_multiplier", p_multiplier, 0.0, 1.0, lower_inclusive=False)
+    for name, value in (("head_deflection_m", y0), ("p_multiplier", pm)):
+        if value.size == 0:
+            raise ParameterError(f"{name}: got an empty array; at least one value is required")
+    broadcast_shapes_named({"head_deflection_m": y0, "p_multiplier": pm})
     y0, pm = np.broadcast_arrays(y0, pm)
     shape = y0.shape
     s = soil(soil_id)
@@ -614,7 +626,10 @@ def pushover(
         head_deflection_m=y0.ravel(),
     )
     if not ok:
-        raise ConvergenceError(f"pushover: Newton did not converge in {s.id} sand")
+        raise ConvergenceError(
+            f"head_deflection_m: Newton did not converge in {s.id} sand for head deflections "
+            f"up to {float(np.max(y0)):g} m (p_multiplier down to {float(np.min(pm)):g})"
+        )
     return head.reshape(shape)
 
 
@@ -629,11 +644,17 @@ def head_capacity_n(
 ) -> float | NDArray[np.float64]:
     """Serviceability lateral capacity: the head load at which the head moves 25.4 mm. [N]
 
-    Parameters as in :func:`pushover`; ``deflection_limit_m`` is the IBC 2021 1-inch limit by
-    default. A scalar p-multiplier gives a float.
+    Parameters as in :func:`pushover`; ``deflection_limit_m`` (a single number in (0, 1] m) is
+    the IBC 2021 1-inch limit by default. A scalar p-multiplier gives a float.
     """
+    limit = as_scalar(
+        "deflection_limit_m",
+        check_in_range(
+            "deflection_limit_m", deflection_limit_m, 0.0, 1.0, lower_inclusive=False, unit="m"
+        ),
+    )
     out = pushover(
-        deflection_limit_m,
+        limit,
         soil_id,
         fixed_head=fixed_head,
         pile=pile,
@@ -714,8 +735,12 @@ def solve_linear_head_load(
     kz = np.full((1, n_elements + 1), kh)
     apu = np.full((1, n_elements + 1), np.inf)
     y_all, _, it, ok = _newton(kz, apu, ei, length, bool(fixed_head), head_load_n=np.array([load]))
-    if not ok:  # pragma: no cover - a linear system converges in one step
-        raise ConvergenceError("linear pile solve did not converge")
+    if not ok:  # a linear system converges in one step unless it is ill-conditioned
+        raise ConvergenceError(
+            f"no equilibrium found for head_load_n = {load:g} N with modulus_n_m2 = {kh:g} "
+            f"N/m^2, bending_stiffness_n_m2 = {ei:g} N m^2 and length_m = {length:g} m: the "
+            "deflection runs away (a foundation or a pile too soft for the load)"
+        )
     return _solution(z, y_all[0], kz[0], apu[0], ei, load, it)
 
 
@@ -728,7 +753,8 @@ def hetenyi_check(
 ) -> dict[str, float]:
     """Finite-difference head deflection on linear springs against the Hetényi closed form.
 
-    The pile is 12 / beta long (effectively infinite) and has the reference shaft's EI.
+    The pile is 12 / beta long (effectively infinite) and has the reference shaft's EI;
+    ``head_load_n`` in (0, 1e7] N, ``modulus_n_m2`` > 0 N/m^2, ``n_elements`` in [10, 5000].
 
     Returns
     -------
@@ -736,6 +762,14 @@ def hetenyi_check(
         ``fd_m``, ``closed_form_m`` [m], ``error_pct`` (relative, in %), ``beta_per_m``,
         ``length_m``.
     """
+    # the relative error divides by the closed form: a zero load has none
+    head_load_n = as_scalar(
+        "head_load_n",
+        check_in_range("head_load_n", head_load_n, 0.0, 1e7, lower_inclusive=False, unit="N"),
+    )
+    modulus_n_m2 = as_scalar(
+        "modulus_n_m2", check_positive("modulus_n_m2", modulus_n_m2, unit="N/m^2")
+    )
     ei = REFERENCE_PILE.bending_stiffness_n_m2
     beta = (modulus_n_m2 / (4 * ei)) ** 0.25
     length = 12.0 / beta
@@ -764,7 +798,9 @@ def group_efficiency(row_multipliers: ArrayLike = GROUP_ROW_MULTIPLIERS) -> floa
     """Group efficiency of a square cluster as the mean row p-multiplier (0.8/0.4/0.3 -> 0.50). [-]"""
     fm = check_in_range("row_multipliers", row_multipliers, 0.0, 1.0, lower_inclusive=False)
     if fm.ndim != 1 or fm.size == 0:
-        raise ParameterError(f"row_multipliers: expected a non-empty 1-D sequence, got {fm!r}")
+        raise ParameterError(
+            f"row_multipliers: expected a non-empty 1-D sequence, got shape {fm.shape}"
+        )
     return float(fm.mean())
 
 
@@ -781,6 +817,10 @@ def nonlinear_group_efficiency(
     scaling the springs by f_m lowers its capacity by less than f_m.
     """
     fm = check_in_range("row_multipliers", row_multipliers, 0.0, 1.0, lower_inclusive=False)
+    if fm.ndim != 1 or fm.size == 0:
+        raise ParameterError(
+            f"row_multipliers: expected a non-empty 1-D sequence, got shape {fm.shape}"
+        )
     caps = head_capacity_n(
         soil_id, fixed_head=fixed_head, pile=pile, p_multiplier=np.append(fm, 1.0)
     )

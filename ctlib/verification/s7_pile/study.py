@@ -20,7 +20,7 @@ from ctlib.params import ReferenceParams
 from ctlib.physics import anchor
 from ctlib.physics.motor import REFERENCE_P50_DRAFT_N, REFERENCE_P90_DRAFT_N
 from ctlib.rng import check_seed
-from ctlib.validation import check_in_range
+from ctlib.validation import check_in_range, check_integer
 from ctlib.verification.s7_pile import model
 
 __all__ = ["DEFAULT_SEED", "SOIL_LABELS", "Config", "Result", "run", "soil_frame"]
@@ -84,10 +84,7 @@ class Config:
         self.pile  # noqa: B018 - the shaft's own checks (ParameterError naming the field)
         check_in_range("deflection_limit_m", self.deflection_limit_m, 1e-4, 0.5, unit="m")
         for name in ("n_elements", "mesh_check_elements", "hetenyi_n_elements"):
-            value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, int | np.integer):
-                raise ParameterError(f"{name}: expected an integer, got {value!r}")
-            check_in_range(name, value, 10, 5000)
+            check_integer(name, getattr(self, name), 10, 5000)
         fm = tuple(self.row_multipliers)
         if len(fm) == 0:
             raise ParameterError("row_multipliers: got an empty sequence; allowed: 1-10 values")
