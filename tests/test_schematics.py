@@ -7,6 +7,7 @@ import matplotlib
 matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt
+import numpy as np
 import pytest
 from matplotlib.figure import Figure
 
@@ -113,3 +114,63 @@ def test_bad_input_names_the_field(call, field):
 def test_operating_round_rejects_reversed_speeds():
     with pytest.raises(ParameterError, match="speed_kmh"):
         schematics.operating_round(speed_kmh=(2.5, 1.0))
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "match"),
+    [
+        (
+            {"mu_augers": 10**300},
+            r"mu_augers: value about 2\^996 is outside the allowed range \[1, 100\]",
+        ),
+        ({"mu_augers": 4.5}, r"mu_augers: expected an integer in \[1, 100\], got 4.5"),
+        ({"anchor_augers": 0}, r"anchor_augers: value 0 is outside the allowed range \[1, 100\]"),
+        ({"anchor_augers": np.array([])}, r"anchor_augers: expected an integer .* shape \(0,\)"),
+        ({"mu_mass_kg": np.array([])}, r"mu_mass_kg: expected a single number, got an array"),
+        ({"battery_kwh": np.ones((2, 3))}, r"battery_kwh: expected a single number"),
+        ({"pv_area_m2": float("nan")}, r"pv_area_m2: got NaN"),
+        ({"wind_power_w": "abc"}, r"wind_power_w: expected a number"),
+        ({"anchor_mass_kg": -1.0}, r"anchor_mass_kg: value -1 kg is outside the allowed range"),
+    ],
+)
+def test_module_diagram_refuses_bad_input_by_name(kwargs, match):
+    with pytest.raises(ParameterError, match=match):
+        schematics.module_diagram(**kwargs)
+
+
+def test_module_diagram_accepts_numpy_counts():
+    text = _texts(schematics.module_diagram(mu_augers=np.int64(4), anchor_augers=np.int64(9)))
+    assert "4 parallel auger drives" in text and "3×3 cluster" in text
+
+
+@pytest.mark.parametrize(
+    ("speed_kmh", "match"),
+    [
+        (1.5, r"speed_kmh: expected a pair \(low, high\) .* got shape \(\)"),
+        (np.ones((2, 3)), r"speed_kmh: expected a pair .* got shape \(2, 3\)"),
+        ((1.0, float("nan")), r"speed_kmh: got NaN"),
+        (("a", "b"), r"speed_kmh: expected numeric values"),
+        ((1.0, -2.0), r"speed_kmh: value -2 km/h .* outside the allowed range"),
+    ],
+)
+def test_operating_round_refuses_bad_speeds_by_name(speed_kmh, match):
+    with pytest.raises(ParameterError, match=match):
+        schematics.operating_round(speed_kmh=speed_kmh)
+
+
+def test_operating_round_takes_an_array_pair():
+    text = _texts(schematics.operating_round(speed_kmh=np.array([1.0, 2.5])))
+    assert "1–2.5 km/h" in text
+
+
+@pytest.mark.parametrize(
+    ("n_strips", "match"),
+    [
+        (8.0, r"n_strips: expected an integer in \[2, 40\], got 8.0"),
+        (1, r"n_strips: value 1 is outside the allowed range \[2, 40\]"),
+        (None, r"n_strips: expected an integer in \[2, 40\], got None"),
+    ],
+)
+def test_coverage_comparison_refuses_bad_strip_counts(n_strips, match):
+    with pytest.raises(ParameterError, match=match):
+        schematics.coverage_comparison(47.0, 1.3, n_strips=n_strips)

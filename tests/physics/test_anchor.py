@@ -126,3 +126,51 @@ def test_findings_counts_from_the_soil_chapter():
     light = {k for k in ("cultivator", "planter", "hoe", "sprayer", "mower", "ripper")}
     feasible = {k for k in drafts.CODESIGNED.values() if khand[f"{k}_p50"] <= 9}
     assert feasible == light
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "match"),
+    [
+        (
+            {"installed_augers": "abc"},
+            r"installed_augers: expected an integer in \[1, inf\], got 'abc'",
+        ),
+        ({"installed_augers": None}, r"installed_augers: expected an integer .* got None"),
+        ({"installed_augers": 9.0}, r"installed_augers: expected an integer .* got 9.0"),
+        (
+            {"installed_augers": 0},
+            r"installed_augers: value 0 is outside the allowed range \[1, inf\]",
+        ),
+        ({"worst_case_n": 0.0}, r"worst_case_n: value 0 N is outside the allowed range"),
+        ({"nominal_n": np.ones(3)}, r"nominal_n: expected a single number"),
+    ],
+)
+def test_anchor_zone_refuses_bad_input_by_name(kwargs, match):
+    with pytest.raises(ParameterError, match=match):
+        anchor.anchor_zone(1800.0, **kwargs)
+
+
+def test_anchor_zone_installed_count_moves_the_zone():
+    # 1800 N needs 6 augers of 400 N (1.15 x 1800 / 400 = 5.2) and 2 of 2 kN
+    assert anchor.anchor_zone(1800.0, installed_augers=6) == anchor.ZONES[0]
+    assert anchor.anchor_zone(1800.0, installed_augers=np.int64(5)) == anchor.ZONES[1]
+    assert anchor.anchor_zone(1800.0, installed_augers=1) == anchor.ZONES[2]
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "match"),
+    [
+        ({"loads_n": np.array([1800.0])}, r"loads_n: expected a pandas Series .* got ndarray"),
+        ({"loads_n": pd.Series({"a": "x"})}, r"loads_n: expected numeric values"),
+        ({"safety_factor": np.array([])}, r"safety_factor: expected a single number, got an array"),
+        ({"safety_factor": np.ones((2, 3))}, r"safety_factor: expected a single number"),
+        (
+            {"safety_factor": 0.5},
+            r"safety_factor: value 0.5 is outside the allowed range \[1, inf\]",
+        ),
+    ],
+)
+def test_auger_table_refuses_bad_input_by_name(kwargs, match):
+    call = {"loads_n": pd.Series({"a": 1800.0, "b": 2500.0})} | kwargs
+    with pytest.raises(ParameterError, match=match):
+        anchor.auger_table(**call)

@@ -102,3 +102,26 @@ def test_fallback_without_soil(monkeypatch):
     assert s["draft_source"].startswith("the codesigned reference alone")
     assert s["n_implements"] == 1
     assert s["load_cultivator_p50_n"] == drafts.PAPER_LOADS_N["cultivator_p50"]
+
+
+@pytest.mark.parametrize(
+    ("speed", "match"),
+    [
+        (np.array([]), r"motor_speed_kmh: expected a single number, got an array of shape \(0,\)"),
+        (np.ones((2, 3)), r"motor_speed_kmh: expected a single number"),
+        ("abc", r"motor_speed_kmh: expected a number"),
+        (None, r"motor_speed_kmh: expected a number"),
+        (float("nan"), r"motor_speed_kmh: got NaN"),
+    ],
+)
+def test_motor_speed_refused_by_name(speed, match):
+    with pytest.raises(ParameterError, match=match):
+        physics.summary(REF, motor_speed_kmh=speed)
+    with pytest.raises(ParameterError, match=match):
+        chapter.motor_frame(REF, motor_speed_kmh=speed)
+
+
+def test_motor_speed_as_a_numpy_scalar(ref_summary):
+    out = physics.summary(REF, motor_speed_kmh=np.array([1.5]))
+    assert out["motor_speed_kmh"] == 1.5 and isinstance(out["motor_speed_kmh"], float)
+    assert out["p_cont_base_kw"] == ref_summary["p_cont_base_kw"]

@@ -78,3 +78,25 @@ def test_decomposition_table():
 def test_bad_inputs(call, match):
     with pytest.raises(ParameterError, match=match):
         call()
+
+
+@pytest.mark.parametrize(
+    ("axis", "match"),
+    [
+        (1, r"axis: value 1 is outside the allowed range \[-1, 0\]"),
+        (-2, r"axis: value -2 is outside the allowed range \[-1, 0\]"),
+        (0.0, r"axis: expected an integer in \[-1, 0\], got 0.0"),
+        (float("nan"), r"axis: expected an integer in \[-1, 0\], got nan"),
+        ("abc", r"axis: expected an integer in \[-1, 0\], got 'abc'"),
+        (np.ones((2, 3)), r"axis: expected an integer .* got an array of shape \(2, 3\)"),
+    ],
+)
+def test_chain_axis_refused_by_name(axis, match):
+    with pytest.raises(ParameterError, match=match):
+        drivetrain.chain_efficiency([0.9, 0.9, 0.8], axis=axis)
+
+
+def test_chain_axis_selects_the_component_axis():
+    eff = np.array([[0.9, 0.8], [0.5, 0.5], [1.0, 0.9]])
+    assert drivetrain.chain_efficiency(eff, axis=0) == pytest.approx([0.45, 0.36])
+    assert drivetrain.chain_efficiency(eff, axis=np.int64(-1)) == pytest.approx([0.72, 0.25, 0.9])

@@ -79,3 +79,42 @@ def test_implement_power_shape_and_errors():
 def test_bad_inputs(args, match):
     with pytest.raises(ParameterError, match=match):
         motor.motor_power_w(*args)
+
+
+@pytest.mark.parametrize("arg", ["continuous_force_n", "peak_force_n", "speed_kmh"])
+@pytest.mark.parametrize(
+    ("value", "match"),
+    [
+        (np.array([]), r"expected a single number, got an array of shape \(0,\)"),
+        (np.ones((2, 3, 4)), r"expected a single number, got an array of shape \(2, 3, 4\)"),
+        (-1.0, r"value -1 .* is outside the allowed range \[0, inf\]"),
+    ],
+)
+def test_motor_table_takes_single_numbers(arg, value, match):
+    with pytest.raises(ParameterError, match=rf"^{arg}: {match}"):
+        motor.motor_table(**{arg: value})
+
+
+def test_motor_table_scalar_arrays_pass():
+    a = motor.motor_table(np.array([1800.0]), np.float64(3000.0), np.array(1.5))
+    pd.testing.assert_frame_equal(a, motor.motor_table())
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "match"),
+    [
+        ({"drafts": np.array([1800.0])}, r"drafts: expected a DataFrame .* got ndarray"),
+        ({"speed_kmh": np.array([1.0, 2.0])}, r"speed_kmh: expected a single number"),
+        ({"speed_kmh": "abc"}, r"speed_kmh: expected a number"),
+    ],
+)
+def test_implement_power_refuses_bad_input_by_name(kwargs, match):
+    frame = pd.DataFrame({"p50_n": [1800.0], "p90_n": [3000.0]}, index=["a"])
+    with pytest.raises(ParameterError, match=match):
+        motor.implement_motor_power(**({"drafts": frame} | kwargs))
+
+
+def test_implement_power_refuses_nan_drafts_by_column():
+    frame = pd.DataFrame({"p50_n": [1800.0], "p90_n": [np.nan]}, index=["a"])
+    with pytest.raises(ParameterError, match=r"drafts\['p90_n'\]: got NaN"):
+        motor.implement_motor_power(frame)

@@ -278,3 +278,44 @@ def test_audit_consumes_the_summary(study):
 def test_study_bad_input(call, match):
     with pytest.raises(ParameterError, match=match):
         call()
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "match"),
+    [
+        ({"n_points": float("nan")}, r"n_points: expected an integer in \[2, 100000\], got nan"),
+        ({"n_points": float("inf")}, r"n_points: expected an integer in \[2, 100000\], got inf"),
+        ({"n_points": 24.0}, r"n_points: expected an integer in \[2, 100000\], got 24.0"),
+        ({"n_points": 10**9}, r"n_points: value 1000000000 is outside the allowed range"),
+        ({"n_points": 1}, r"n_points: value 1 is outside the allowed range \[2, 100000\]"),
+        ({"n_points": "abc"}, r"n_points: expected an integer .* got 'abc'"),
+        ({"n_points": None}, r"n_points: expected an integer .* got None"),
+        ({"n_points": np.ones((2, 3))}, r"n_points: expected an integer .* shape \(2, 3\)"),
+        ({"draft_ref_n": np.array([])}, r"draft_ref_n: expected a single number"),
+        ({"draft_ref_n": np.ones((2, 3))}, r"draft_ref_n: expected a single number"),
+        ({"draft_max_n": np.array([])}, r"draft_max_n: expected a single number"),
+        ({"fractions": (0.6, 1.5)}, r"fractions: value 1.5 .* outside the allowed range \[0, 1\]"),
+    ],
+)
+def test_sweep_drafts_refuses_bad_input_by_name(kwargs, match):
+    with pytest.raises(ParameterError, match=match):
+        cr.sweep_drafts_n(**kwargs)
+
+
+def test_sweep_drafts_numpy_integer_count():
+    d = cr.sweep_drafts_n(n_points=np.int64(3), fractions=())
+    assert d.tolist() == [1800.0, 3525.0, 5250.0]
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "match"),
+    [
+        ({"fraction": np.array([])}, r"fraction: expected a single number, got an array"),
+        ({"fraction": np.ones((2, 3))}, r"fraction: expected a single number"),
+        ({"draft_max_n": np.array([])}, r"draft_max_n: expected a single number"),
+        ({"fraction": float("nan")}, r"fraction: got NaN"),
+    ],
+)
+def test_shortfall_point_refuses_bad_input_by_name(kwargs, match):
+    with pytest.raises(ParameterError, match=match):
+        cr.shortfall_point(**kwargs)

@@ -297,6 +297,76 @@ def test_missing_soil_rejected(data_copy):
 
 # --- the study face (Config / run / Result) ---------------------------------------------------
 
+# --- bad input found by the boundary fuzz (issue 13) ------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("call", "match"),
+    [
+        (lambda: pile.hetenyi_check(head_load_n=0.0), r"head_load_n: value 0 N .*\(0, 1e\+07\]"),
+        (lambda: pile.hetenyi_check(modulus_n_m2=0.0), r"modulus_n_m2: value 0 N/m\^2"),
+        (lambda: pile.hetenyi_check(modulus_n_m2="abc"), r"modulus_n_m2: expected a number"),
+        (lambda: pile.hetenyi_check(modulus_n_m2=None), r"modulus_n_m2: expected a number"),
+        (lambda: pile.hetenyi_check(n_elements=1200.0), r"n_elements: expected an integer"),
+        (lambda: pile.soil(np.ones(3)), r"soil_id: unknown soil ndarray; known are"),
+        (lambda: pile.soil(None), r"soil_id: unknown soil NoneType"),
+        (lambda: pile.py_curve_n_per_m(0.01, 0.5, "loose", np.ones(2)), r"diameter_m: expected a"),
+        (lambda: pile.py_curve_n_per_m(0.01, 0.5, "loose", 0.0), r"diameter_m: value 0 m"),
+        (lambda: pile.pushover(np.array([]), "loose"), r"head_deflection_m: got an empty array"),
+        (
+            lambda: pile.pushover(0.01, "loose", p_multiplier=np.array([])),
+            r"p_multiplier: got an empty array",
+        ),
+        (
+            lambda: pile.pushover(np.full(2, 0.01), "loose", p_multiplier=np.full(3, 0.5)),
+            r"incompatible shapes .*head_deflection_m \(2,\), p_multiplier \(3,\)",
+        ),
+        (
+            lambda: pile.head_capacity_n("loose", deflection_limit_m=np.ones((2, 3))),
+            r"deflection_limit_m: expected a single number",
+        ),
+        (
+            lambda: pile.head_capacity_n("loose", deflection_limit_m=2.0),
+            r"deflection_limit_m: value 2 m is outside the allowed range \(0, 1\]",
+        ),
+        (
+            lambda: pile.solve_head_load(1800.0, "loose", p_multiplier=np.array([])),
+            r"p_multiplier: expected a single number",
+        ),
+        (
+            lambda: pile.solve_head_load(1800.0, "loose", p_multiplier=np.ones((2, 3))),
+            r"p_multiplier: expected a single number",
+        ),
+        (
+            lambda: pile.nonlinear_group_efficiency("loose", row_multipliers=np.array([])),
+            r"row_multipliers: expected a non-empty 1-D sequence, got shape \(0,\)",
+        ),
+    ],
+)
+def test_fuzz_gaps_refused_by_name(call, match):
+    with pytest.raises(ParameterError, match=match):
+        call()
+
+
+def test_no_equilibrium_names_the_arguments():
+    # a foundation of 1e-3 N/m^2 cannot hold 1.8 kN: the linear solve runs away
+    with pytest.raises(pile.ConvergenceError, match=r"modulus_n_m2 = 0.001 N/m\^2"):
+        pile.solve_linear_head_load(1800.0, 1e-3, 50.0)
+    with pytest.raises(pile.ConvergenceError, match=r"bending_stiffness_n_m2 = 0.001 N m\^2"):
+        pile.solve_linear_head_load(1800.0, 5e6, 50.0, bending_stiffness_n_m2=1e-3)
+    # a p-multiplier of 1e-3 leaves almost no soil: no equilibrium at 1.8 kN
+    with pytest.raises(pile.ConvergenceError, match=r"H = 1800 N .*p_multiplier = 0.001"):
+        pile.solve_head_load(1800.0, "loose", p_multiplier=1e-3)
+
+
+def test_scalar_arrays_still_pass():
+    h = pile.head_capacity_n("loose", deflection_limit_m=np.array([pile.DEFLECTION_LIMIT_M]))
+    assert h == pile.head_capacity_n("loose")
+    sol = pile.solve_head_load(1000.0, "loose", p_multiplier=np.array(1.0))
+    assert sol.head_load_n == 1000.0
+    assert pile.hetenyi_check(head_load_n=np.float64(1000.0)) == pile.hetenyi_check()
+
+
 from ctlib.audit import pile as audit_pile  # noqa: E402
 from ctlib.verification import s7_pile  # noqa: E402
 
