@@ -19,6 +19,7 @@ from typing import Any
 
 import matplotlib as mpl
 import matplotlib.pyplot as plt
+import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
@@ -176,7 +177,13 @@ def label(ax: Axes, xlabel: str, ylabel: str, title: str | None = None) -> Axes:
 
 
 def _point(x: float, y: float) -> tuple[float, float]:
-    return as_scalar("x", check_finite("x", x)), as_scalar("y", check_finite("y", y))
+    """``x``, ``y`` as Python floats (a one-element pandas object passes, as numpy scalars do)."""
+    out = []
+    for name, value in (("x", x), ("y", y)):
+        if hasattr(value, "__array__") and not isinstance(value, np.ndarray | np.generic):
+            value = np.asarray(value)
+        out.append(as_scalar(name, check_finite(name, value)))
+    return out[0], out[1]
 
 
 def mark_reference(

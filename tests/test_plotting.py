@@ -79,3 +79,13 @@ def test_markers_refuse_bad_positions_by_name(func, kwargs, match):
     with pytest.raises(ParameterError, match=match):
         func(ax, **({"x": 1.0, "y": 2.0, "text": "t"} | kwargs))
     assert len(ax.lines) == 0 and len(ax.texts) == 0  # refused before drawing
+
+
+def test_markers_take_one_element_pandas_values():
+    import pandas as pd
+
+    _, ax = plotting.figure()
+    plotting.mark_reference(ax, pd.Series([50.0]), pd.DataFrame({"v": [0.9]}), "")
+    assert ax.lines[0].get_xdata()[0] == 50.0 and ax.lines[0].get_ydata()[0] == 0.9
+    with pytest.raises(ParameterError, match=r"x: expected a single number, got an array"):
+        plotting.mark_reference(ax, pd.Series([50.0, 60.0]), 1.0)
