@@ -371,7 +371,8 @@ def corpus_compaction(
     carriage_mass_kg: float | None = None,
 ) -> pd.DataFrame:
     """:func:`field_compaction` of the bundled corpus (:func:`ctlib.fields_io.corpus`) at the
-    span and strip width of ``params``, with the corpus' ``shape_class`` column added."""
+    span and strip width of ``params``, with the corpus' ``shape_class`` column added.
+    """
     p = _params(params)
     fields = fields_io.corpus()
     out = field_compaction(
@@ -491,7 +492,8 @@ def summary(
 
 def gear_table() -> pd.DataFrame:
     """The two running gears (tab:vehicle-pressures): wheels, mass [kg], contact area [m²],
-    mean and maximum contact pressure [kPa]."""
+    mean and maximum contact pressure [kPa].
+    """
     tractor, carriage = running_gear("tractor"), running_gear("carriage")
     return pd.DataFrame(
         {
@@ -512,7 +514,8 @@ def example_fields_table(
     carriage_path_mode: str = "band_midline",
 ) -> pd.DataFrame:
     """tab:compaction for :data:`EXAMPLE_FIELDS`: class, compacted fractions [%], area
-    reduction [%] and index reduction [×]."""
+    reduction [%] and index reduction [×].
+    """
     season = corpus_compaction(params, passes=passes, carriage_path_mode=carriage_path_mode)
     ex = season.loc[list(EXAMPLE_FIELDS)]
     return pd.DataFrame(
@@ -531,7 +534,8 @@ def accounting_table(
 ) -> pd.DataFrame:
     """field_001 under three accountings: band mid-lines with the wheel-table load (paper),
     every strip crossed, and band mid-lines at the structural carriage mass; carriage
-    compacted [%], area reduction [%] and index reduction [×]."""
+    compacted [%], area reduction [%] and index reduction [×].
+    """
     p = _params(params)
     cases = [
         corpus_compaction(p, passes=passes),
@@ -559,7 +563,8 @@ def accounting_table(
 def off_reference_cases() -> tuple[pd.DataFrame, pd.DataFrame]:
     """Inputs (:data:`OFF_REFERENCE_DESIGNS`: span [m], strip width [m], passes) and outputs
     (corpus means of the first four columns of :func:`field_compaction`: areas [m²] and the
-    tractor's compacted fraction [%]) of the model away from the reference."""
+    tractor's compacted fraction [%]) of the model away from the reference.
+    """
     inputs = pd.DataFrame({k: list(v) for k, v in OFF_REFERENCE_DESIGNS.items()})
     fields = fields_io.corpus()
     rows = [

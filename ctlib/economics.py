@@ -522,7 +522,8 @@ def npv_additive_eur(
     keeps_diesel_maintenance: bool = True,
 ) -> Array:
     """Additive-frame NPV: the whole capex at risk, no tractor retired (decision D-23 on the
-    maintenance line). [EUR]"""
+    maintenance line). [EUR]
+    """
     return npv_eur(
         params,
         frame="additive",
@@ -540,7 +541,8 @@ def discounted_payback_yr(
 ) -> Array:
     """Discounted payback of the capital at risk (1.300 yr on the 870 EUR increment at the
     reference); the battery replacement is not part of it (spec models §11). See
-    :func:`payback_yr` for the interpolation and the special values. [yr]"""
+    :func:`payback_yr` for the interpolation and the special values. [yr]
+    """
     cf = annual_cash_flow(
         params,
         grid_kwh_per_yr=grid_kwh_per_yr,
@@ -681,7 +683,8 @@ def lcoe_eur_per_ha(params: ReferenceParams, *, grid_kwh_per_yr: ArrayLike = 0.0
 
 def diesel_lcoe_eur_per_ha(params: ReferenceParams) -> Array:
     """Levelised cost of the diesel tractor per hectare,
-    ``(C_D CRF + f_D C_D + L_ha A p_d) / A`` = 250.4 EUR/ha at the reference (D-52). [EUR/ha]"""
+    ``(C_D CRF + f_D C_D + L_ha A p_d) / A`` = 250.4 EUR/ha at the reference (D-52). [EUR/ha]
+    """
     p = params
     crf = capital_recovery_factor(p.discount_rate, p.horizon_yr)
     fuel = diesel_fuel_eur_per_decare(p) / HA_PER_DECARE * p.farm_area_ha_per_yr
@@ -698,7 +701,8 @@ def cash_flow_by_year_eur(
 ) -> Array:
     """Undiscounted yearly cash flows, year 0 to H along the last axis: ``-Δ`` in year 0, ``S`` in
     every later year and the pack price subtracted in the replacement year. Its NPV
-    (:func:`npv_of_flows_eur`) equals :func:`npv_eur`. The horizon must be a scalar. [EUR]"""
+    (:func:`npv_of_flows_eur`) equals :func:`npv_eur`. The horizon must be a scalar. [EUR]
+    """
     h = np.asarray(params.horizon_yr)
     if h.ndim:
         raise ParameterError("horizon_yr: cash_flow_by_year_eur needs a single horizon, got array")
@@ -727,7 +731,8 @@ def cumulative_discounted_position_eur(
 ) -> Array:
     """Cumulative discounted cash position at the end of each year 0..H (last axis):
     ``Σ_{t<=n} F_t (1 + r)^-t`` of :func:`cash_flow_by_year_eur`, battery replacement included.
-    The last entry is the NPV. [EUR]"""
+    The last entry is the NPV. [EUR]
+    """
     flows = cash_flow_by_year_eur(
         params,
         frame=frame,
@@ -778,7 +783,8 @@ def farm_size_table(
 
 def cable_replacement_lines() -> dict[str, float]:
     """Annualised cable-replacement costs from ``data/cable_replacement_lines.csv``
-    (steel 60, Dyneema 180; paper sec:v-s2). [EUR/yr]"""
+    (steel 60, Dyneema 180; paper sec:v-s2). [EUR/yr]
+    """
     table = read_table(CABLE_FILE, required_columns=("cable", "eur_per_yr", "source"))
     return {str(k): float(v) for k, v in zip(table["cable"], table["eur_per_yr"], strict=True)}
 
@@ -1103,7 +1109,8 @@ def summary(params: ReferenceParams | None = None) -> dict[str, float | int]:
 
 def parameter_table(params: ReferenceParams | None = None) -> pd.DataFrame:
     """The economic parameter group as the chapter lists it: symbol, value (text), unit,
-    provenance tag, meaning and source, indexed by parameter name."""
+    provenance tag, meaning and source, indexed by parameter name.
+    """
     p = reference() if params is None else params
     econ = p.to_frame(group="economic")
     return pd.DataFrame(
@@ -1122,7 +1129,8 @@ def parameter_table(params: ReferenceParams | None = None) -> pd.DataFrame:
 def cash_flow_table(params: ReferenceParams | None = None) -> pd.DataFrame:
     """The reference year as the chapter shows it (paper tab:cashflow): each annual line, the
     capital at risk, the battery's present value, both NPVs, the discounted payback and the
-    cable-line variants, as signed text in EUR (payback in yr); one column ``EUR``."""
+    cable-line variants, as signed text in EUR (payback in yr); one column ``EUR``.
+    """
     p = reference() if params is None else params
     s = summary(p)
     rows = {
@@ -1159,7 +1167,8 @@ def cash_flow_table(params: ReferenceParams | None = None) -> pd.DataFrame:
 
 def farm_size_report_table(params: ReferenceParams | None = None) -> pd.DataFrame:
     """:func:`farm_size_table` with the chapter's column labels (units in brackets) and the
-    farm size as text index ``farm size [ha/yr]``."""
+    farm size as text index ``farm size [ha/yr]``.
+    """
     p = reference() if params is None else params
     farm = farm_size_table(p)
     table = pd.DataFrame(
@@ -1176,7 +1185,8 @@ def farm_size_report_table(params: ReferenceParams | None = None) -> pd.DataFram
 
 def tornado_table(params: ReferenceParams | None = None) -> pd.DataFrame:
     """:func:`tornado` as the chapter lists it: bounds in a reader's units, tag, NPV at each
-    bound and swing (signed text, EUR) and whether the driver can turn the NPV negative."""
+    bound and swing (signed text, EUR) and whether the driver can turn the NPV negative.
+    """
     tor = tornado(params)
     return pd.DataFrame(
         {
@@ -1196,7 +1206,8 @@ def tornado_table(params: ReferenceParams | None = None) -> pd.DataFrame:
 
 def off_reference_cases() -> tuple[pd.DataFrame, pd.DataFrame]:
     """Inputs (:data:`OFF_REFERENCE_DESIGNS`) and outputs (capex, both NPVs, payback; EUR and
-    yr in the column names) of the cash-flow model at three designs away from the reference."""
+    yr in the column names) of the cash-flow model at three designs away from the reference.
+    """
     inputs = pd.DataFrame({k: list(v) for k, v in OFF_REFERENCE_DESIGNS.items()})
     q = reference(**{k: inputs[k].to_numpy() for k in inputs})
     outputs = pd.DataFrame(

@@ -618,7 +618,8 @@ class Assessment:
     def fields_frame(self) -> pd.DataFrame:
         """Per field: area [ha], best orientation [deg], shape efficiency ``eta_frac`` [-],
         Anchor setups, rounds and hours in both accountings (``per_round_h``, ``paper_h``)
-        [h]."""
+        [h].
+        """
         cols = {
             "area_ha": "area_ha",
             "best_angle_deg": "best_angle_deg",
@@ -969,7 +970,8 @@ def assess(
 
 def simulate_week(a: Assessment, start_day: int) -> tuple[DispatchResult, dict]:
     """Hourly dispatch of the seven days from ``start_day`` with the assessment's hardware
-    (:func:`ctlib.energy.analysis.simulate_window`)."""
+    (:func:`ctlib.energy.analysis.simulate_window`).
+    """
     return analysis.simulate_window(
         a.weather,
         start_day,
@@ -982,7 +984,8 @@ def simulate_week(a: Assessment, start_day: int) -> tuple[DispatchResult, dict]:
 
 def parameter_table(a: Assessment) -> pd.DataFrame:
     """The parameters of an assessment that differ from the book's reference, with their
-    unit and reference value (the annual area is the farm's own)."""
+    unit and reference value (the annual area is the farm's own).
+    """
     from ctlib.params import specs
 
     table = specs()

@@ -222,7 +222,8 @@ class StripGrid:
 
 def _check_work(geoms: object, span_m: float, name: str) -> None:
     """Work limit before any work: a span far below the field size means millions of strip
-    cells (a 1 mm span once ran for ever)."""
+    cells (a 1 mm span once ran for ever).
+    """
     extent_m = max(
         (float(np.hypot(g.bounds[2] - g.bounds[0], g.bounds[3] - g.bounds[1])) for g in geoms),
         default=0.0,
@@ -723,7 +724,8 @@ class CorpusAnalysis:
 def corpus_analysis(span_m: float = 50.0) -> CorpusAnalysis:
     """Plan the bundled corpus (:func:`ctlib.fields_io.corpus`) at every orientation and at the
     spans :data:`SWEEP_SPANS_M` plus ``span_m``; best orientation and class statistics at
-    ``span_m`` [m]. One :func:`eta_grid` pass."""
+    ``span_m`` [m]. One :func:`eta_grid` pass.
+    """
     span = as_scalar("span_m", check_positive("span_m", span_m, unit="m"))
     return _corpus_analysis(float(span))
 
@@ -916,7 +918,8 @@ def corpus_table() -> pd.DataFrame:
 
 def repairs_table() -> pd.DataFrame:
     """The corpus fields the reader repaired: reason, method, ring areas and repaired area
-    [m²], indexed by field id."""
+    [m²], indexed by field id.
+    """
     c = corpus_analysis()
     repairs = pd.DataFrame(c.fields.attrs["repairs"]).set_index("id")
     return repairs[["reason", "method", "rings_area_m2", "area_after_m2"]].rename(
@@ -926,7 +929,8 @@ def repairs_table() -> pd.DataFrame:
 
 def eta_class_table(params: ReferenceParams | None = None) -> pd.DataFrame:
     """Class statistics of the best-orientation η at the span of ``params`` (tab:eta-classes):
-    ``n``, ``median``, ``P10``, ``P90`` and the median at θ = 0 [-]."""
+    ``n``, ``median``, ``P10``, ``P90`` and the median at θ = 0 [-].
+    """
     p = reference_params() if params is None else params
     c = corpus_analysis(float(p.span_m))
     return pd.DataFrame(
@@ -942,14 +946,16 @@ def eta_class_table(params: ReferenceParams | None = None) -> pd.DataFrame:
 
 def farm_table(params: ReferenceParams | None = None) -> pd.DataFrame:
     """The five-field farm per field: class, area [ha], best orientation [deg], η [-],
-    pieces and rounds (from :func:`reference_farm`)."""
+    pieces and rounds (from :func:`reference_farm`).
+    """
     farm_fields, _ = reference_farm(params)
     return farm_fields[["shape_class", "area_ha", "best_angle_deg", "eta", "pieces", "rounds"]]
 
 
 def off_reference_cases() -> tuple[pd.DataFrame, pd.DataFrame]:
     """Inputs (span [m], :data:`OFF_REFERENCE_SPANS_M`) and outputs (corpus median and minimum
-    of the best-orientation η [-]) of the planner away from the reference span."""
+    of the best-orientation η [-]) of the planner away from the reference span.
+    """
     inputs = pd.DataFrame({"span_m": list(OFF_REFERENCE_SPANS_M)})
     grid = eta_grid(fields_io.corpus(), ANGLES_DEG, inputs["span_m"].to_numpy())
     best = np.nanmax(np.asarray(grid.eta), axis=1)

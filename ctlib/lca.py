@@ -127,7 +127,8 @@ def inventory() -> pd.DataFrame:
 
 def factors() -> dict[str, float]:
     """Diesel and grid intensities, grid energies and sensitivity constants
-    (``data/lca_factors.csv``), keyed by name (units in the names)."""
+    (``data/lca_factors.csv``), keyed by name (units in the names).
+    """
     return dict(_factors())
 
 
@@ -278,7 +279,8 @@ def life_cycle_co2(
 def life_cycle_table(params: ReferenceParams | None = None, **kwargs: object) -> pd.DataFrame:
     """tab:lca as numbers: one row per vehicle with embodied, operational and total
     [kg CO₂e/(ha yr)] and the lifetime embodied total [kg CO₂e]; scalar parameters only.
-    Keyword arguments go to :func:`life_cycle_co2`."""
+    Keyword arguments go to :func:`life_cycle_co2`.
+    """
     result = life_cycle_co2(params, **kwargs)  # type: ignore[arg-type]
     rows = {
         VEHICLE_LABELS[k]: {

@@ -27,7 +27,8 @@ PREFIXES = ("s2_",)
 
 def paper_values(result: s2_cable.Result) -> dict[str, float]:
     """The paper's numbers the chapter quotes, from the ledger, and the tension at which our
-    galloping band would reach the paper's lower bound (units in the keys)."""
+    galloping band would reach the paper's lower bound (units in the keys).
+    """
     gal_lo = ledger_number("s2_galloping")  # paper sec:v-s2, lower end of its band [m/s]
     return {
         "paper_gal_lo_m_s": gal_lo,

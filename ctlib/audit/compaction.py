@@ -63,7 +63,8 @@ def gear_table() -> pd.DataFrame:
 
 def example_fields_table(**kwargs: object) -> pd.DataFrame:
     """:func:`ctlib.compaction.example_fields_table` (keyword arguments passed on) with the
-    paper's tab:compaction row beside ours."""
+    paper's tab:compaction row beside ours.
+    """
     table = compaction.example_fields_table(**kwargs)  # type: ignore[arg-type]
     index_ratio = _as_printed(ledger_value("cmp_index_ratio"))
     table["paper (tractor / carriage / reduction / index)"] = [

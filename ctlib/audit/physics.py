@@ -59,7 +59,8 @@ def _count_check(
     parts: tuple[Part, ...] = (),
 ) -> ClaimCheck:
     """An exact auger-count claim (the ledger's count, ±0): reproduced when it and its parts
-    hold, else diverges with ``reason``."""
+    hold, else diverges with ``reason``.
+    """
     check = reproduced(claim_id, ours, note=note, parts=parts)
     if check.within_tolerance:
         return check
@@ -400,7 +401,8 @@ def paper_values() -> dict[str, float]:
 
 def comparison_frame() -> pd.DataFrame:
     """Our value beside the paper's for the chapter's numeric claims that are not inputs:
-    ``quantity``, ``paper``, ``ours``, ``tolerance``, ``status``; indexed by claim id."""
+    ``quantity``, ``paper``, ``ours``, ``tolerance``, ``status``; indexed by claim id.
+    """
     frame = audit_frame({"physics": sys.modules[__name__]})
     numeric = frame[(frame["status"] != "not_numeric") & ~frame["note"].str.startswith("input")]
     return numeric.set_index("claim_id")[["quantity", "paper", "ours", "tolerance", "status"]]

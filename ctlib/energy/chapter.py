@@ -166,7 +166,8 @@ class EnergyRun:
 
     def grid_frame(self) -> pd.DataFrame:
         """GHI [kWh/m²/yr], annual harvest [kWh], grid hours at the reference and the sweep's
-        fewest [h] of each site."""
+        fewest [h] of each site.
+        """
         return pd.DataFrame(
             {
                 "synthesised GHI [kWh/m²/yr]": [
@@ -185,7 +186,8 @@ class EnergyRun:
 
     def off_reference(self) -> tuple[pd.DataFrame, pd.DataFrame]:
         """A year at the first site for three (PV area [m²], battery [Wh]) designs: grid hours,
-        grid import [kWh] and curtailment [kWh]."""
+        grid import [kWh] and curtailment [kWh].
+        """
         designs = pd.DataFrame(
             {"pv_area_m2": [8.0, 25.0, 40.0], "battery_wh": [4000.0, 9000.0, 20000.0]}
         )

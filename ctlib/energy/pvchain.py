@@ -291,7 +291,8 @@ def cell_temperature_c(
 @cache
 def _diffuse_iam(tilt_deg: float) -> tuple[float, float]:
     """Marion's integral of the physical IAM over the sky and the ground [-] (cached: it is a
-    numerical integration and depends on the tilt only)."""
+    numerical integration and depends on the tilt only).
+    """
     import pvlib
 
     iam = pvlib.iam.marion_diffuse("physical", tilt_deg)

@@ -136,7 +136,8 @@ def farm_map(
 
 def calendar(daily_dec: ArrayLike, season_mask: ArrayLike, title: str = "") -> Figure:
     """Calendar heatmap of the decares a day's harvest pays for; days outside the season
-    greyed."""
+    greyed.
+    """
     daily = np.asarray(daily_dec, dtype=float)
     fig, ax = plotting.figure()
     image = energy_figures.calendar_panel(
@@ -171,7 +172,8 @@ def sizing_map(
 ) -> Figure:
     """Annual grid hours over PV area × battery (fig:f8 panel): the star is the current
     hardware, the circle the sweep minimum, the square the cheapest combination with no grid
-    hour (when there is one)."""
+    hour (when there is one).
+    """
     hours = np.asarray(sweep_grid_h, dtype=float)
     fig, ax = plotting.figure()
     image = energy_figures.grid_hours_panel(
@@ -197,7 +199,8 @@ def sizing_map(
 
 def season_budget(budget: pd.DataFrame, available_h: float, passes: int = 1) -> Figure:
     """Hours the season's work needs in each accounting (operation, setup, road travel,
-    stacked) against the hours the season offers (dashed line)."""
+    stacked) against the hours the season offers (dashed line).
+    """
     fig, ax = plotting.figure("single", figsize=(6.4, 2.6))
     rows = list(budget.index)
     left = np.zeros(len(rows))
@@ -225,7 +228,8 @@ def season_days(
     daily_dec: ArrayLike, time_dec_per_day: float, season_mask: ArrayLike, title: str = ""
 ) -> Figure:
     """Decares each day allows: the day's harvest (bars, in the season coloured) against the
-    time limit of a season day (dashed); the season's work is the smaller of the two."""
+    time limit of a season day (dashed); the season's work is the smaller of the two.
+    """
     daily = np.asarray(daily_dec, dtype=float)
     mask = np.asarray(season_mask, dtype=bool)
     day = np.arange(1, daily.size + 1)

@@ -27,7 +27,8 @@ def traffic_maps(
 ) -> Figure:
     """Tractor passes at its gauge against the carriage's path along each piece of the planner's
     bands at θ = 0, on each of ``field_ids``; the titles give the season's compacted fraction
-    [%] of each vehicle."""
+    [%] of each vehicle.
+    """
     p = reference() if params is None else params
     fields = fields_io.corpus()
     season = compaction.corpus_compaction(p, passes=passes, carriage_path_mode=carriage_path_mode)

@@ -23,7 +23,8 @@ def _p(params: ReferenceParams | None) -> ReferenceParams:
 
 def cumulative_position(params: ReferenceParams | None = None) -> Figure:
     """Cumulative discounted cash position of the replacement purchase, year by year, with and
-    without the Dyneema cable line; the discounted payback starred, the NPV labelled."""
+    without the Dyneema cable line; the discounted payback starred, the NPV labelled.
+    """
     p = _p(params)
     s = economics.summary(p)
     years = np.arange(int(p.horizon_yr) + 1)
@@ -61,7 +62,8 @@ def cumulative_position(params: ReferenceParams | None = None) -> Figure:
 def npv_farm_size(params: ReferenceParams | None = None) -> Figure:
     """Replacement-frame NPV against annual farm area (log axis) at the three rates of
     :data:`ctlib.economics.RATES`: lines, the table's points, payback labels at the reference
-    rate and the reference farm starred."""
+    rate and the reference farm starred.
+    """
     p = _p(params)
     farm = economics.farm_size_table(p)
     areas = np.geomspace(1, 100, 200)
@@ -88,7 +90,8 @@ def npv_farm_size(params: ReferenceParams | None = None) -> Figure:
 def additive_npv(params: ReferenceParams | None = None) -> Figure:
     """Additive-frame NPV against annual farm area, with and without the diesel-maintenance
     saving (decision D-23): break-even areas as diamonds, one unit's seasonal capacity dashed,
-    the reference farm starred."""
+    the reference farm starred.
+    """
     p = _p(params)
     s = economics.summary(p)
     areas = np.geomspace(1, 1000, 200)
@@ -121,7 +124,8 @@ def additive_npv(params: ReferenceParams | None = None) -> Figure:
 def tornado(params: ReferenceParams | None = None) -> Figure:
     """One-at-a-time sensitivity of the replacement-frame NPV (:func:`ctlib.economics.tornado`):
     one bar per driver from the NPV at one bound to the other, bound values at the bar ends,
-    green where the NPV rises and orange where it falls, sorted by swing."""
+    green where the NPV rises and orange where it falls, sorted by swing.
+    """
     tor = economics.tornado(params)
     base = tor.attrs["baseline_npv_eur"]
     fig, ax = plotting.figure("wide", figsize=(9.0, 5.4))
@@ -154,7 +158,8 @@ def tornado(params: ReferenceParams | None = None) -> Figure:
 
 def life_cycle_co2(params: ReferenceParams | None = None) -> Figure:
     """Life-cycle CO₂ per hectare-year of the three vehicles (:func:`ctlib.lca.life_cycle_co2`),
-    stacked into manufacture (embodied) and operation (fuel or grid), totals on top."""
+    stacked into manufacture (embodied) and operation (fuel or grid), totals on top.
+    """
     co2 = lca.life_cycle_co2(_p(params))
     labels = [lca.VEHICLE_LABELS[v].replace(" (", "\n(") for v in lca.VEHICLES]
     emb = [float(co2[v].embodied_kg_per_ha_yr) for v in lca.VEHICLES]

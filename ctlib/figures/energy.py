@@ -62,7 +62,8 @@ def week_panel(
     soc_band: tuple[float, float] = (0.10, 0.95),
 ) -> Axes:
     """One site's best week (fig:f7): PV and wind (stacked), battery flow, grid import and,
-    on the right axis, the state of charge with its band. Returns the right axis."""
+    on the right axis, the state of charge with its band. Returns the right axis.
+    """
     t_h = flows["hour_of_window"]
     x_day = start_day + t_h / 24.0
     pv_kw = flows["pv_w"] / 1e3
@@ -119,7 +120,8 @@ def grid_hours_panel(
     title: str = "",
 ) -> object:
     """Annual grid hours over PV area × battery (fig:f8) on a log(1 + h) colour scale, the
-    reference marked with its directly evaluated value and the sweep minimum annotated."""
+    reference marked with its directly evaluated value and the sweep minimum annotated.
+    """
     h = np.asarray(hours, dtype=float)
     a = np.asarray(areas_m2, dtype=float)
     b_kwh = np.asarray(battery_wh, dtype=float) / 1e3

@@ -25,7 +25,8 @@ def _p(params: ReferenceParams | None) -> ReferenceParams:
 def eta_classes(params: ReferenceParams | None = None) -> Figure:
     """Best-orientation shape efficiency of the corpus by class at the span of ``params`` (box
     plot with the fields as dots, the screening default dashed) and the corpus median against
-    the span (reference span starred)."""
+    the span (reference span starred).
+    """
     span_m = float(_p(params).span_m)
     c = layout.corpus_analysis(span_m)
     classes = c.fields["shape_class"]
@@ -78,7 +79,8 @@ def strip_plans(
     params: ReferenceParams | None = None, field_ids: Sequence[str] = layout.EXAMPLE_FIELDS
 ) -> Figure:
     """Strip plans of ``field_ids`` at their best orientation: the field and its pieces (one
-    shade per Anchor placement) and the cable lay along the middle of each piece."""
+    shade per Anchor placement) and the cable lay along the middle of each piece.
+    """
     p = _p(params)
     span_m = float(p.span_m)
     c = layout.corpus_analysis(span_m)
@@ -109,7 +111,8 @@ def strip_plans(
 
 def time_budget(params: ReferenceParams | None = None) -> Figure:
     """Season time budget of the five-field farm (:func:`ctlib.layout.reference_farm`):
-    operation, setup and inter-field travel, in the paper's accounting and per round."""
+    operation, setup and inter-field travel, in the paper's accounting and per round.
+    """
     farm_fields, budget = layout.reference_farm(params)
     segments = {
         "operation": ("operating_h", plotting.COLORS["draft"]),

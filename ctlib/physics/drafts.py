@@ -184,7 +184,8 @@ def implement_loads() -> tuple[dict[str, float], str]:
 
 def implement_labels(index: pd.Index) -> pd.Series:
     """Readable label of each implement id of ``index``: the soil chapter's label where it
-    has one, else the id itself."""
+    has one, else the id itself.
+    """
     labels = pd.Series(index, index=index)
     if soil_available():
         soil = importlib.import_module("ctlib.soil")

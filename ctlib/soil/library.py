@@ -255,5 +255,6 @@ def _agronomic() -> pd.DataFrame:
 
 def agronomic_table() -> pd.DataFrame:
     """Paper tab:agronomic: draft-reduction source and agronomic-equivalence status per
-    co-designed operation, indexed by co-designed id in the paper's row order (copy)."""
+    co-designed operation, indexed by co-designed id in the paper's row order (copy).
+    """
     return _agronomic().copy()

@@ -161,7 +161,8 @@ def _tangent_stiffness(
     x: NDArray[np.float64], y: NDArray[np.float64], rest_m: float, ea_n: float
 ) -> NDArray[np.float64]:
     """Global tangent stiffness (2(N+1) square) of the segment chain: material EA/l0 along
-    each segment plus the geometric term t/l across it."""
+    each segment plus the geometric term t/l across it.
+    """
     dx, dy, length, tension = _segment_forces(x, y, rest_m, ea_n)
     nx, ny = dx / length, dy / length
     k_axial = np.where(length > rest_m, ea_n / rest_m, 0.0)
@@ -193,7 +194,8 @@ def _solve_nodes(
     x_guess: NDArray[np.float64] | None = None,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Newton on nodal equilibrium for a given segment rest length; ``node_load_n`` is the
-    external (x, y) load of every node, shape (N + 1, 2)."""
+    external (x, y) load of every node, shape (N + 1, 2).
+    """
     x = np.linspace(0.0, span_m, n_segments + 1) if x_guess is None else x_guess.copy()
     y = y_guess.copy()
     interior = np.arange(2, 2 * n_segments)  # dof of nodes 1..N-1

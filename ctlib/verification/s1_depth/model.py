@@ -167,7 +167,8 @@ def carriage_plant(
 ) -> DepthPlant:
     """The light cable carriage (models §22): 250 kg [paper], k_g = 3e5 N/m [paper],
     zeta = 0.25 on (k_g, m), cable stiffness 144 N/m (the lumped-cable check), N0 = 1.6 kN and
-    a 2 Hz actuator [chosen]. ``c_g = 2 zeta sqrt(k_g m)``."""
+    a 2 Hz actuator [chosen]. ``c_g = 2 zeta sqrt(k_g m)``.
+    """
     m = check_positive("mass_kg", mass_kg, unit="kg")
     kg = check_positive("gauge_stiffness_n_per_m", gauge_stiffness_n_per_m, unit="N/m")
     zeta = check_nonnegative("damping_ratio", damping_ratio)
@@ -191,7 +192,8 @@ def tractor_plant(
 ) -> DepthPlant:
     """Heavy-tractor benchmark (models §22): 4000 kg on a 3.5e6 N/m three-point hitch in
     parallel with the gauge wheel, zeta = 0.5 on (k_g + k_h, m) with the damping split in
-    proportion to stiffness, static gauge-wheel load 5.7 kN [paper]; no actuator."""
+    proportion to stiffness, static gauge-wheel load 5.7 kN [paper]; no actuator.
+    """
     m = check_positive("mass_kg", mass_kg, unit="kg")
     kg = check_positive("gauge_stiffness_n_per_m", gauge_stiffness_n_per_m, unit="N/m")
     kh = check_nonnegative("hitch_stiffness_n_per_m", hitch_stiffness_n_per_m, unit="N/m")
@@ -267,7 +269,8 @@ class MPCSettings:
     measurement noise [m], [N]) and the QP solver: ``"fista"``, accelerated projected gradient
     warm-started, at most ``max_iterations`` (the spec's), or ``"bvls"``, the exact bounded
     least-squares solution of ``scipy.optimize.lsq_linear`` (a cross-check). q and r were
-    chosen so that the stone-strike peak stays below the PID's with the commands in the box."""
+    chosen so that the stone-strike peak stays below the PID's with the commands in the box.
+    """
 
     sample_s: float = 5e-3
     horizon: int = 40
@@ -372,7 +375,8 @@ class _MPC:
 
     def _projected_gradient(self, target: NDArray[np.float64]) -> NDArray[np.float64]:
         """Accelerated projected gradient (FISTA) on the least-squares QP, warm-started from
-        the shifted previous plan, at most ``max_iterations`` steps of 1 / L."""
+        the shifted previous plan, at most ``max_iterations`` steps of 1 / L.
+        """
         grad_lin = self.ls_matrix.T @ target
         u = np.clip(np.r_[self.plan[1:], self.plan[-1]], 0.0, self.u_max)
         w, t_k = u.copy(), 1.0
@@ -561,7 +565,8 @@ def envelope(
 
 def minimum_reserve_n(env: Envelope, min_bandwidth_hz: float) -> float:
     """Smallest grid reserve N0 whose cells at every bandwidth >= ``min_bandwidth_hz`` show
-    no lift-off (and neither does any larger reserve). [N]; ``nan``-free: raises if none."""
+    no lift-off (and neither does any larger reserve). [N]; ``nan``-free: raises if none.
+    """
     bw_min = as_scalar(
         "min_bandwidth_hz", check_positive("min_bandwidth_hz", min_bandwidth_hz, unit="Hz")
     )

@@ -129,7 +129,8 @@ class Result:
 
     def frame(self) -> pd.DataFrame:
         """One row per (controller, disturbance) run: peak |z| [mm], lift-off [s], lowest
-        gauge-wheel force [kN] and largest actuator force [kN]."""
+        gauge-wheel force [kN] and largest actuator force [kN].
+        """
         rows = [
             {
                 "controller": label,
@@ -146,7 +147,8 @@ class Result:
     def cable_checks_frame(self) -> pd.DataFrame:
         """The four cable checks against the paper's gates. The energy drift is round-off
         level (about 3e-6 %) and its trailing digits differ between CPUs, so it is given to one
-        significant digit."""
+        significant digit.
+        """
         drift = float(f"{self.energy['drift_pct']:.1g}")
         return pd.DataFrame(
             {

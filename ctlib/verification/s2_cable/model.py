@@ -207,7 +207,8 @@ def tension_for_energy_n(
     energy_j: ArrayLike, axial_stiffness_n: ArrayLike, span_m: ArrayLike
 ) -> NDArray[np.float64] | float:
     """Tension at which the rope stores ``energy_j``, sqrt(2 EA E / L) (inverse of
-    :func:`stored_energy_j`). [N]"""
+    :func:`stored_energy_j`). [N]
+    """
     e = check_nonnegative("energy_j", energy_j, unit="J")
     ea = check_positive("axial_stiffness_n", axial_stiffness_n, unit="N")
     span = check_positive("span_m", span_m, unit="m")
@@ -391,7 +392,8 @@ def sheave_ratio_for_life(
 
 def line_key(cable_id: str) -> str:
     """Key of ``economics.cable_replacement_lines()`` for a rope: its material family, the
-    first word of the rope id (``steel``, ``dyneema``, ``uhmwpe``)."""
+    first word of the rope id (``steel``, ``dyneema``, ``uhmwpe``).
+    """
     cable(cable_id)  # validates the id
     return cable_id.split("_")[0]
 
@@ -466,7 +468,8 @@ def replacement_table(
 
 def npv_with_cable_line(key: str) -> dict[str, float]:
     """Replacement-frame NPV [EUR] and discounted payback [yr] of the reference with the
-    economics chapter's cable line ``key`` (``steel`` or ``dyneema``) added."""
+    economics chapter's cable line ``key`` (``steel`` or ``dyneema``) added.
+    """
     lines = economics.cable_replacement_lines()
     if key not in lines:
         raise ParameterError(f"key: unknown cable line {key!r}; known lines are {sorted(lines)}")
@@ -603,7 +606,8 @@ def galloping_band(cable_id: str = DESIGN_CABLE) -> tuple[float, float]:
 
 def site_month_winds() -> pd.DataFrame:
     """The monthly mean winds of every bundled site (6 x 12 = 72 rows):
-    ``site_id, month, wind_m_s``."""
+    ``site_id, month, wind_m_s``.
+    """
     ids = site_ids()
     winds = np.array([load_site(s).wind_m_s for s in ids])
     return pd.DataFrame(

@@ -139,7 +139,8 @@ class Result:
 
     def galloping_tension_n(self, onset_m_s: float) -> float:
         """Tension at which the lower end of the galloping band would reach ``onset_m_s``;
-        the onset speed grows as sqrt(T). [N]"""
+        the onset speed grows as sqrt(T). [N]
+        """
         lo = self.galloping_band_m_s[0]
         return float(model.GALLOPING_TENSIONS_N[0] * (onset_m_s / lo) ** 2)
 

@@ -728,7 +728,8 @@ def tilth_comparison(sweep: pd.DataFrame, friction: float = 0.5) -> dict[str, fl
 
 def trends(sweep: pd.DataFrame, friction: float = 0.5) -> dict[str, bool]:
     """The D-39 gates: draft rises with depth, width and friction; DEM above the
-    cohesionless wedge; the narrow tool disturbs less."""
+    cohesionless wedge; the narrow tool disturbs less.
+    """
     base = sweep[np.isclose(sweep["friction"], friction)]
     by_depth = base.pivot(index="depth_m", columns="width_m", values="dem_draft_n")
     mu = sweep[np.isclose(sweep["depth_m"], 0.04) & np.isclose(sweep["width_m"], 0.03)]

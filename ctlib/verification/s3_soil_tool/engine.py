@@ -72,7 +72,8 @@ def contact_solution(c_n: float) -> tuple[float, float]:
 
 def restitution_for_damping(c_n: float) -> float:
     """Normal restitution of the clipped damped Hertz contact for damping ``c_n`` [-]
-    (see ``contact_solution``)."""
+    (see ``contact_solution``).
+    """
     return contact_solution(c_n)[0]
 
 
@@ -346,7 +347,8 @@ def _rigid(
     i, n0, n1, n2, delta, vwx, vel, omg, rad, mass, inert, xi, e_w, g_w, c_n, mu, mu_r, dt, frc, trq
 ):
     """Add the contact of sphere ``i`` with a rigid surface (unit normal ``n`` into the sphere,
-    surface velocity ``(vwx, 0, 0)``) to ``frc``/``trq``; return the force's x component."""
+    surface velocity ``(vwx, 0, 0)``) to ``frc``/``trq``; return the force's x component.
+    """
     r = rad[i]
     # Velocity of the sphere's contact point (at -r n) relative to the surface.
     v0 = vel[i, 0] - r * (omg[i, 1] * n2 - omg[i, 2] * n1) - vwx
@@ -540,7 +542,8 @@ def integrate(
 ):
     """Advance ``n_steps``; ``fx_out[k]`` receives the tool's mean x-force over steps
     ``k*every .. (k+1)*every`` [N]. Returns the (possibly rebuilt) pair keys and springs and
-    the number of rebuilds."""
+    the number of rebuilds.
+    """
     n = pos.shape[0]
     frc = np.zeros((n, 3))
     trq = np.zeros((n, 3))
@@ -621,7 +624,8 @@ class State:
 
     def run(self, n_steps: int, every: int = 1) -> NDArray[np.float64]:
         """Advance ``n_steps``; return the tool's x-force averaged over blocks of ``every``
-        steps [N] (length ``n_steps // every``)."""
+        steps [N] (length ``n_steps // every``).
+        """
         fx = np.zeros(n_steps // every)
         self.keys, self.hist, k = integrate(
             self.pos,

@@ -466,7 +466,8 @@ def cut(
 
 def cases(config: Config) -> list[tuple[float, float, float]]:
     """(width, depth, friction) of every run: all tools at mu_p, then the friction sweep at
-    the middle tool."""
+    the middle tool.
+    """
     out = [(w, d, config.friction) for d in config.depths_m for w in config.widths_m]
     w_mid = config.widths_m[len(config.widths_m) // 2]
     d_mid = config.depths_m[len(config.depths_m) // 2]
@@ -486,7 +487,8 @@ class Result:
 
     def frame(self) -> pd.DataFrame:
         """One row per run, with the wedge's cohesionless and field-cohesion drafts and its
-        disturbed area for the same tool."""
+        disturbed area for the same tool.
+        """
         rows = [
             {
                 "width_m": r.width_m,
@@ -555,7 +557,8 @@ def tilth_comparison(frame: pd.DataFrame, config: Config) -> dict[str, float]:
 
 def trends(frame: pd.DataFrame, config: Config) -> dict[str, bool]:
     """The D-39 gates: draft rises with depth, width and friction; DEM above the cohesionless
-    wedge; the narrow tool disturbs less (at the deepest depth)."""
+    wedge; the narrow tool disturbs less (at the deepest depth).
+    """
     base = frame[np.isclose(frame["friction"], config.friction)]
     grid = base.pivot_table(index="depth_m", columns="width_m", values="dem_draft_n")
     area = base.pivot_table(index="depth_m", columns="width_m", values="dem_disturbed_area_m2")

@@ -299,7 +299,8 @@ def _spring(
     y: NDArray[np.float64], kz: NDArray[np.float64], apu: NDArray[np.float64]
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Soil reaction p = A p_u tanh(k z y / A p_u) and its tangent k z sech^2(.); linear where
-    A p_u is infinite (the Hetényi check) or zero (the head, where k z = 0 as well)."""
+    A p_u is infinite (the Hetényi check) or zero (the head, where k z = 0 as well).
+    """
     finite = np.isfinite(apu) & (apu > 0)
     safe = np.where(finite, apu, 1.0)
     arg = kz * y / safe
