@@ -98,7 +98,7 @@ def wheels() -> pd.DataFrame:
 
 
 def contact_pressure_kpa(load_n: ArrayLike, contact_area_m2: ArrayLike) -> NDArray[np.float64]:
-    """Mean contact pressure of a wheel, p = W / A. [kPa]
+    """Mean contact pressure of a wheel, p = W / A [kPa].
 
     Parameters
     ----------
@@ -155,11 +155,11 @@ class RunningGear:
 
     @property
     def coverage_fraction(self) -> float:
-        """Share of the field a pass runs over when driven across it at gauge spacing. [-]"""
+        """Share of the field a pass runs over when driven across it at gauge spacing [-]."""
         return min(self.path_width_m / self.gauge_m, 1.0)
 
     def index(self, passes: float = PASSES_PER_SEASON) -> float:
-        """Contact-energy index of ``passes`` passes. [kPa² m²]"""
+        """Contact-energy index of ``passes`` passes [kPa² m²]."""
         return as_scalar("passes", check_positive("passes", passes)) * self.index_per_pass
 
 
@@ -282,8 +282,9 @@ def field_compaction(
 
 
 def tractor_paths(polygon: object, spacing_m: float = 1.8, angle_deg: float = 0.0) -> LineString:
-    """Boustrophedon tractor route over a field: parallel passes at ``spacing_m``, joined
-    end to end, clipped to the field (for drawing, fig:f12).
+    """Boustrophedon tractor route over a field (for drawing, fig:f12).
+
+    Parallel passes at ``spacing_m``, joined end to end, clipped to the field.
 
     Parameters
     ----------
@@ -370,8 +371,9 @@ def corpus_compaction(
     carriage_path_mode: str = "band_midline",
     carriage_mass_kg: float | None = None,
 ) -> pd.DataFrame:
-    """:func:`field_compaction` of the bundled corpus (:func:`ctlib.fields_io.corpus`) at the
-    span and strip width of ``params``, with the corpus' ``shape_class`` column added.
+    """:func:`field_compaction` of the bundled corpus (:func:`ctlib.fields_io.corpus`).
+
+    At the span and strip width of ``params``, with the corpus' ``shape_class`` column added.
     """
     p = _params(params)
     fields = fields_io.corpus()
@@ -491,8 +493,9 @@ def summary(
 
 
 def gear_table() -> pd.DataFrame:
-    """The two running gears (tab:vehicle-pressures): wheels, mass [kg], contact area [m²],
-    mean and maximum contact pressure [kPa].
+    """The two running gears (tab:vehicle-pressures).
+
+    Wheels, mass [kg], contact area [m²], mean and maximum contact pressure [kPa].
     """
     tractor, carriage = running_gear("tractor"), running_gear("carriage")
     return pd.DataFrame(
@@ -513,8 +516,9 @@ def example_fields_table(
     passes: float = PASSES_PER_SEASON,
     carriage_path_mode: str = "band_midline",
 ) -> pd.DataFrame:
-    """tab:compaction for :data:`EXAMPLE_FIELDS`: class, compacted fractions [%], area
-    reduction [%] and index reduction [×].
+    """tab:compaction for :data:`EXAMPLE_FIELDS`.
+
+    Class, compacted fractions [%], area reduction [%] and index reduction [×].
     """
     season = corpus_compaction(params, passes=passes, carriage_path_mode=carriage_path_mode)
     ex = season.loc[list(EXAMPLE_FIELDS)]
@@ -532,9 +536,10 @@ def example_fields_table(
 def accounting_table(
     params: ReferenceParams | None = None, *, passes: float = PASSES_PER_SEASON
 ) -> pd.DataFrame:
-    """field_001 under three accountings: band mid-lines with the wheel-table load (paper),
-    every strip crossed, and band mid-lines at the structural carriage mass; carriage
-    compacted [%], area reduction [%] and index reduction [×].
+    """field_001 under three accountings.
+
+    Band mid-lines with the wheel-table load (paper), every strip crossed, and band mid-lines at the
+    structural carriage mass; carriage compacted [%], area reduction [%] and index reduction [×].
     """
     p = _params(params)
     cases = [
@@ -561,9 +566,11 @@ def accounting_table(
 
 
 def off_reference_cases() -> tuple[pd.DataFrame, pd.DataFrame]:
-    """Inputs (:data:`OFF_REFERENCE_DESIGNS`: span [m], strip width [m], passes) and outputs
-    (corpus means of the first four columns of :func:`field_compaction`: areas [m²] and the
-    tractor's compacted fraction [%]) of the model away from the reference.
+    """Inputs and outputs of the compaction model away from the reference.
+
+    Inputs: :data:`OFF_REFERENCE_DESIGNS` (span [m], strip width [m], passes); outputs: corpus means
+    of the first four columns of :func:`field_compaction` (areas [m²] and the tractor's compacted
+    fraction [%]).
     """
     inputs = pd.DataFrame({k: list(v) for k, v in OFF_REFERENCE_DESIGNS.items()})
     fields = fields_io.corpus()

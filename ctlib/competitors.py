@@ -155,7 +155,7 @@ def table(p: ReferenceParams | None = None) -> pd.DataFrame:
 
 
 def diesel_fuel_kwh_per_ha(p: ReferenceParams | None = None) -> float:
-    """Primary fuel energy of the diesel reference, 10 L/ha per L/dec × ≈10 kWh/L. [kWh/ha]"""
+    """Primary fuel energy of the diesel reference, 10 L/ha per L/dec × ≈10 kWh/L [kWh/ha]."""
     p = params.reference() if p is None else p
     return float(p.diesel_l_per_decare / HA_PER_DECARE * DIESEL_KWH_PER_L)
 
@@ -163,7 +163,7 @@ def diesel_fuel_kwh_per_ha(p: ReferenceParams | None = None) -> float:
 def diesel_useful_kwh_per_ha(
     p: ReferenceParams | None = None, drawbar_share: float = DIESEL_DRAWBAR_SHARE
 ) -> float:
-    """Useful (drawbar) energy of the diesel reference, fuel energy × drawbar share. [kWh/ha]"""
+    """Useful (drawbar) energy of the diesel reference, fuel energy × drawbar share [kWh/ha]."""
     from ctlib.validation import check_unit_interval
 
     check_unit_interval("drawbar_share", drawbar_share)

@@ -233,8 +233,9 @@ def annuity_factor(rate: ArrayLike, horizon_yr: ArrayLike) -> Array:
 
 
 def capital_recovery_factor(rate: ArrayLike, horizon_yr: ArrayLike) -> Array:
-    """Capital recovery factor ``CRF = r (1 + r)^n / ((1 + r)^n - 1)``, the inverse of the annuity
-    factor (``1/n`` at r = 0). 0.116830 at 8 %, 15 yr. [1/yr]
+    """Capital recovery factor ``CRF = r (1 + r)^n / ((1 + r)^n - 1)`` [1/yr].
+
+    The inverse of the annuity factor (``1/n`` at r = 0). 0.116830 at 8 %, 15 yr.
 
     The identity ``CRF = 1 / AF`` holds for every r > -1, so it is used for all rates (the
     original study's guard "r <= 0 → 1/n" only differs for negative rates, which no analysis of
@@ -244,7 +245,7 @@ def capital_recovery_factor(rate: ArrayLike, horizon_yr: ArrayLike) -> Array:
 
 
 def present_value_eur(amount_eur: ArrayLike, rate: ArrayLike, year: ArrayLike) -> Array:
-    """Present value of ``amount_eur`` paid at the end of ``year`` (``amount (1 + r)^-year``). [EUR]"""
+    """Present value of ``amount_eur`` paid at the end of ``year`` (``amount (1 + r)^-year``) [EUR]."""
     a = check_finite("amount_eur", amount_eur)
     r = _rate(rate)
     t = check_nonnegative("year", year, unit="yr")
@@ -362,13 +363,14 @@ def reference_with_itemised_capex(**overrides: object) -> ReferenceParams:
 
 
 def battery_pack_eur(params: ReferenceParams) -> Array:
-    """Price of one battery pack, ``c_bat E_bat`` (3 420 EUR), charged again at replacement. [EUR]"""
+    """Price of one battery pack, ``c_bat E_bat`` (3 420 EUR), charged again at replacement [EUR]."""
     return np.asarray(params.battery_eur_per_kwh * params.battery_wh / WH_PER_KWH, dtype=float)
 
 
 def battery_replacement_pv_eur(params: ReferenceParams) -> Array:
-    """Present value of the single pack replacement in ``battery_replacement_year``
-    (3420 / 1.08^8 = 1847.7 EUR at the reference; decision D-28). [EUR]
+    """Present value of the single pack replacement in ``battery_replacement_year`` [EUR].
+
+    3420 / 1.08^8 = 1847.7 EUR at the reference; decision D-28.
 
     Raises
     ------
@@ -383,7 +385,7 @@ def battery_replacement_pv_eur(params: ReferenceParams) -> Array:
 
 @dataclass(frozen=True, eq=False)
 class CashFlow:
-    """The annual lines of tab:cashflow; savings positive, costs negative. [EUR/yr]
+    """The annual lines of tab:cashflow; savings positive, costs negative [EUR/yr].
 
     Every field has the broadcast shape of the inputs and ``net_saving_eur_per_yr`` is the sum
     of the five lines.
@@ -465,7 +467,7 @@ def annual_cash_flow(
 
 
 def capex_at_risk_eur(params: ReferenceParams, frame: Frame = "replacement") -> Array:
-    """Capital at risk Δ: ``C_CT - C_D`` (replacement, 870 EUR) or ``C_CT`` (additive). [EUR]"""
+    """Capital at risk Δ: ``C_CT - C_D`` (replacement, 870 EUR) or ``C_CT`` (additive) [EUR]."""
     if _frame(frame) == "replacement":
         return np.asarray(params.capex_eur - params.diesel_tractor_eur, dtype=float)
     return np.asarray(params.capex_eur, dtype=float)
@@ -511,7 +513,7 @@ def npv_eur(
 
 
 def npv_replacement_eur(params: ReferenceParams, *, grid_kwh_per_yr: ArrayLike = 0.0) -> Array:
-    """Replacement-frame NPV: only the capex difference to the tractor is at risk. [EUR]"""
+    """Replacement-frame NPV: only the capex difference to the tractor is at risk [EUR]."""
     return npv_eur(params, frame="replacement", grid_kwh_per_yr=grid_kwh_per_yr)
 
 
@@ -521,8 +523,9 @@ def npv_additive_eur(
     grid_kwh_per_yr: ArrayLike = 0.0,
     keeps_diesel_maintenance: bool = True,
 ) -> Array:
-    """Additive-frame NPV: the whole capex at risk, no tractor retired (decision D-23 on the
-    maintenance line). [EUR]
+    """Additive-frame NPV: the whole capex at risk, no tractor retired [EUR].
+
+    Decision D-23 on the maintenance line.
     """
     return npv_eur(
         params,
@@ -539,9 +542,10 @@ def discounted_payback_yr(
     grid_kwh_per_yr: ArrayLike = 0.0,
     additive_keeps_diesel_maintenance: bool = True,
 ) -> Array:
-    """Discounted payback of the capital at risk (1.300 yr on the 870 EUR increment at the
-    reference); the battery replacement is not part of it (spec models §11). See
-    :func:`payback_yr` for the interpolation and the special values. [yr]
+    """Discounted payback of the capital at risk [yr].
+
+    1.300 yr on the 870 EUR increment at the reference; the battery replacement is not part of it
+    (spec models §11). See :func:`payback_yr` for the interpolation and the special values.
     """
     cf = annual_cash_flow(
         params,
@@ -604,8 +608,9 @@ def farm_area_for_payback_ha_per_yr(
     grid_kwh_per_yr: ArrayLike = 0.0,
     additive_keeps_diesel_maintenance: bool = True,
 ) -> Array:
-    """Annual area at which the discounted payback equals ``payback_yr`` (≈37.2 ha/yr for one
-    year at the reference; decision D-34).
+    """Annual area at which the discounted payback equals ``payback_yr``.
+
+    ≈37.2 ha/yr for one year at the reference; decision D-34.
 
     Inverts :func:`payback_yr` in closed form: with ``n - 1 = floor(T)`` and ``f = T - (n - 1)``
     the payback is T when ``S = Δ / (AF(r, n - 1) + f (1 + r)^-n)``, and S is linear in the area
@@ -682,8 +687,9 @@ def lcoe_eur_per_ha(params: ReferenceParams, *, grid_kwh_per_yr: ArrayLike = 0.0
 
 
 def diesel_lcoe_eur_per_ha(params: ReferenceParams) -> Array:
-    """Levelised cost of the diesel tractor per hectare,
-    ``(C_D CRF + f_D C_D + L_ha A p_d) / A`` = 250.4 EUR/ha at the reference (D-52). [EUR/ha]
+    """Levelised cost of the diesel tractor per hectare [EUR/ha].
+
+    ``(C_D CRF + f_D C_D + L_ha A p_d) / A`` = 250.4 EUR/ha at the reference (D-52).
     """
     p = params
     crf = capital_recovery_factor(p.discount_rate, p.horizon_yr)
@@ -699,9 +705,10 @@ def cash_flow_by_year_eur(
     grid_kwh_per_yr: ArrayLike = 0.0,
     additive_keeps_diesel_maintenance: bool = True,
 ) -> Array:
-    """Undiscounted yearly cash flows, year 0 to H along the last axis: ``-Δ`` in year 0, ``S`` in
-    every later year and the pack price subtracted in the replacement year. Its NPV
-    (:func:`npv_of_flows_eur`) equals :func:`npv_eur`. The horizon must be a scalar. [EUR]
+    """Undiscounted yearly cash flows, year 0 to H along the last axis [EUR].
+
+    ``-Δ`` in year 0, ``S`` in every later year and the pack price subtracted in the replacement
+    year. Its NPV (:func:`npv_of_flows_eur`) equals :func:`npv_eur`. The horizon must be a scalar.
     """
     h = np.asarray(params.horizon_yr)
     if h.ndim:
@@ -729,9 +736,10 @@ def cumulative_discounted_position_eur(
     grid_kwh_per_yr: ArrayLike = 0.0,
     additive_keeps_diesel_maintenance: bool = True,
 ) -> Array:
-    """Cumulative discounted cash position at the end of each year 0..H (last axis):
-    ``Σ_{t<=n} F_t (1 + r)^-t`` of :func:`cash_flow_by_year_eur`, battery replacement included.
-    The last entry is the NPV. [EUR]
+    """Cumulative discounted cash position at the end of each year 0..H (last axis) [EUR].
+
+    ``Σ_{t<=n} F_t (1 + r)^-t`` of :func:`cash_flow_by_year_eur`, battery replacement included. The
+    last entry is the NPV.
     """
     flows = cash_flow_by_year_eur(
         params,
@@ -749,8 +757,10 @@ def farm_size_table(
     farm_sizes_ha_per_yr: ArrayLike = FARM_SIZES_HA_PER_YR,
     rates: ArrayLike = RATES,
 ) -> pd.DataFrame:
-    """Replacement-frame NPV per farm size and rate, the payback and LCOE at ``params``' own
-    rate (paper tab:npv-farmsize plus the D-52 LCOE column), one vectorised call each.
+    """Replacement-frame NPV per farm size and rate, with payback and LCOE.
+
+    The payback and LCOE are at ``params``' own rate (paper tab:npv-farmsize plus the D-52 LCOE
+    column), one vectorised call each.
 
     Returns
     -------
@@ -782,8 +792,9 @@ def farm_size_table(
 
 
 def cable_replacement_lines() -> dict[str, float]:
-    """Annualised cable-replacement costs from ``data/cable_replacement_lines.csv``
-    (steel 60, Dyneema 180; paper sec:v-s2). [EUR/yr]
+    """Annualised cable-replacement costs from ``data/cable_replacement_lines.csv`` [EUR/yr].
+
+    Steel 60, Dyneema 180; paper sec:v-s2.
     """
     table = read_table(CABLE_FILE, required_columns=("cable", "eur_per_yr", "source"))
     return {str(k): float(v) for k, v in zip(table["cable"], table["eur_per_yr"], strict=True)}
@@ -916,8 +927,9 @@ HEADLINE_KEYS: dict[str, str] = {
 
 
 def cable_line_cases(params: ReferenceParams | None = None) -> pd.DataFrame:
-    """The reference purchase with each cable-replacement line of
-    :func:`cable_replacement_lines` added to the annual costs.
+    """The reference purchase with each cable-replacement line added to the annual costs.
+
+    The lines are those of :func:`cable_replacement_lines`.
 
     ``S_cable = S - c_cable``; the NPV and the discounted payback follow from :func:`npv_eur` and
     :func:`discounted_payback_yr` with ``cable_replacement_eur_per_yr = c_cable``. At the
@@ -1108,8 +1120,9 @@ def summary(params: ReferenceParams | None = None) -> dict[str, float | int]:
 
 
 def parameter_table(params: ReferenceParams | None = None) -> pd.DataFrame:
-    """The economic parameter group as the chapter lists it: symbol, value (text), unit,
-    provenance tag, meaning and source, indexed by parameter name.
+    """The economic parameter group as the chapter lists it.
+
+    Symbol, value (text), unit, provenance tag, meaning and source, indexed by parameter name.
     """
     p = reference() if params is None else params
     econ = p.to_frame(group="economic")
@@ -1127,9 +1140,10 @@ def parameter_table(params: ReferenceParams | None = None) -> pd.DataFrame:
 
 
 def cash_flow_table(params: ReferenceParams | None = None) -> pd.DataFrame:
-    """The reference year as the chapter shows it (paper tab:cashflow): each annual line, the
-    capital at risk, the battery's present value, both NPVs, the discounted payback and the
-    cable-line variants, as signed text in EUR (payback in yr); one column ``EUR``.
+    """The reference year as the chapter shows it (paper tab:cashflow).
+
+    Each annual line, the capital at risk, the battery's present value, both NPVs, the discounted
+    payback and the cable-line variants, as signed text in EUR (payback in yr); one column ``EUR``.
     """
     p = reference() if params is None else params
     s = summary(p)
@@ -1166,8 +1180,9 @@ def cash_flow_table(params: ReferenceParams | None = None) -> pd.DataFrame:
 
 
 def farm_size_report_table(params: ReferenceParams | None = None) -> pd.DataFrame:
-    """:func:`farm_size_table` with the chapter's column labels (units in brackets) and the
-    farm size as text index ``farm size [ha/yr]``.
+    """:func:`farm_size_table` with the chapter's column labels (units in brackets).
+
+    The farm size is the text index ``farm size [ha/yr]``.
     """
     p = reference() if params is None else params
     farm = farm_size_table(p)
@@ -1184,8 +1199,10 @@ def farm_size_report_table(params: ReferenceParams | None = None) -> pd.DataFram
 
 
 def tornado_table(params: ReferenceParams | None = None) -> pd.DataFrame:
-    """:func:`tornado` as the chapter lists it: bounds in a reader's units, tag, NPV at each
-    bound and swing (signed text, EUR) and whether the driver can turn the NPV negative.
+    """:func:`tornado` as the chapter lists it.
+
+    Bounds in a reader's units, tag, NPV at each bound and swing (signed text, EUR) and whether the
+    driver can turn the NPV negative.
     """
     tor = tornado(params)
     return pd.DataFrame(
@@ -1205,8 +1222,10 @@ def tornado_table(params: ReferenceParams | None = None) -> pd.DataFrame:
 
 
 def off_reference_cases() -> tuple[pd.DataFrame, pd.DataFrame]:
-    """Inputs (:data:`OFF_REFERENCE_DESIGNS`) and outputs (capex, both NPVs, payback; EUR and
-    yr in the column names) of the cash-flow model at three designs away from the reference.
+    """Inputs and outputs of the cash-flow model at three designs away from the reference.
+
+    Inputs: :data:`OFF_REFERENCE_DESIGNS`; outputs: capex, both NPVs, payback (EUR and yr in the
+    column names).
     """
     inputs = pd.DataFrame({k: list(v) for k, v in OFF_REFERENCE_DESIGNS.items()})
     q = reference(**{k: inputs[k].to_numpy() for k in inputs})

@@ -103,7 +103,7 @@ SITE_AREA_HA_PER_YR = 25.0
 def ghi_axis(
     n: int = GRID_SIZE, lower: float = GHI_RANGE_KWH_M2[0], upper: float = GHI_RANGE_KWH_M2[1]
 ) -> Array:
-    """Linearly spaced annual GHI values of the sweep. [kWh/m²/yr]"""
+    """Linearly spaced annual GHI values of the sweep [kWh/m²/yr]."""
     _check_axis("ghi", n, lower, upper)
     return np.linspace(lower, upper, n)
 
@@ -113,7 +113,7 @@ def area_axis(
     lower: float = AREA_RANGE_HA_PER_YR[0],
     upper: float = AREA_RANGE_HA_PER_YR[1],
 ) -> Array:
-    """Logarithmically spaced annual worked areas of the sweep. [ha/yr]"""
+    """Logarithmically spaced annual worked areas of the sweep [ha/yr]."""
     _check_axis("area", n, lower, upper)
     return np.logspace(np.log10(lower), np.log10(upper), n)
 
@@ -130,7 +130,7 @@ def _check_axis(name: str, n: Any, lower: float, upper: float) -> None:
 def annual_harvest_kwh(
     ghi_kwh_m2: ArrayLike, pv_area_m2: ArrayLike, alpha: ArrayLike = ALPHA
 ) -> Array:
-    """Annual PV harvest of the linear fit, ``α A_PV GHI`` (implements eq:harvest). [kWh/yr]
+    """Annual PV harvest of the linear fit, ``α A_PV GHI`` (implements eq:harvest) [kWh/yr].
 
     Parameters
     ----------
@@ -152,7 +152,7 @@ def annual_demand_kwh(
     energy_kwh_per_ha: ArrayLike,
     idle_kwh_per_yr: ArrayLike = IDLE_POWER_W * HOURS_PER_YEAR / WH_PER_KWH,
 ) -> Array:
-    """Annual electrical demand, ``e_ha A + E_idle``. [kWh/yr]"""
+    """Annual electrical demand, ``e_ha A + E_idle`` [kWh/yr]."""
     area = check_nonnegative("area_ha_per_yr", area_ha_per_yr, unit="ha/yr")
     e_ha = check_nonnegative("energy_kwh_per_ha", energy_kwh_per_ha, unit="kWh/ha")
     idle = check_nonnegative("idle_kwh_per_yr", idle_kwh_per_yr, unit="kWh/yr")
@@ -162,7 +162,7 @@ def annual_demand_kwh(
 def energy_kwh_per_ha(
     p: ReferenceParams | None = None, throughput_mode: Literal["energy", "min"] = "energy"
 ) -> float:
-    """Delivered energy per hectare of a (scalar) design, from one screening call. [kWh/ha]"""
+    """Delivered energy per hectare of a (scalar) design, from one screening call [kWh/ha]."""
     p = params.reference() if p is None else p
     if p.shape != ():
         raise ParameterError(
@@ -174,7 +174,7 @@ def energy_kwh_per_ha(
 
 
 def single_unit_capacity_ha_per_yr(p: ReferenceParams | None = None) -> float:
-    """Area one unit covers in a year at the off-grid throughput, dec/day × days / 10. [ha/yr]
+    """Area one unit covers in a year at the off-grid throughput, dec/day × days / 10 [ha/yr].
 
     ≈197 ha/yr at the reference (paper ≈200): beyond it the envelope's farm implies a fleet.
     """

@@ -227,6 +227,7 @@ class Season:
     """``"given"`` or ``"brightest"`` (the sunniest window of the file)."""
 
     def __post_init__(self) -> None:
+        """Validate the fields (ParameterError naming the field, the value and the range)."""
         if not isinstance(self.days, int | np.integer) or not 1 <= self.days <= DAYS_PER_YEAR:
             raise ParameterError(
                 f"season days: got {self.days!r}; allowed a whole number of days 1…{DAYS_PER_YEAR}"
@@ -241,7 +242,7 @@ class Season:
 
     @property
     def available_h(self) -> float:
-        """Working hours of the whole season, days × hours per day. [h]"""
+        """Working hours of the whole season, days × hours per day [h]."""
         return float(self.days * self.hours_per_day)
 
     @property
@@ -336,8 +337,10 @@ def farm_params(
     season_days: int | None = None,
     hours_per_day: float | None = None,
 ) -> ReferenceParams:
-    """The reference parameters with ``overrides``; the season's days and hours, when given,
-    set ``op_days_per_year`` and ``op_window_h`` (so the screening model sees the same season).
+    """The reference parameters with ``overrides``.
+
+    The season's days and hours, when given, set ``op_days_per_year`` and ``op_window_h`` (so the
+    screening model sees the same season).
     """
     p = reference_params(**dict(overrides or {}))
     season: dict[str, float] = {}
@@ -463,7 +466,7 @@ def verdict_text(s: dict[str, Any]) -> str:
 def field_hours(
     per_field: pd.DataFrame, params: ReferenceParams, accounting: Accounting
 ) -> NDArray[np.float64]:
-    """Operating plus setup hours of each field in one accounting (no road travel). [h]
+    """Operating plus setup hours of each field in one accounting (no road travel) [h].
 
     Each field is budgeted alone with :func:`ctlib.layout.time_budget` (``tour_m = 0``), so
     the farm's total is the sum over the fields plus the road tour.
@@ -616,9 +619,10 @@ class Assessment:
         return dict(self._summary)
 
     def fields_frame(self) -> pd.DataFrame:
-        """Per field: area [ha], best orientation [deg], shape efficiency ``eta_frac`` [-],
-        Anchor setups, rounds and hours in both accountings (``per_round_h``, ``paper_h``)
-        [h].
+        """Per field: area, orientation, shape efficiency, Anchor setups, rounds and hours.
+
+        Area [ha], best orientation [deg], shape efficiency ``eta_frac`` [-], Anchor setups, rounds
+        and hours in both accountings (``per_round_h``, ``paper_h``) [h].
         """
         cols = {
             "area_ha": "area_ha",
@@ -969,8 +973,9 @@ def assess(
 
 
 def simulate_week(a: Assessment, start_day: int) -> tuple[DispatchResult, dict]:
-    """Hourly dispatch of the seven days from ``start_day`` with the assessment's hardware
-    (:func:`ctlib.energy.analysis.simulate_window`).
+    """Hourly dispatch of the seven days from ``start_day`` with the assessment's hardware.
+
+    See :func:`ctlib.energy.analysis.simulate_window`.
     """
     return analysis.simulate_window(
         a.weather,
@@ -983,8 +988,9 @@ def simulate_week(a: Assessment, start_day: int) -> tuple[DispatchResult, dict]:
 
 
 def parameter_table(a: Assessment) -> pd.DataFrame:
-    """The parameters of an assessment that differ from the book's reference, with their
-    unit and reference value (the annual area is the farm's own).
+    """The parameters of an assessment that differ from the book's reference.
+
+    With their unit and reference value (the annual area is the farm's own).
     """
     from ctlib.params import specs
 

@@ -221,8 +221,9 @@ class StripGrid:
 
 
 def _check_work(geoms: object, span_m: float, name: str) -> None:
-    """Work limit before any work: a span far below the field size means millions of strip
-    cells (a 1 mm span once ran for ever).
+    """Work limit before any work.
+
+    A span far below the field size means millions of strip cells (a 1 mm span once ran for ever).
     """
     extent_m = max(
         (float(np.hypot(g.bounds[2] - g.bounds[0], g.bounds[3] - g.bounds[1])) for g in geoms),
@@ -322,17 +323,17 @@ class StripPlan:
 
     @property
     def n_pieces(self) -> int:
-        """Anchor placements of the plan. [-]"""
+        """Anchor placements of the plan [-]."""
         return len(self.pieces)
 
     @property
     def billed_length_m(self) -> float:
-        """Σ x-extent. [m]"""
+        """Σ x-extent [m]."""
         return float(self.x_extent_m.sum())
 
     @property
     def n_rounds(self) -> int:
-        """Σ rounds. [-]"""
+        """Σ rounds [-]."""
         return int(self.rounds.sum())
 
 
@@ -722,8 +723,9 @@ class CorpusAnalysis:
 
 
 def corpus_analysis(span_m: float = 50.0) -> CorpusAnalysis:
-    """Plan the bundled corpus (:func:`ctlib.fields_io.corpus`) at every orientation and at the
-    spans :data:`SWEEP_SPANS_M` plus ``span_m``; best orientation and class statistics at
+    """Plan the bundled corpus (:func:`ctlib.fields_io.corpus`) at every orientation.
+
+    At the spans :data:`SWEEP_SPANS_M` plus ``span_m``; best orientation and class statistics at
     ``span_m`` [m]. One :func:`eta_grid` pass.
     """
     span = as_scalar("span_m", check_positive("span_m", span_m, unit="m"))
@@ -917,8 +919,9 @@ def corpus_table() -> pd.DataFrame:
 
 
 def repairs_table() -> pd.DataFrame:
-    """The corpus fields the reader repaired: reason, method, ring areas and repaired area
-    [m²], indexed by field id.
+    """The corpus fields the reader repaired, indexed by field id.
+
+    Reason, method, ring areas and repaired area [m²].
     """
     c = corpus_analysis()
     repairs = pd.DataFrame(c.fields.attrs["repairs"]).set_index("id")
@@ -928,7 +931,8 @@ def repairs_table() -> pd.DataFrame:
 
 
 def eta_class_table(params: ReferenceParams | None = None) -> pd.DataFrame:
-    """Class statistics of the best-orientation η at the span of ``params`` (tab:eta-classes):
+    """Class statistics of the best-orientation η at the span of ``params`` (tab:eta-classes).
+
     ``n``, ``median``, ``P10``, ``P90`` and the median at θ = 0 [-].
     """
     p = reference_params() if params is None else params
@@ -945,16 +949,19 @@ def eta_class_table(params: ReferenceParams | None = None) -> pd.DataFrame:
 
 
 def farm_table(params: ReferenceParams | None = None) -> pd.DataFrame:
-    """The five-field farm per field: class, area [ha], best orientation [deg], η [-],
-    pieces and rounds (from :func:`reference_farm`).
+    """The five-field farm per field (from :func:`reference_farm`).
+
+    Class, area [ha], best orientation [deg], η [-], pieces and rounds.
     """
     farm_fields, _ = reference_farm(params)
     return farm_fields[["shape_class", "area_ha", "best_angle_deg", "eta", "pieces", "rounds"]]
 
 
 def off_reference_cases() -> tuple[pd.DataFrame, pd.DataFrame]:
-    """Inputs (span [m], :data:`OFF_REFERENCE_SPANS_M`) and outputs (corpus median and minimum
-    of the best-orientation η [-]) of the planner away from the reference span.
+    """Inputs and outputs of the planner away from the reference span.
+
+    Inputs: span [m], :data:`OFF_REFERENCE_SPANS_M`; outputs: corpus median and minimum of the
+    best-orientation η [-].
     """
     inputs = pd.DataFrame({"span_m": list(OFF_REFERENCE_SPANS_M)})
     grid = eta_grid(fields_io.corpus(), ANGLES_DEG, inputs["span_m"].to_numpy())

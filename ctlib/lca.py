@@ -1,5 +1,6 @@
-"""Life-cycle CO₂ per hectare-year of CableTract, a diesel tractor and an electric tractor
-(paper sec:lca, tab:lca, fig:f17; spec models §13).
+"""Life-cycle CO₂ per hectare-year of CableTract, a diesel and an electric tractor.
+
+Paper sec:lca, tab:lca, fig:f17; spec models §13.
 
 Each vehicle's footprint per hectare worked in a year is its embodied emissions spread over the
 horizon and the annual area, plus its operational emissions per hectare::
@@ -126,8 +127,9 @@ def inventory() -> pd.DataFrame:
 
 
 def factors() -> dict[str, float]:
-    """Diesel and grid intensities, grid energies and sensitivity constants
-    (``data/lca_factors.csv``), keyed by name (units in the names).
+    """Diesel and grid intensities, grid energies and sensitivity constants.
+
+    From ``data/lca_factors.csv``, keyed by name (units in the names).
     """
     return dict(_factors())
 
@@ -277,9 +279,10 @@ def life_cycle_co2(
 
 
 def life_cycle_table(params: ReferenceParams | None = None, **kwargs: object) -> pd.DataFrame:
-    """tab:lca as numbers: one row per vehicle with embodied, operational and total
-    [kg CO₂e/(ha yr)] and the lifetime embodied total [kg CO₂e]; scalar parameters only.
-    Keyword arguments go to :func:`life_cycle_co2`.
+    """tab:lca as numbers: one row per vehicle.
+
+    Embodied, operational and total [kg CO₂e/(ha yr)] and the lifetime embodied total [kg CO₂e];
+    scalar parameters only. Keyword arguments go to :func:`life_cycle_co2`.
     """
     result = life_cycle_co2(params, **kwargs)  # type: ignore[arg-type]
     rows = {

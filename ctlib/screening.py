@@ -663,9 +663,10 @@ def flag_shares(grid: ScreeningResult) -> pd.DataFrame:
 
 
 def variant_rows(p: ReferenceParams, unidirectional: ReferenceParams) -> pd.DataFrame:
-    """The first two rows of the paper's tab:variants-numbers: the reference and the
-    unidirectional design (throughput [dec/day], energy [Wh/dec], capex [EUR], simple payback
-    [months], surplus [W]).
+    """The first two rows of the paper's tab:variants-numbers.
+
+    The reference and the unidirectional design (throughput [dec/day], energy [Wh/dec], capex [EUR],
+    simple payback [months], surplus [W]).
     """
     rows = [evaluate(_scalar_params(n, q)).scalar() for n, q in (("p", p), ("uni", unidirectional))]
     return pd.DataFrame(

@@ -381,7 +381,7 @@ def non_dominated(table: pd.DataFrame, objectives: dict[str, int] | None = None)
 def plus_itemised_capex_eur(
     p: ReferenceParams | None = None, main_units: int = PLUS_MAIN_UNITS
 ) -> float:
-    """Itemised CableTract+ bill: four Main Units plus one battery, PV, wind and install. [EUR]
+    """Itemised CableTract+ bill: four Main Units plus one battery, PV, wind and install [EUR].
 
     81 770 EUR at the reference, against the 81 784 EUR of the 2.28 multiplier (D-22).
     """
@@ -401,7 +401,7 @@ def plus_itemised_capex_eur(
 def replacement_capex_delta_eur(
     variant_capex_eur: float, p: ReferenceParams | None = None
 ) -> float:
-    """Capex of a variant less the like-for-like diesel tractor it replaces. [EUR]"""
+    """Capex of a variant less the like-for-like diesel tractor it replaces [EUR]."""
     p = params.reference() if p is None else p
     capex = as_scalar(
         "variant_capex_eur", check_nonnegative("variant_capex_eur", variant_capex_eur, unit="EUR")
@@ -410,7 +410,7 @@ def replacement_capex_delta_eur(
 
 
 def tension_relief_pct(load_split: float = PLUS_LOAD_SPLIT) -> float:
-    """Per-cable tension relief of two cables sharing the draft, 100 (1 − split). [%]"""
+    """Per-cable tension relief of two cables sharing the draft, 100 (1 − split) [%]."""
     check_in_range("load_split", load_split, 0.0, 1.0)
     return float(100.0 * (1.0 - load_split))
 

@@ -119,6 +119,7 @@ class Part:
     high: float | None = None
 
     def __post_init__(self) -> None:
+        """Check the paper value or bounds, the tolerance and our value (else ValueError)."""
         if self.paper is None and self.low is None and self.high is None:
             raise ValueError(f"part {self.label!r}: needs a paper value or a bound")
         if self.paper is not None and self.rel_tol is None and self.abs_tol is None:
@@ -207,6 +208,7 @@ class ClaimCheck:
     arithmetic: bool = False
 
     def __post_init__(self) -> None:
+        """Check status, note and basis of the claim (else ValueError naming the claim)."""
         cid = self.claim_id
         if self.status not in STATUSES:
             raise ValueError(f"{cid}: status {self.status!r} not in {STATUSES}")
@@ -265,6 +267,7 @@ class ClaimCheck:
 
     @property
     def tolerance_text(self) -> str:
+        """The tolerance as text (``±5 %``, ``±0.1`` or both; empty when there is none)."""
         parts = []
         if self.rel_tol is not None:
             parts.append(f"±{self.rel_tol * 100:g} %")

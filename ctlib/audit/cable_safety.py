@@ -26,8 +26,9 @@ PREFIXES = ("s2_",)
 
 
 def paper_values(result: s2_cable.Result) -> dict[str, float]:
-    """The paper's numbers the chapter quotes, from the ledger, and the tension at which our
-    galloping band would reach the paper's lower bound (units in the keys).
+    """The paper's numbers the chapter quotes, from the ledger (units in the keys).
+
+    Also the tension at which our galloping band would reach the paper's lower bound.
     """
     gal_lo = ledger_number("s2_galloping")  # paper sec:v-s2, lower end of its band [m/s]
     return {

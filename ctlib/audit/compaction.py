@@ -62,8 +62,9 @@ def gear_table() -> pd.DataFrame:
 
 
 def example_fields_table(**kwargs: object) -> pd.DataFrame:
-    """:func:`ctlib.compaction.example_fields_table` (keyword arguments passed on) with the
-    paper's tab:compaction row beside ours.
+    """:func:`ctlib.compaction.example_fields_table` with the paper's row beside ours.
+
+    Keyword arguments are passed on; the paper's row is that of tab:compaction.
     """
     table = compaction.example_fields_table(**kwargs)  # type: ignore[arg-type]
     index_ratio = _as_printed(ledger_value("cmp_index_ratio"))
@@ -74,8 +75,9 @@ def example_fields_table(**kwargs: object) -> pd.DataFrame:
 
 
 def results() -> dict[str, pd.DataFrame | compaction.RunningGear]:
-    """Running gear of both vehicles and the compaction of the whole corpus, as other pages
-    still read them from here (``book/concept``, ``book/discussion``).
+    """Running gear of both vehicles and the compaction of the whole corpus.
+
+    Other pages still read them from here (``book/concept``, ``book/discussion``).
 
     A thin compatibility view over :mod:`ctlib.compaction` (no cache, no model code): new code
     calls :func:`ctlib.compaction.corpus_compaction` and :func:`ctlib.compaction.summary`.

@@ -68,8 +68,9 @@ def eta_class_table(params: object = None) -> pd.DataFrame:
 
 
 def results() -> dict:
-    """The corpus results other pages still read from here (``ctlib.audit.narrative``):
-    corpus, best orientation at 50 m, class statistics, farm budget, median η and throughput.
+    """The corpus results other pages still read from here (``ctlib.audit.narrative``).
+
+    Corpus, best orientation at 50 m, class statistics, farm budget, median η and throughput.
 
     A thin compatibility view over :mod:`ctlib.layout` (no cache, no model code): new code
     calls :func:`ctlib.layout.corpus_analysis`, :func:`ctlib.layout.reference_farm` and

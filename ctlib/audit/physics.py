@@ -58,8 +58,9 @@ def _count_check(
     basis: str = "spec_decision",
     parts: tuple[Part, ...] = (),
 ) -> ClaimCheck:
-    """An exact auger-count claim (the ledger's count, ±0): reproduced when it and its parts
-    hold, else diverges with ``reason``.
+    """An exact auger-count claim (the ledger's count, ±0).
+
+    Reproduced when it and its parts hold, else diverges with ``reason``.
     """
     check = reproduced(claim_id, ours, note=note, parts=parts)
     if check.within_tolerance:
@@ -400,8 +401,9 @@ def paper_values() -> dict[str, float]:
 
 
 def comparison_frame() -> pd.DataFrame:
-    """Our value beside the paper's for the chapter's numeric claims that are not inputs:
-    ``quantity``, ``paper``, ``ours``, ``tolerance``, ``status``; indexed by claim id.
+    """Our value beside the paper's for the chapter's numeric claims that are not inputs.
+
+    Columns ``quantity``, ``paper``, ``ours``, ``tolerance``, ``status``; indexed by claim id.
     """
     frame = audit_frame({"physics": sys.modules[__name__]})
     numeric = frame[(frame["status"] != "not_numeric") & ~frame["note"].str.startswith("input")]

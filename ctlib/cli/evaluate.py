@@ -68,6 +68,7 @@ def _with_weather(
 
 
 def main(argv: Sequence[str]) -> int:
+    """Run ``ctlib evaluate`` on the command-line arguments ``argv``; return the exit code."""
     parser = argparse.ArgumentParser(
         prog="ctlib evaluate",
         usage="ctlib evaluate [-h] [options] [name=value ...]",

@@ -252,8 +252,10 @@ _KERNEL: list = []  # the compiled function, built on first use
 
 def _hour_loop(net, s_min, s_max, soc0, limits, record, out_hours, out_grid, out_curtail, out_low,
                out_high, s_soc, s_grid, s_charge, s_discharge, s_curtail):  # fmt: skip
-    """Hour after hour, cell after cell (contiguous in memory): the same arithmetic in the same
-    order as the numpy reference, so the results are bit-identical (no fastmath).
+    """Hour after hour, cell after cell (contiguous in memory).
+
+    The same arithmetic in the same order as the numpy reference, so the results are bit-identical
+    (no fastmath).
     """
     eta_c, eta_d, max_c, max_d = limits
     hours, n_cells = net.shape

@@ -136,7 +136,7 @@ class EnergyRun:
 
     @property
     def min_grid(self) -> dict[str, int]:
-        """Site id → the fewest annual grid hours over the sweep. [h]"""
+        """Site id → the fewest annual grid hours over the sweep [h]."""
         return {s: int(self.sweep[k].min()) for k, s in enumerate(self.ids)}
 
     @property
@@ -165,8 +165,10 @@ class EnergyRun:
         )
 
     def grid_frame(self) -> pd.DataFrame:
-        """GHI [kWh/m²/yr], annual harvest [kWh], grid hours at the reference and the sweep's
-        fewest [h] of each site.
+        """Grid and harvest figures of each site.
+
+        GHI [kWh/m²/yr], annual harvest [kWh], grid hours at the reference and the sweep's fewest
+        [h].
         """
         return pd.DataFrame(
             {
@@ -185,8 +187,9 @@ class EnergyRun:
         return pd.DataFrame({"α [-]": [self.fit.per_site[s] for s in self.ids]}, index=self.rows)
 
     def off_reference(self) -> tuple[pd.DataFrame, pd.DataFrame]:
-        """A year at the first site for three (PV area [m²], battery [Wh]) designs: grid hours,
-        grid import [kWh] and curtailment [kWh].
+        """A year at the first site for three (PV area [m²], battery [Wh]) designs.
+
+        Grid hours, grid import [kWh] and curtailment [kWh].
         """
         designs = pd.DataFrame(
             {"pv_area_m2": [8.0, 25.0, 40.0], "battery_wh": [4000.0, 9000.0, 20000.0]}

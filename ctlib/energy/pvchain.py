@@ -290,8 +290,9 @@ def cell_temperature_c(
 
 @cache
 def _diffuse_iam(tilt_deg: float) -> tuple[float, float]:
-    """Marion's integral of the physical IAM over the sky and the ground [-] (cached: it is a
-    numerical integration and depends on the tilt only).
+    """Marion's integral of the physical IAM over the sky and the ground [-].
+
+    Cached: it is a numerical integration and depends on the tilt only.
     """
     import pvlib
 

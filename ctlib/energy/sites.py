@@ -85,6 +85,7 @@ class Site:
     temp_c: tuple[float, ...]
 
     def __post_init__(self) -> None:
+        """Validate the fields (ParameterError naming the field, the value and the range)."""
         # a hand-built Site is checked like a bundled one (NaN latitude, clearness 1.5, ...)
         check_in_range("lat_deg", self.lat_deg, -90.0, 90.0, unit="deg")
         check_in_range("lon_deg", self.lon_deg, -180.0, 180.0, unit="deg")

@@ -324,6 +324,7 @@ class Config:
     roughness_m: float = 0.1
 
     def __post_init__(self) -> None:
+        """Validate the fields (ParameterError naming the field, the value and the range)."""
         if not self.files:
             raise ParameterError("files: need at least one typical-year label")
         for label in self.files:

@@ -86,8 +86,10 @@ class ValidationRun:
         }
 
     def annual_frame(self) -> pd.DataFrame:
-        """Per typical year: GHI [kWh/m²/yr], each model's AC energy [kWh/yr] and the paper's
-        and the chain's gap to PVWatts [%].
+        """Per typical year: GHI, each model's AC energy and the gaps to PVWatts.
+
+        GHI [kWh/m²/yr], each model's AC energy [kWh/yr] and the paper's and the chain's gap to
+        PVWatts [%].
         """
         ann = self.result.annual
         return pd.DataFrame(
@@ -108,8 +110,9 @@ class ValidationRun:
         return frame
 
     def wind_frame(self) -> pd.DataFrame:
-        """Per typical year: mean wind [m/s] and the turbine's annual energy [kWh/yr], ours and
-        windpowerlib's with the same curve, the file's air density and the rotor height.
+        """Per typical year: mean wind [m/s] and the turbine's annual energy [kWh/yr].
+
+        Ours and windpowerlib's with the same curve, the file's air density and the rotor height.
         """
         wd, hub = self.result.wind, self.result.config.hub_height_m
         return pd.DataFrame(

@@ -216,8 +216,10 @@ def clear_sky_clipping_share(site: Site, seed: int | np.random.Generator | None 
 
 
 def clearness_scaled_annual_kwh_m2(site: Site) -> float:
-    """Annual ``Σ K_t · G_ET`` [kWh/m²/yr]: the year the monthly clearness indices imply before
-    the cloud factor and the clear-sky cap (the cloud factor has mean 1).
+    """Annual ``Σ K_t · G_ET`` [kWh/m²/yr].
+
+    The year the monthly clearness indices imply before the cloud factor and the clear-sky cap (the
+    cloud factor has mean 1).
     """
     day, hour, month = calendar()
     cz = cos_zenith(site.lat_deg, day, hour)

@@ -37,8 +37,9 @@ def wind_power_w(
     cut_out_m_s: float = CUT_OUT_M_S,
     air_density_kg_m3: float = AIR_DENSITY_KG_M3,
 ) -> NDArray[np.float64]:
-    """Electrical power of the turbine [W]: ``min(½ ρ A v³ C_p, P_rated)`` inside
-    [cut-in, cut-out], zero outside (paper sec:pvwindbat). Hub height = measurement height.
+    """Electrical power of the turbine [W]: ``min(½ ρ A v³ C_p, P_rated)``.
+
+    Inside [cut-in, cut-out], zero outside (paper sec:pvwindbat). Hub height = measurement height.
 
     Parameters
     ----------

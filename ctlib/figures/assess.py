@@ -54,9 +54,11 @@ def farm_map(
     strips: Sequence[object] | None = None,
     title: str = "",
 ) -> Figure:
-    """Map of the farm: each field's pieces (one Anchor setup each, shaded in turn), the worked
-    strips (thin lines), the carriage run along each piece (red) and a marker at the start of
-    every Anchor setup; each field labelled with its id, shape efficiency and hours.
+    """Map of the farm: fields, pieces, strips, carriage runs and Anchor setups.
+
+    Each field's pieces (one Anchor setup each, shaded in turn), the worked strips (thin lines), the
+    carriage run along each piece (red) and a marker at the start of every Anchor setup; each field
+    labelled with its id, shape efficiency and hours.
 
     Parameters
     ----------
@@ -135,8 +137,9 @@ def farm_map(
 
 
 def calendar(daily_dec: ArrayLike, season_mask: ArrayLike, title: str = "") -> Figure:
-    """Calendar heatmap of the decares a day's harvest pays for; days outside the season
-    greyed.
+    """Calendar heatmap of the decares a day's harvest pays for.
+
+    Days outside the season are greyed.
     """
     daily = np.asarray(daily_dec, dtype=float)
     fig, ax = plotting.figure()
@@ -170,9 +173,10 @@ def sizing_map(
     nogrid: tuple[float, float] | None = None,
     title: str = "",
 ) -> Figure:
-    """Annual grid hours over PV area × battery (fig:f8 panel): the star is the current
-    hardware, the circle the sweep minimum, the square the cheapest combination with no grid
-    hour (when there is one).
+    """Annual grid hours over PV area × battery (fig:f8 panel).
+
+    The star is the current hardware, the circle the sweep minimum, the square the cheapest
+    combination with no grid hour (when there is one).
     """
     hours = np.asarray(sweep_grid_h, dtype=float)
     fig, ax = plotting.figure()
@@ -198,8 +202,9 @@ def sizing_map(
 
 
 def season_budget(budget: pd.DataFrame, available_h: float, passes: int = 1) -> Figure:
-    """Hours the season's work needs in each accounting (operation, setup, road travel,
-    stacked) against the hours the season offers (dashed line).
+    """Hours the season's work needs in each accounting against the hours the season offers.
+
+    Operation, setup, road travel, stacked; the season's hours are the dashed line.
     """
     fig, ax = plotting.figure("single", figsize=(6.4, 2.6))
     rows = list(budget.index)
@@ -227,8 +232,10 @@ def season_budget(budget: pd.DataFrame, available_h: float, passes: int = 1) -> 
 def season_days(
     daily_dec: ArrayLike, time_dec_per_day: float, season_mask: ArrayLike, title: str = ""
 ) -> Figure:
-    """Decares each day allows: the day's harvest (bars, in the season coloured) against the
-    time limit of a season day (dashed); the season's work is the smaller of the two.
+    """Decares each day allows: the day's harvest against the time limit of a season day.
+
+    The harvest is drawn as bars (coloured in the season), the time limit dashed; the season's work
+    is the smaller of the two.
     """
     daily = np.asarray(daily_dec, dtype=float)
     mask = np.asarray(season_mask, dtype=bool)

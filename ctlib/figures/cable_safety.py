@@ -19,9 +19,11 @@ ROPE_COLORS = {
 
 
 def safety_panels(result: s2_cable.Result) -> Figure:
-    """fig:f25: (a) snap-back velocity and exclusion radius over tension, (b) bending-fatigue
-    life over the sheave ratio against the UV/abrasion interval, (c) the iced galloping band
-    against the monthly mean winds of every site.
+    """fig:f25: snap-back, bending fatigue and galloping of the cable.
+
+    (a) snap-back velocity and exclusion radius over tension, (b) bending-fatigue life over the
+    sheave ratio against the UV/abrasion interval, (c) the iced galloping band against the monthly
+    mean winds of every site.
 
     Parameters
     ----------

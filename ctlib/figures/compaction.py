@@ -1,5 +1,6 @@
-"""Figures of the compaction chapter (``notebooks/07_compaction``): where each vehicle runs on
-the example fields.
+"""Figures of the compaction chapter (``notebooks/07_compaction``).
+
+Where each vehicle runs on the example fields.
 
 Each function takes the scalar parameter set the chapter uses and returns the
 :class:`~matplotlib.figure.Figure`; the numbers come from :mod:`ctlib.compaction`.
@@ -25,9 +26,10 @@ def traffic_maps(
     carriage_path_mode: str = "band_midline",
     field_ids: Sequence[str] = compaction.EXAMPLE_FIELDS,
 ) -> Figure:
-    """Tractor passes at its gauge against the carriage's path along each piece of the planner's
-    bands at θ = 0, on each of ``field_ids``; the titles give the season's compacted fraction
-    [%] of each vehicle.
+    """Tractor passes at its gauge against the carriage's path on each of ``field_ids``.
+
+    The carriage runs along each piece of the planner's bands at θ = 0; the titles give the season's
+    compacted fraction [%] of each vehicle.
     """
     p = reference() if params is None else params
     fields = fields_io.corpus()

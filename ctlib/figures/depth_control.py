@@ -19,8 +19,10 @@ _STYLES = {
 
 
 def time_histories(result: s1_depth.Result, t_max_s: float = 2.0) -> Figure:
-    """fig:f23: depth error and gauge-wheel force of the three cases under the stone and the
-    hardpan, with the ±20 mm tolerance band and the PID carriage's lift-off shaded.
+    """fig:f23: depth error and gauge-wheel force of the three cases.
+
+    Under the stone and the hardpan, with the ±20 mm tolerance band and the PID carriage's lift-off
+    shaded.
 
     Parameters
     ----------
@@ -76,8 +78,10 @@ def _edges(x: NDArray[np.float64], log: bool) -> NDArray[np.float64]:
 
 
 def envelope_map(result: s1_depth.Result) -> Figure:
-    """fig:f24: lift-off duration and peak depth error of the PID carriage over the reserve x
-    bandwidth grid, with the staircase of the smallest clean reserve and the reference marked.
+    """fig:f24: lift-off duration and peak depth error of the PID carriage.
+
+    Over the reserve x bandwidth grid, with the staircase of the smallest clean reserve and the
+    reference marked.
 
     Parameters
     ----------

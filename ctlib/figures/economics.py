@@ -1,5 +1,7 @@
-"""Figures of the economics chapter (``notebooks/05_economics``): cash position, NPV against farm
-size in both purchase frames, the tornado and the life-cycle CO₂ bars.
+"""Figures of the economics chapter (``notebooks/05_economics``).
+
+Cash position, NPV against farm size in both purchase frames, the tornado and the life-cycle CO₂
+bars.
 
 Each function takes the scalar parameter set the chapter uses and returns the
 :class:`~matplotlib.figure.Figure`; the numbers come from :mod:`ctlib.economics` and
@@ -22,8 +24,9 @@ def _p(params: ReferenceParams | None) -> ReferenceParams:
 
 
 def cumulative_position(params: ReferenceParams | None = None) -> Figure:
-    """Cumulative discounted cash position of the replacement purchase, year by year, with and
-    without the Dyneema cable line; the discounted payback starred, the NPV labelled.
+    """Cumulative discounted cash position of the replacement purchase, year by year.
+
+    With and without the Dyneema cable line; the discounted payback starred, the NPV labelled.
     """
     p = _p(params)
     s = economics.summary(p)
@@ -60,9 +63,10 @@ def cumulative_position(params: ReferenceParams | None = None) -> Figure:
 
 
 def npv_farm_size(params: ReferenceParams | None = None) -> Figure:
-    """Replacement-frame NPV against annual farm area (log axis) at the three rates of
-    :data:`ctlib.economics.RATES`: lines, the table's points, payback labels at the reference
-    rate and the reference farm starred.
+    """Replacement-frame NPV against annual farm area (log axis).
+
+    At the three rates of :data:`ctlib.economics.RATES`: lines, the table's points, payback labels
+    at the reference rate and the reference farm starred.
     """
     p = _p(params)
     farm = economics.farm_size_table(p)
@@ -88,9 +92,10 @@ def npv_farm_size(params: ReferenceParams | None = None) -> Figure:
 
 
 def additive_npv(params: ReferenceParams | None = None) -> Figure:
-    """Additive-frame NPV against annual farm area, with and without the diesel-maintenance
-    saving (decision D-23): break-even areas as diamonds, one unit's seasonal capacity dashed,
-    the reference farm starred.
+    """Additive-frame NPV against annual farm area, with and without the maintenance saving.
+
+    The diesel-maintenance saving is decision D-23; break-even areas as diamonds, one unit's
+    seasonal capacity dashed, the reference farm starred.
     """
     p = _p(params)
     s = economics.summary(p)
@@ -122,9 +127,11 @@ def additive_npv(params: ReferenceParams | None = None) -> Figure:
 
 
 def tornado(params: ReferenceParams | None = None) -> Figure:
-    """One-at-a-time sensitivity of the replacement-frame NPV (:func:`ctlib.economics.tornado`):
-    one bar per driver from the NPV at one bound to the other, bound values at the bar ends,
-    green where the NPV rises and orange where it falls, sorted by swing.
+    """One-at-a-time sensitivity of the replacement-frame NPV.
+
+    From :func:`ctlib.economics.tornado`: one bar per driver from the NPV at one bound to the other,
+    bound values at the bar ends, green where the NPV rises and orange where it falls, sorted by
+    swing.
     """
     tor = economics.tornado(params)
     base = tor.attrs["baseline_npv_eur"]
@@ -157,8 +164,10 @@ def tornado(params: ReferenceParams | None = None) -> Figure:
 
 
 def life_cycle_co2(params: ReferenceParams | None = None) -> Figure:
-    """Life-cycle CO₂ per hectare-year of the three vehicles (:func:`ctlib.lca.life_cycle_co2`),
-    stacked into manufacture (embodied) and operation (fuel or grid), totals on top.
+    """Life-cycle CO₂ per hectare-year of the three vehicles.
+
+    From :func:`ctlib.lca.life_cycle_co2`, stacked into manufacture (embodied) and operation (fuel
+    or grid), totals on top.
     """
     co2 = lca.life_cycle_co2(_p(params))
     labels = [lca.VEHICLE_LABELS[v].replace(" (", "\n(") for v in lca.VEHICLES]

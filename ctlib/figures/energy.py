@@ -61,8 +61,10 @@ def week_panel(
     title: str = "",
     soc_band: tuple[float, float] = (0.10, 0.95),
 ) -> Axes:
-    """One site's best week (fig:f7): PV and wind (stacked), battery flow, grid import and,
-    on the right axis, the state of charge with its band. Returns the right axis.
+    """One site's best week (fig:f7). Returns the right axis.
+
+    PV and wind (stacked), battery flow, grid import and, on the right axis, the state of charge
+    with its band.
     """
     t_h = flows["hour_of_window"]
     x_day = start_day + t_h / 24.0
@@ -119,8 +121,9 @@ def grid_hours_panel(
     star: tuple[float, float] = (15.0, 9000.0),
     title: str = "",
 ) -> object:
-    """Annual grid hours over PV area × battery (fig:f8) on a log(1 + h) colour scale, the
-    reference marked with its directly evaluated value and the sweep minimum annotated.
+    """Annual grid hours over PV area × battery (fig:f8) on a log(1 + h) colour scale.
+
+    The reference is marked with its directly evaluated value and the sweep minimum annotated.
     """
     h = np.asarray(hours, dtype=float)
     a = np.asarray(areas_m2, dtype=float)

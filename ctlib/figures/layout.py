@@ -1,5 +1,6 @@
-"""Figures of the field-geometry chapter (``notebooks/06_layout``): shape efficiency by class
-and span, three strip plans, and the time budget of the five-field farm.
+"""Figures of the field-geometry chapter (``notebooks/06_layout``).
+
+Shape efficiency by class and span, three strip plans, and the time budget of the five-field farm.
 
 Each function takes the scalar parameter set the chapter uses and returns the
 :class:`~matplotlib.figure.Figure`; the numbers come from :mod:`ctlib.layout`.
@@ -23,9 +24,10 @@ def _p(params: ReferenceParams | None) -> ReferenceParams:
 
 
 def eta_classes(params: ReferenceParams | None = None) -> Figure:
-    """Best-orientation shape efficiency of the corpus by class at the span of ``params`` (box
-    plot with the fields as dots, the screening default dashed) and the corpus median against
-    the span (reference span starred).
+    """Best-orientation shape efficiency of the corpus by class and against the span.
+
+    By class at the span of ``params`` (box plot with the fields as dots, the screening default
+    dashed) and the corpus median against the span (reference span starred).
     """
     span_m = float(_p(params).span_m)
     c = layout.corpus_analysis(span_m)
@@ -78,8 +80,10 @@ def eta_classes(params: ReferenceParams | None = None) -> Figure:
 def strip_plans(
     params: ReferenceParams | None = None, field_ids: Sequence[str] = layout.EXAMPLE_FIELDS
 ) -> Figure:
-    """Strip plans of ``field_ids`` at their best orientation: the field and its pieces (one
-    shade per Anchor placement) and the cable lay along the middle of each piece.
+    """Strip plans of ``field_ids`` at their best orientation.
+
+    The field and its pieces (one shade per Anchor placement) and the cable lay along the middle of
+    each piece.
     """
     p = _p(params)
     span_m = float(p.span_m)
@@ -110,8 +114,9 @@ def strip_plans(
 
 
 def time_budget(params: ReferenceParams | None = None) -> Figure:
-    """Season time budget of the five-field farm (:func:`ctlib.layout.reference_farm`):
-    operation, setup and inter-field travel, in the paper's accounting and per round.
+    """Season time budget of the five-field farm (:func:`ctlib.layout.reference_farm`).
+
+    Operation, setup and inter-field travel, in the paper's accounting and per round.
     """
     farm_fields, budget = layout.reference_farm(params)
     segments = {

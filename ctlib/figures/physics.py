@@ -37,9 +37,10 @@ SAG_SPANS_M = np.array([50.0, 75.0, 100.0])
 
 
 def sag(p: ReferenceParams, cable_id: str = cables.DESIGN_CABLE) -> Figure:
-    """Midspan sag [m] against horizontal tension [kN] for every rope at :data:`SAG_SPANS_M`,
-    exact catenary and parabola, with the sag limit and the design rope's sag floor at the
-    span of ``p`` and at the long span marked.
+    """Midspan sag [m] against horizontal tension [kN] for every rope at :data:`SAG_SPANS_M`.
+
+    Exact catenary and parabola, with the sag limit and the design rope's sag floor at the span of
+    ``p`` and at the long span marked.
     """
     t_h = np.geomspace(200.0, 25_000.0, 80)
     table = cables.cable_table()
@@ -86,9 +87,11 @@ def sag(p: ReferenceParams, cable_id: str = cables.DESIGN_CABLE) -> Figure:
 
 
 def anchor_load(p: ReferenceParams, cable_id: str = cables.DESIGN_CABLE) -> Figure:
-    """Left: cable tension at the Anchor [N] against the implement draft [N], with the sag-bound
-    range and the nominal capacity of n augers on both references. Right: augers required [-]
-    with the working safety factor.
+    """Cable tension at the Anchor and the augers required against the implement draft.
+
+    Left: cable tension at the Anchor [N] against the implement draft [N], with the sag-bound range
+    and the nominal capacity of n augers on both references. Right: augers required [-] with the
+    working safety factor.
     """
     w = cables.cable(cable_id).weight_n_per_m
     khand_n = anchor.auger_capacity_n(anchor.WORST_CASE)
@@ -165,9 +168,10 @@ def anchor_load(p: ReferenceParams, cable_id: str = cables.DESIGN_CABLE) -> Figu
 
 
 def motor_power(p: ReferenceParams, motor_speed_kmh: float = motor.MOTOR_SPEED_KMH) -> Figure:
-    """Continuous (P50) and peak (P90) motor power [kW] of each implement of
-    :func:`ctlib.physics.chapter.chapter_drafts`, after the codesigned reference, on both
-    drivetrain presets, with the ratings of the selected motor.
+    """Continuous (P50) and peak (P90) motor power [kW] of each implement.
+
+    The implements of :func:`ctlib.physics.chapter.chapter_drafts`, after the codesigned reference,
+    on both drivetrain presets, with the ratings of the selected motor.
     """
     cd = chapter.chapter_drafts()
     table = pd.concat([drafts.reference_drafts(), cd.table]) if cd.from_soil else cd.table
@@ -223,8 +227,9 @@ def motor_power(p: ReferenceParams, motor_speed_kmh: float = motor.MOTOR_SPEED_K
 
 
 def regen_energy(p: ReferenceParams, credit_kj: float) -> Figure:
-    """Energy recovered on one return leg [kJ] against the downhill grade [%] (eq:regen), with
-    the threshold grade and ``credit_kj``, what the energy budget's efficiency credit is worth
+    """Energy recovered on one return leg [kJ] against the downhill grade [%] (eq:regen).
+
+    With the threshold grade and ``credit_kj``, what the energy budget's efficiency credit is worth
     per round [kJ] (``credit_kj`` of :func:`ctlib.physics.summary`).
     """
     threshold_grade = regen.regen_threshold_grade_pct()

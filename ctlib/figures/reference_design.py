@@ -29,8 +29,10 @@ FLAG_COLORS = {
 
 
 def round_energy(p: ReferenceParams) -> Figure:
-    """Stacked bar of the battery energy of one round [kJ]: the three work terms of eq:pass
-    and the drivetrain losses at the effective efficiency ``p.eta_effective``.
+    """Stacked bar of the battery energy of one round [kJ].
+
+    The three work terms of eq:pass and the drivetrain losses at the effective efficiency
+    ``p.eta_effective``.
     """
     split = screening.work_split(p)
     work_j = float(split["total_j"])
@@ -72,8 +74,9 @@ def round_energy(p: ReferenceParams) -> Figure:
 
 
 def area_limits(p: ReferenceParams, draft_n: object = screening.AREA_SWEEP_DRAFT_N) -> Figure:
-    """The three daily-area limits of eq:time [dec/day] against the implement draft [N], all
-    other parameters of ``p`` unchanged, with the reference marked.
+    """The three daily-area limits of eq:time [dec/day] against the implement draft [N].
+
+    All other parameters of ``p`` unchanged, with the reference marked.
     """
     sweep = screening.evaluate(p.replace(draft_n=draft_n))
     ref = screening.evaluate(p).scalar()
@@ -94,9 +97,10 @@ def area_limits(p: ReferenceParams, draft_n: object = screening.AREA_SWEEP_DRAFT
 
 
 def flag_map(p: ReferenceParams, grid: screening.ScreeningResult | None = None) -> Figure:
-    """Number of raised feasibility flags [-] over span [m] and draft [N] (shading), with the
-    boundary of each flag's region; ``grid`` is :func:`ctlib.screening.flag_map` of ``p``
-    (computed when not given).
+    """Number of raised feasibility flags [-] over span [m] and draft [N].
+
+    Shading, with the boundary of each flag's region; ``grid`` is :func:`ctlib.screening.flag_map`
+    of ``p`` (computed when not given).
     """
     grid = screening.flag_map(p) if grid is None else grid
     span_m, draft_n = screening.FLAG_MAP_SPAN_M, screening.FLAG_MAP_DRAFT_N

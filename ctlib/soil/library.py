@@ -254,7 +254,9 @@ def _agronomic() -> pd.DataFrame:
 
 
 def agronomic_table() -> pd.DataFrame:
-    """Paper tab:agronomic: draft-reduction source and agronomic-equivalence status per
-    co-designed operation, indexed by co-designed id in the paper's row order (copy).
+    """Paper tab:agronomic (copy).
+
+    Draft-reduction source and agronomic-equivalence status per co-designed operation, indexed by
+    co-designed id in the paper's row order.
     """
     return _agronomic().copy()

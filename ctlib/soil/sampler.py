@@ -1,5 +1,6 @@
-"""Seeded Monte Carlo of the D497.7 draft over speed, depth and moisture (paper
-sec:soil-monte-carlo, tab:codesigned-library, fig:f4; spec M8 §7.2–7.3, decision D-07).
+"""Seeded Monte Carlo of the D497.7 draft over speed, depth and moisture.
+
+Paper sec:soil-monte-carlo, tab:codesigned-library, fig:f4; spec M8 §7.2–7.3, decision D-07.
 
 Three named samplers are bundled (:data:`SAMPLERS`):
 
@@ -71,6 +72,7 @@ class SamplingRange:
     theta: tuple[float, float] = (0.12, 0.28)
 
     def __post_init__(self) -> None:
+        """Validate the fields (ParameterError naming the field, the value and the range)."""
         for name, (lo, hi), bounds in (
             ("speed_kmh", self.speed_kmh, (0.0, MAX_SPEED_KMH)),
             ("theta", self.theta, (0.0, 1.0)),
@@ -129,7 +131,7 @@ class DraftSamples:
         return [i for i, lib in enumerate(self.library) if lib == library]
 
     def draft(self, implement_id: str) -> NDArray[np.float64]:
-        """Draft samples of one implement. [N]"""
+        """Draft samples of one implement [N]."""
         if implement_id not in self.implement:
             raise ParameterError(
                 f"implement: {implement_id!r} was not sampled; sampled are {list(self.implement)}"
@@ -182,8 +184,9 @@ def sample_drafts(
     texture_mode: str = "category",
     moisture_model: str = "quadratic",
 ) -> DraftSamples:
-    """Draw operating points and evaluate the D497.7 draft for the co-designed library (and,
-    if the sampler has a conventional box, for each tool's conventional partner).
+    """Draw operating points and evaluate the D497.7 draft for the co-designed library.
+
+    If the sampler has a conventional box, also for each tool's conventional partner.
 
     Implements the sampler of sec:soil-monte-carlo with the settings of decision D-07.
 

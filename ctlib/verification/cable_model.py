@@ -74,7 +74,7 @@ def _out(x: NDArray[np.float64]) -> NDArray[np.float64] | float:
 def transverse_wave_speed_m_s(
     tension_n: ArrayLike, mass_kg_per_m: ArrayLike
 ) -> NDArray[np.float64] | float:
-    """Speed of transverse waves on a taut rope, c = sqrt(T / mu). [m/s]
+    """Speed of transverse waves on a taut rope, c = sqrt(T / mu) [m/s].
 
     Parameters
     ----------
@@ -91,7 +91,7 @@ def transverse_wave_speed_m_s(
 def axial_wave_speed_m_s(
     axial_stiffness_n: ArrayLike, mass_kg_per_m: ArrayLike
 ) -> NDArray[np.float64] | float:
-    """Speed of axial (unloading) waves along a rope, c_a = sqrt(EA / mu). [m/s]
+    """Speed of axial (unloading) waves along a rope, c_a = sqrt(EA / mu) [m/s].
 
     It sets the snap-back of a parted rope (S2) and the explicit stability limit
     ``l0 / c_a`` of the lumped chain (S1).
@@ -143,7 +143,7 @@ class CableEquilibrium:
 
     @property
     def midspan_sag_m(self) -> float:
-        """Sag of the midspan node below the chord (N even). [m]"""
+        """Sag of the midspan node below the chord (N even) [m]."""
         return float(-self.y_m[len(self.y_m) // 2])
 
 
@@ -160,8 +160,9 @@ def _segment_forces(
 def _tangent_stiffness(
     x: NDArray[np.float64], y: NDArray[np.float64], rest_m: float, ea_n: float
 ) -> NDArray[np.float64]:
-    """Global tangent stiffness (2(N+1) square) of the segment chain: material EA/l0 along
-    each segment plus the geometric term t/l across it.
+    """Global tangent stiffness (2(N+1) square) of the segment chain.
+
+    Material EA/l0 along each segment plus the geometric term t/l across it.
     """
     dx, dy, length, tension = _segment_forces(x, y, rest_m, ea_n)
     nx, ny = dx / length, dy / length
@@ -193,8 +194,9 @@ def _solve_nodes(
     y_guess: NDArray[np.float64],
     x_guess: NDArray[np.float64] | None = None,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """Newton on nodal equilibrium for a given segment rest length; ``node_load_n`` is the
-    external (x, y) load of every node, shape (N + 1, 2).
+    """Newton on nodal equilibrium for a given segment rest length.
+
+    ``node_load_n`` is the external (x, y) load of every node, shape (N + 1, 2).
     """
     x = np.linspace(0.0, span_m, n_segments + 1) if x_guess is None else x_guess.copy()
     y = y_guess.copy()
@@ -324,8 +326,9 @@ def cable_equilibrium(
 
 
 def cable_sag_check(**kwargs: float) -> dict[str, float]:
-    """Midspan sag of the lumped-mass cable vs the exact catenary at the same horizontal
-    tension (eq:sag-exact, ``ctlib.physics.catenary.sag_exact_m``).
+    """Midspan sag of the lumped-mass cable vs the exact catenary.
+
+    At the same horizontal tension (eq:sag-exact, ``ctlib.physics.catenary.sag_exact_m``).
 
     Returns ``sag_lumped_m``, ``sag_catenary_m`` [m] and ``error_pct`` [%] (signed).
     Keyword arguments go to :func:`cable_equilibrium`.

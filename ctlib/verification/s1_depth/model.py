@@ -127,6 +127,7 @@ class DepthPlant:
     actuator_rate_n_per_s: ArrayLike = ACTUATOR_RATE_N_PER_S
 
     def __post_init__(self) -> None:
+        """Validate the fields (ParameterError naming the field, the value and the range)."""
         self.arrays()  # validate at construction, not only when simulated (NaN reserve, ...)
 
     def arrays(self) -> dict[str, NDArray[np.float64]]:
@@ -165,9 +166,10 @@ def carriage_plant(
     damping_ratio: ArrayLike = 0.25,
     cable_stiffness_n_per_m: ArrayLike = 144.0,
 ) -> DepthPlant:
-    """The light cable carriage (models §22): 250 kg [paper], k_g = 3e5 N/m [paper],
-    zeta = 0.25 on (k_g, m), cable stiffness 144 N/m (the lumped-cable check), N0 = 1.6 kN and
-    a 2 Hz actuator [chosen]. ``c_g = 2 zeta sqrt(k_g m)``.
+    """The light cable carriage (models §22).
+
+    250 kg [paper], k_g = 3e5 N/m [paper], zeta = 0.25 on (k_g, m), cable stiffness 144 N/m (the
+    lumped-cable check), N0 = 1.6 kN and a 2 Hz actuator [chosen]. ``c_g = 2 zeta sqrt(k_g m)``.
     """
     m = check_positive("mass_kg", mass_kg, unit="kg")
     kg = check_positive("gauge_stiffness_n_per_m", gauge_stiffness_n_per_m, unit="N/m")
@@ -190,9 +192,11 @@ def tractor_plant(
     hitch_stiffness_n_per_m: ArrayLike = 3.5e6,
     damping_ratio: ArrayLike = 0.5,
 ) -> DepthPlant:
-    """Heavy-tractor benchmark (models §22): 4000 kg on a 3.5e6 N/m three-point hitch in
-    parallel with the gauge wheel, zeta = 0.5 on (k_g + k_h, m) with the damping split in
-    proportion to stiffness, static gauge-wheel load 5.7 kN [paper]; no actuator.
+    """Heavy-tractor benchmark (models §22); no actuator.
+
+    4000 kg on a 3.5e6 N/m three-point hitch in parallel with the gauge wheel, zeta = 0.5 on (k_g +
+    k_h, m) with the damping split in proportion to stiffness, static gauge-wheel load 5.7 kN
+    [paper].
     """
     m = check_positive("mass_kg", mass_kg, unit="kg")
     kg = check_positive("gauge_stiffness_n_per_m", gauge_stiffness_n_per_m, unit="N/m")
@@ -249,6 +253,7 @@ class PIDGains:
     kd_ns_per_m: float = 1e3
 
     def __post_init__(self) -> None:
+        """Validate the fields (ParameterError naming the field, the value and the range)."""
         # NaN gains once gave a controller reporting zero error and no lift-off
         for name, unit in (
             ("kp_n_per_m", "N/m"),
@@ -263,13 +268,15 @@ class PIDGains:
 
 @dataclass(frozen=True)
 class MPCSettings:
-    """Offset-free MPC (models §22): sample time [s], horizon [steps], weights of
-    ``Σ q z_k² + r (u_k - u_{k-1})²`` (z in m, u in N), the design noises of the estimator of
-    (z, z', u_a, d) (disturbance random-walk step per sample [N], depth and actuator-force
-    measurement noise [m], [N]) and the QP solver: ``"fista"``, accelerated projected gradient
-    warm-started, at most ``max_iterations`` (the spec's), or ``"bvls"``, the exact bounded
-    least-squares solution of ``scipy.optimize.lsq_linear`` (a cross-check). q and r were
-    chosen so that the stone-strike peak stays below the PID's with the commands in the box.
+    """Offset-free MPC settings (models §22).
+
+    Sample time [s], horizon [steps], weights of ``Σ q z_k² + r (u_k - u_{k-1})²`` (z in m, u in N),
+    the design noises of the estimator of (z, z', u_a, d) (disturbance random-walk step per sample
+    [N], depth and actuator-force measurement noise [m], [N]) and the QP solver: ``"fista"``,
+    accelerated projected gradient warm-started, at most ``max_iterations`` (the spec's), or
+    ``"bvls"``, the exact bounded least-squares solution of ``scipy.optimize.lsq_linear`` (a
+    cross-check). q and r were chosen so that the stone-strike peak stays below the PID's with the
+    commands in the box.
     """
 
     sample_s: float = 5e-3
@@ -374,8 +381,9 @@ class _MPC:
         self.u_prev = 0.0
 
     def _projected_gradient(self, target: NDArray[np.float64]) -> NDArray[np.float64]:
-        """Accelerated projected gradient (FISTA) on the least-squares QP, warm-started from
-        the shifted previous plan, at most ``max_iterations`` steps of 1 / L.
+        """Accelerated projected gradient (FISTA) on the least-squares QP.
+
+        Warm-started from the shifted previous plan, at most ``max_iterations`` steps of 1 / L.
         """
         grad_lin = self.ls_matrix.T @ target
         u = np.clip(np.r_[self.plan[1:], self.plan[-1]], 0.0, self.u_max)
@@ -564,8 +572,9 @@ def envelope(
 
 
 def minimum_reserve_n(env: Envelope, min_bandwidth_hz: float) -> float:
-    """Smallest grid reserve N0 whose cells at every bandwidth >= ``min_bandwidth_hz`` show
-    no lift-off (and neither does any larger reserve). [N]; ``nan``-free: raises if none.
+    """Smallest grid reserve N0 with no lift-off at every bandwidth >= ``min_bandwidth_hz`` [N].
+
+    Neither does any larger reserve show lift-off there. ``nan``-free: raises if none.
     """
     bw_min = as_scalar(
         "min_bandwidth_hz", check_positive("min_bandwidth_hz", min_bandwidth_hz, unit="Hz")

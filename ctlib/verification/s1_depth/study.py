@@ -73,6 +73,8 @@ class Config:
     envelope_bandwidth_hz: tuple[float, ...] = tuple(model.ENVELOPE_BANDWIDTH_HZ.tolist())
 
     def __post_init__(self) -> None:
+        """Validate the fields (ParameterError naming the field, the value and the range)."""
+
         def scalar(name: str, lo: float, hi: float, unit: str, lo_incl: bool = False) -> None:
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, int | float | np.floating):
@@ -103,7 +105,7 @@ class Config:
             check_positive(name, grid, unit="N" if name.endswith("_n") else "Hz")
 
     def durations_s(self) -> dict[str, float]:
-        """Simulated time per disturbance. [s]"""
+        """Simulated time per disturbance [s]."""
         return dict(zip(model.DISTURBANCES, self.run_duration_s, strict=True))
 
 
@@ -124,12 +126,13 @@ class Result:
     envelope: model.Envelope = field(repr=False)
 
     def reserve_for_bandwidth_n(self, bandwidth_hz: float) -> float:
-        """Smallest envelope reserve without lift-off at this and every faster bandwidth. [N]"""
+        """Smallest envelope reserve without lift-off at this and every faster bandwidth [N]."""
         return model.minimum_reserve_n(self.envelope, bandwidth_hz)
 
     def frame(self) -> pd.DataFrame:
-        """One row per (controller, disturbance) run: peak |z| [mm], lift-off [s], lowest
-        gauge-wheel force [kN] and largest actuator force [kN].
+        """One row per (controller, disturbance) run.
+
+        Peak |z| [mm], lift-off [s], lowest gauge-wheel force [kN] and largest actuator force [kN].
         """
         rows = [
             {
@@ -145,9 +148,10 @@ class Result:
         return pd.DataFrame(rows).set_index(["controller", "disturbance"])
 
     def cable_checks_frame(self) -> pd.DataFrame:
-        """The four cable checks against the paper's gates. The energy drift is round-off
-        level (about 3e-6 %) and its trailing digits differ between CPUs, so it is given to one
-        significant digit.
+        """The four cable checks against the paper's gates.
+
+        The energy drift is round-off level (about 3e-6 %) and its trailing digits differ between
+        CPUs, so it is given to one significant digit.
         """
         drift = float(f"{self.energy['drift_pct']:.1g}")
         return pd.DataFrame(

@@ -163,7 +163,7 @@ def snap_back_velocity_m_s(
 def stored_energy_j(
     tension_n: ArrayLike, axial_stiffness_n: ArrayLike, span_m: ArrayLike
 ) -> NDArray[np.float64] | float:
-    """Elastic strain energy of a uniformly tensioned rope, T^2 L / (2 EA). [J]
+    """Elastic strain energy of a uniformly tensioned rope, T^2 L / (2 EA) [J].
 
     Parameters
     ----------
@@ -183,7 +183,7 @@ def stored_energy_j(
 def recoil_kinetic_energy_j(
     velocity_m_s: ArrayLike, mass_kg_per_m: ArrayLike, span_m: ArrayLike
 ) -> NDArray[np.float64] | float:
-    """Kinetic energy of the whole span moving at the recoil velocity, m' L v^2 / 2. [J]
+    """Kinetic energy of the whole span moving at the recoil velocity, m' L v^2 / 2 [J].
 
     Equal to :func:`stored_energy_j` at ``v = snap_back_velocity_m_s(T, EA, m')``: the
     unloading wave converts all strain energy into motion (the energy balance of the model).
@@ -206,8 +206,9 @@ def recoil_kinetic_energy_j(
 def tension_for_energy_n(
     energy_j: ArrayLike, axial_stiffness_n: ArrayLike, span_m: ArrayLike
 ) -> NDArray[np.float64] | float:
-    """Tension at which the rope stores ``energy_j``, sqrt(2 EA E / L) (inverse of
-    :func:`stored_energy_j`). [N]
+    """Tension at which the rope stores ``energy_j``, sqrt(2 EA E / L) [N].
+
+    The inverse of :func:`stored_energy_j`.
     """
     e = check_nonnegative("energy_j", energy_j, unit="J")
     ea = check_positive("axial_stiffness_n", axial_stiffness_n, unit="N")
@@ -216,7 +217,7 @@ def tension_for_energy_n(
 
 
 def exclusion_radius_m(velocity_m_s: ArrayLike, span_m: ArrayLike) -> NDArray[np.float64] | float:
-    """Exclusion radius around a rope end, R = min(L, v^2 / g) [chosen, D-41]. [m]
+    """Exclusion radius around a rope end, R = min(L, v^2 / g) [chosen, D-41] [m].
 
     v^2 / g is the longest ballistic throw of a free end leaving at v; the rope cannot carry
     its end farther than its own length.
@@ -353,7 +354,7 @@ def fatigue_life_yr(
     mbl_n: ArrayLike,
     bends_per_yr: ArrayLike,
 ) -> NDArray[np.float64] | float:
-    """Bending-fatigue life in years, N_b / (bends per year). [yr]
+    """Bending-fatigue life in years, N_b / (bends per year) [yr].
 
     Parameters
     ----------
@@ -372,8 +373,9 @@ def sheave_ratio_for_life(
     mbl_n: ArrayLike,
     bends_per_yr: ArrayLike,
 ) -> NDArray[np.float64] | float:
-    """Sheave ratio D/d at which the bending-fatigue life equals ``life_yr`` (inverse of
-    :func:`fatigue_life_yr`); below it, fatigue rather than UV/abrasion ends the rope. [-]
+    """Sheave ratio D/d at which the bending-fatigue life equals ``life_yr`` [-].
+
+    The inverse of :func:`fatigue_life_yr`; below it, fatigue rather than UV/abrasion ends the rope.
 
     Parameters
     ----------
@@ -391,8 +393,9 @@ def sheave_ratio_for_life(
 
 
 def line_key(cable_id: str) -> str:
-    """Key of ``economics.cable_replacement_lines()`` for a rope: its material family, the
-    first word of the rope id (``steel``, ``dyneema``, ``uhmwpe``).
+    """Key of ``economics.cable_replacement_lines()`` for a rope.
+
+    Its material family, the first word of the rope id (``steel``, ``dyneema``, ``uhmwpe``).
     """
     cable(cable_id)  # validates the id
     return cable_id.split("_")[0]
@@ -467,8 +470,9 @@ def replacement_table(
 
 
 def npv_with_cable_line(key: str) -> dict[str, float]:
-    """Replacement-frame NPV [EUR] and discounted payback [yr] of the reference with the
-    economics chapter's cable line ``key`` (``steel`` or ``dyneema``) added.
+    """Replacement-frame NPV [EUR] and discounted payback [yr] with a cable line added.
+
+    The reference with the economics chapter's cable line ``key`` (``steel`` or ``dyneema``) added.
     """
     lines = economics.cable_replacement_lines()
     if key not in lines:
@@ -489,7 +493,7 @@ def npv_with_cable_line(key: str) -> dict[str, float]:
 def shedding_frequency_hz(
     wind_m_s: ArrayLike, diameter_m: ArrayLike, strouhal: float = STROUHAL
 ) -> NDArray[np.float64] | float:
-    """Vortex-shedding frequency f_s = St U / d. [Hz]
+    """Vortex-shedding frequency f_s = St U / d [Hz].
 
     Parameters
     ----------
@@ -512,7 +516,7 @@ def viv_modes(
     cable_id: str = DESIGN_CABLE,
     span_m: float | None = None,
 ) -> NDArray[np.float64] | float:
-    """Mode number whose taut-string frequency matches the shedding frequency, f_s / f_1. [-]
+    """Mode number whose taut-string frequency matches the shedding frequency, f_s / f_1 [-].
 
     A mode number well above 1 means the shedding frequency falls inside the dense modal
     spectrum (spacing f_1), so some mode can lock in whatever the wind.
@@ -526,7 +530,7 @@ def viv_modes(
 def iced_diameter_m(
     diameter_m: ArrayLike, ice_thickness_m: ArrayLike = ICE_THICKNESS_M
 ) -> NDArray[np.float64] | float:
-    """Outer diameter of a rope with uniform radial ice, d + 2 t. [m]"""
+    """Outer diameter of a rope with uniform radial ice, d + 2 t [m]."""
     d = check_positive("diameter_m", diameter_m, unit="m")
     t = check_nonnegative("ice_thickness_m", ice_thickness_m, unit="m")
     return _out(d + 2 * t)
@@ -535,7 +539,7 @@ def iced_diameter_m(
 def iced_mass_kg_per_m(
     cable_id: str = DESIGN_CABLE, ice_thickness_m: ArrayLike = ICE_THICKNESS_M
 ) -> NDArray[np.float64] | float:
-    """Linear mass of a rope with radial ice, m' + rho_ice pi (D_i^2 - d^2) / 4. [kg/m]"""
+    """Linear mass of a rope with radial ice, m' + rho_ice pi (D_i^2 - d^2) / 4 [kg/m]."""
     rope = cable(cable_id)
     d = rope.diameter_mm / 1e3
     d_i = np.asarray(iced_diameter_m(d, ice_thickness_m))
@@ -599,14 +603,15 @@ def galloping_onset_m_s(
 
 
 def galloping_band(cable_id: str = DESIGN_CABLE) -> tuple[float, float]:
-    """Galloping onset speeds at the ends of the 1.5-4 kN operating-tension range. [m/s]"""
+    """Galloping onset speeds at the ends of the 1.5-4 kN operating-tension range [m/s]."""
     lo, hi = galloping_onset_m_s(np.array(GALLOPING_TENSIONS_N), cable_id)
     return float(lo), float(hi)
 
 
 def site_month_winds() -> pd.DataFrame:
-    """The monthly mean winds of every bundled site (6 x 12 = 72 rows):
-    ``site_id, month, wind_m_s``.
+    """The monthly mean winds of every bundled site (6 x 12 = 72 rows).
+
+    Columns ``site_id, month, wind_m_s``.
     """
     ids = site_ids()
     winds = np.array([load_site(s).wind_m_s for s in ids])

@@ -56,6 +56,7 @@ class Config:
     sweep_sheave_ratio: tuple[float, float, int] = (10.0, 40.0, 121)
 
     def __post_init__(self) -> None:
+        """Validate the fields (ParameterError naming the field, the value and the range)."""
         if self.comparator_cable_id not in cable_ids():
             raise ParameterError(
                 f"comparator_cable_id: unknown rope {self.comparator_cable_id!r}; known ropes "
@@ -80,12 +81,12 @@ class Config:
                 )
 
     def tension_grid_n(self) -> np.ndarray:
-        """Tension sweep of fig:f25a. [N]"""
+        """Tension sweep of fig:f25a [N]."""
         lo, hi, n = self.sweep_tension_n
         return np.linspace(lo, hi, n)
 
     def sheave_ratio_grid(self) -> np.ndarray:
-        """Sheave-ratio sweep of fig:f25b. [-]"""
+        """Sheave-ratio sweep of fig:f25b [-]."""
         lo, hi, n = self.sweep_sheave_ratio
         return np.linspace(lo, hi, n)
 
@@ -127,7 +128,7 @@ class Result:
         return model.snap_back_curves(self.config.tension_grid_n(), self.span_m)
 
     def fatigue_life_grid_yr(self) -> np.ndarray:
-        """Fatigue life of every rope (rows, table order) over the sheave sweep (fig:f25b). [yr]"""
+        """Fatigue life of every rope (rows, table order) over the sheave sweep (fig:f25b) [yr]."""
         return np.asarray(
             model.fatigue_life_yr(
                 self.config.sheave_ratio_grid()[None, :],
@@ -138,8 +139,9 @@ class Result:
         )
 
     def galloping_tension_n(self, onset_m_s: float) -> float:
-        """Tension at which the lower end of the galloping band would reach ``onset_m_s``;
-        the onset speed grows as sqrt(T). [N]
+        """Tension at which the lower end of the galloping band would reach ``onset_m_s`` [N].
+
+        The onset speed grows as sqrt(T).
         """
         lo = self.galloping_band_m_s[0]
         return float(model.GALLOPING_TENSIONS_N[0] * (onset_m_s / lo) ** 2)

@@ -134,6 +134,7 @@ class DemConfig:
     deposition_friction: float = 0.0
 
     def __post_init__(self) -> None:
+        """Validate the fields (ParameterError naming the field, the value and the range)."""
         chk = validation.check_in_range
         chk("bin_length_m", self.bin_length_m, 0.05, 2.0, unit="m")
         chk("bed_depth_m", self.bed_depth_m, 0.02, 1.0, unit="m")
@@ -292,8 +293,9 @@ def _zeta_table(restitution: float) -> NDArray[np.float64]:
 def _damping(
     mass_eff: NDArray[np.float64], k: float, restitution: float, dt: float
 ) -> NDArray[np.float64]:
-    """Dashpot coefficient giving the effective restitution ``e`` of a clamped linear contact
-    of effective mass ``mass_eff`` integrated with step ``dt`` [N s/m per m].
+    """Dashpot coefficient giving the effective restitution ``e`` [N s/m per m].
+
+    Of a clamped linear contact of effective mass ``mass_eff`` integrated with step ``dt``.
 
     gamma = 2 zeta sqrt(m k), zeta interpolated in h = dt sqrt(k / m) from the calibration
     :func:`_zeta_table`.
@@ -727,8 +729,10 @@ def tilth_comparison(sweep: pd.DataFrame, friction: float = 0.5) -> dict[str, fl
 
 
 def trends(sweep: pd.DataFrame, friction: float = 0.5) -> dict[str, bool]:
-    """The D-39 gates: draft rises with depth, width and friction; DEM above the
-    cohesionless wedge; the narrow tool disturbs less.
+    """The D-39 gates.
+
+    Draft rises with depth, width and friction; DEM above the cohesionless wedge; the narrow tool
+    disturbs less.
     """
     base = sweep[np.isclose(sweep["friction"], friction)]
     by_depth = base.pivot(index="depth_m", columns="width_m", values="dem_draft_n")

@@ -71,8 +71,9 @@ def contact_solution(c_n: float) -> tuple[float, float]:
 
 
 def restitution_for_damping(c_n: float) -> float:
-    """Normal restitution of the clipped damped Hertz contact for damping ``c_n`` [-]
-    (see ``contact_solution``).
+    """Normal restitution of the clipped damped Hertz contact for damping ``c_n`` [-].
+
+    See ``contact_solution``.
     """
     return contact_solution(c_n)[0]
 
@@ -346,8 +347,10 @@ def pair_forces(pos, vel, omg, rad, mass, inert, keys, hist, mat, dt, frc, trq):
 def _rigid(
     i, n0, n1, n2, delta, vwx, vel, omg, rad, mass, inert, xi, e_w, g_w, c_n, mu, mu_r, dt, frc, trq
 ):
-    """Add the contact of sphere ``i`` with a rigid surface (unit normal ``n`` into the sphere,
-    surface velocity ``(vwx, 0, 0)``) to ``frc``/``trq``; return the force's x component.
+    """Add the contact of sphere ``i`` with a rigid surface to ``frc``/``trq``.
+
+    The unit normal ``n`` points into the sphere, the surface velocity is ``(vwx, 0, 0)``; return
+    the force's x component.
     """
     r = rad[i]
     # Velocity of the sphere's contact point (at -r n) relative to the surface.
@@ -540,9 +543,10 @@ def integrate(
     every,
     fx_out,
 ):
-    """Advance ``n_steps``; ``fx_out[k]`` receives the tool's mean x-force over steps
-    ``k*every .. (k+1)*every`` [N]. Returns the (possibly rebuilt) pair keys and springs and
-    the number of rebuilds.
+    """Advance ``n_steps``, recording the tool's mean x-force per block.
+
+    ``fx_out[k]`` receives the tool's mean x-force over steps ``k*every .. (k+1)*every`` [N].
+    Returns the (possibly rebuilt) pair keys and springs and the number of rebuilds.
     """
     n = pos.shape[0]
     frc = np.zeros((n, 3))
@@ -623,8 +627,9 @@ class State:
         self._reset(np.asarray(keep, dtype=bool))
 
     def run(self, n_steps: int, every: int = 1) -> NDArray[np.float64]:
-        """Advance ``n_steps``; return the tool's x-force averaged over blocks of ``every``
-        steps [N] (length ``n_steps // every``).
+        """Advance ``n_steps``; return the tool's x-force averaged over blocks of ``every`` steps.
+
+        In N, length ``n_steps // every``.
         """
         fx = np.zeros(n_steps // every)
         self.keys, self.hist, k = integrate(

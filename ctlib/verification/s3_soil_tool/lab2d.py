@@ -58,6 +58,7 @@ class Config:
     field_curve_points: int = 91
 
     def __post_init__(self) -> None:
+        """Validate the fields (ParameterError naming the field, the value and the range)."""
         if not isinstance(self.dem, dem2d.DemConfig):
             raise ParameterError(f"dem: got {type(self.dem).__name__}; a DemConfig is required")
         chk = validation.check_in_range

@@ -135,6 +135,7 @@ class Config:
     gravity_m_per_s2: float = ARTEFACT_GRAVITY_M_S2
 
     def __post_init__(self) -> None:
+        """Validate the fields (ParameterError naming the field, the value and the range)."""
         chk = validation.check_in_range
         chk("bin_length_m", self.bin_length_m, 0.05, 2.0, unit="m")
         chk("bin_width_m", self.bin_width_m, 0.02, 2.0, unit="m")
@@ -465,8 +466,9 @@ def cut(
 
 
 def cases(config: Config) -> list[tuple[float, float, float]]:
-    """(width, depth, friction) of every run: all tools at mu_p, then the friction sweep at
-    the middle tool.
+    """(width, depth, friction) of every run.
+
+    All tools at mu_p, then the friction sweep at the middle tool.
     """
     out = [(w, d, config.friction) for d in config.depths_m for w in config.widths_m]
     w_mid = config.widths_m[len(config.widths_m) // 2]
@@ -486,8 +488,9 @@ class Result:
     wall_time_s: float
 
     def frame(self) -> pd.DataFrame:
-        """One row per run, with the wedge's cohesionless and field-cohesion drafts and its
-        disturbed area for the same tool.
+        """One row per run, with the wedge's drafts and disturbed area for the same tool.
+
+        The wedge's drafts are the cohesionless and the field-cohesion ones.
         """
         rows = [
             {
@@ -556,8 +559,10 @@ def tilth_comparison(frame: pd.DataFrame, config: Config) -> dict[str, float]:
 
 
 def trends(frame: pd.DataFrame, config: Config) -> dict[str, bool]:
-    """The D-39 gates: draft rises with depth, width and friction; DEM above the cohesionless
-    wedge; the narrow tool disturbs less (at the deepest depth).
+    """The D-39 gates.
+
+    Draft rises with depth, width and friction; DEM above the cohesionless wedge; the narrow tool
+    disturbs less (at the deepest depth).
     """
     base = frame[np.isclose(frame["friction"], config.friction)]
     grid = base.pivot_table(index="depth_m", columns="width_m", values="dem_draft_n")
