@@ -103,7 +103,7 @@ def capacity_table() -> pd.DataFrame:
 
 
 def auger_capacity_n(reference: str) -> float:
-    """Per-auger lateral working capacity of one reference (``"khand_2024"``, ``"magnum_2024"``). [N]"""
+    """Per-auger lateral working capacity of one reference (``"khand_2024"``, ``"magnum_2024"``) [N]."""
     table = _capacity_table()
     if reference not in table.index:
         raise ParameterError(
@@ -113,7 +113,7 @@ def auger_capacity_n(reference: str) -> float:
 
 
 def nominal_capacity_n(n_augers: ArrayLike, capacity_n: ArrayLike) -> NDArray[np.float64]:
-    """Nominal capacity of an auger group, n c (the 9-auger lines 3.6 / 18 kN of fig:f2). [N]"""
+    """Nominal capacity of an auger group, n c (the 9-auger lines 3.6 / 18 kN of fig:f2) [N]."""
     n = check_positive("n_augers", n_augers)
     cap = check_positive("capacity_n", capacity_n, unit="N")
     return n * cap
@@ -122,7 +122,7 @@ def nominal_capacity_n(n_augers: ArrayLike, capacity_n: ArrayLike) -> NDArray[np
 def allowable_load_n(
     n_augers: ArrayLike, capacity_n: ArrayLike, safety_factor: ArrayLike = AUGER_SAFETY_FACTOR
 ) -> NDArray[np.float64]:
-    """Largest load an auger group holds at the working safety factor, n c / SF. [N]"""
+    """Largest load an auger group holds at the working safety factor, n c / SF [N]."""
     sf = check_in_range("safety_factor", safety_factor, 1.0, None)
     return nominal_capacity_n(n_augers, capacity_n) / sf
 

@@ -85,12 +85,12 @@ class Cable:
 
     @property
     def weight_n_per_m(self) -> float:
-        """Self-weight per metre, w = m g. [N/m]"""
+        """Self-weight per metre, w = m g [N/m]."""
         return self.mass_kg_per_m * GRAVITY_M_S2
 
     @property
     def axial_stiffness_n(self) -> float:
-        """Axial stiffness EA. [N]"""
+        """Axial stiffness EA [N]."""
         return self.youngs_modulus_pa * self.area_m2
 
 

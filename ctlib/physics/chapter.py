@@ -350,9 +350,10 @@ def summary(
 
 
 def drivetrain_frame() -> pd.DataFrame:
-    """tab:eta-decomposition as the chapter shows it: the efficiency [-] of each stage on the
-    ``baseline (low-cost)`` and ``premium (best-of-class)`` presets, its ``source``, and the
-    product row.
+    """tab:eta-decomposition as the chapter shows it.
+
+    The efficiency [-] of each stage on the ``baseline (low-cost)`` and ``premium (best-of-class)``
+    presets, its ``source``, and the product row.
     """
     table = drivetrain.decomposition_table()
     table.columns = ["baseline (low-cost)", "premium (best-of-class)", "source"]
@@ -397,8 +398,10 @@ def anchor_frame(
 def motor_frame(
     p: ReferenceParams | None = None, *, motor_speed_kmh: float = motor.MOTOR_SPEED_KMH
 ) -> pd.DataFrame:
-    """tab:motor as the chapter shows it: ``Continuous [kW]`` (P50 draft) and ``Peak [kW]``
-    (P90) per drivetrain, labelled with its printed efficiency.
+    """tab:motor as the chapter shows it.
+
+    ``Continuous [kW]`` (P50 draft) and ``Peak [kW]`` (P90) per drivetrain, labelled with its
+    printed efficiency.
     """
     p = _check(p, cables.DESIGN_CABLE, motor_speed_kmh)
     tab = motor.motor_table(p.draft_n, motor.REFERENCE_P90_DRAFT_N, motor_speed_kmh)
@@ -476,8 +479,9 @@ _HEADLINE = {
 
 
 def headline(values: dict[str, float | int | str]) -> dict[str, float]:
-    """The chapter's headline numbers (its last output, pinned by nbval) from a
-    :func:`summary`, under their headline names.
+    """The chapter's headline numbers from a :func:`summary`, under their headline names.
+
+    These are the chapter's last output, pinned by nbval.
     """
     missing = [k for k in _HEADLINE.values() if k not in values]
     if missing:

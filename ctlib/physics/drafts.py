@@ -110,7 +110,7 @@ def _soil_library() -> pd.DataFrame | None:
 
 
 def conventional_p50_n() -> pd.Series | None:
-    """P50 draft of each conventional partner implement from the soil chapter, or None. [N]
+    """P50 draft of each conventional partner implement from the soil chapter, or None [N].
 
     Indexed by conventional implement id (e.g. ``chisel_plow_twisted``, ``sweep_plow``).
     """
@@ -125,7 +125,7 @@ def conventional_p50_n() -> pd.Series | None:
 
 
 def conventional_median_p50_n() -> tuple[float, str]:
-    """Median P50 draft of the conventional library and where it comes from. [N]
+    """Median P50 draft of the conventional library and where it comes from [N].
 
     From the soil chapter's library run when available, else the paper's printed 6.2 kN.
     """
@@ -151,7 +151,7 @@ CODESIGNED = {
 
 
 def implement_loads() -> tuple[dict[str, float], str]:
-    """Loads of the anchor findings keyed like :data:`PAPER_LOADS_N`, and their origin. [N]
+    """Loads of the anchor findings keyed like :data:`PAPER_LOADS_N`, and their origin [N].
 
     Codesigned P50/P90 come from ``ctlib.soil.draft_percentiles(sampler="violin")`` when it
     is available, the conventional chisel and sweep plough P50 from its library run; the 8 kN
@@ -183,8 +183,9 @@ def implement_loads() -> tuple[dict[str, float], str]:
 
 
 def implement_labels(index: pd.Index) -> pd.Series:
-    """Readable label of each implement id of ``index``: the soil chapter's label where it
-    has one, else the id itself.
+    """Readable label of each implement id of ``index``.
+
+    The soil chapter's label where it has one, else the id itself.
     """
     labels = pd.Series(index, index=index)
     if soil_available():

@@ -79,7 +79,7 @@ def _check_preset(preset: str) -> str:
 
 
 def component_efficiencies(preset: str = "baseline") -> pd.Series:
-    """Efficiencies of the six components of a preset, indexed by component id. [-]"""
+    """Efficiencies of the six components of a preset, indexed by component id [-]."""
     table = _table()
     rows = table.loc[table["preset"] == _check_preset(preset)].sort_values("order")
     return pd.Series(rows["efficiency"].to_numpy(), index=rows["component_id"], name=preset)

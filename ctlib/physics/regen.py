@@ -38,7 +38,7 @@ CARRIAGE_MASS_KG = 250.0
 
 
 def grade_to_slope_rad(grade_pct: ArrayLike) -> NDArray[np.float64] | float:
-    """Slope angle of a grade given in percent (rise over run x 100), theta = atan(grade / 100). [rad]"""
+    """Slope angle of a grade given in percent (rise over run x 100), theta = atan(grade / 100) [rad]."""
     g = check_in_range("grade_pct", grade_pct, -1000.0, 1000.0, unit="%")
     out = np.arctan(g / 100)
     return float(out) if np.ndim(out) == 0 else out
@@ -135,7 +135,7 @@ def regen_energy_j(
 def regen_threshold_grade_pct(
     rolling_resistance: ArrayLike = ROLLING_RESISTANCE,
 ) -> NDArray[np.float64] | float:
-    """Grade above which eq:regen is positive: tan theta > mu_r, i.e. grade = 100 mu_r. [%]
+    """Grade above which eq:regen is positive: tan theta > mu_r, i.e. grade = 100 mu_r [%].
 
     The paper writes the condition as sin theta > mu_r; the exact one is tan theta > mu_r,
     which puts the threshold at exactly 100 mu_r percent grade (6 % for mu_r = 0.06).

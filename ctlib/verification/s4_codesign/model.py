@@ -101,7 +101,7 @@ def _default_capacities_n() -> tuple[tuple[str, float], ...]:
 
 
 def default_capacities_n() -> dict[str, float]:
-    """Per-auger lateral working capacities of the auger counts, by reference id. [N]
+    """Per-auger lateral working capacities of the auger counts, by reference id [N].
 
     Khand (2024) 400 N loose sand and Magnum (2024) 2000 N medium-dense sand from
     ``data/anchor_capacity.csv``; the S7-derived capacities ``s7_loose`` (about 1626 N) and
@@ -160,7 +160,7 @@ def shortfall_draft_n(
 def delivered_fraction(
     draft_n: ArrayLike, draft_ref_n: ArrayLike = 1800.0, draft_max_n: ArrayLike = DRAFT_MAX_N
 ) -> Array:
-    """Inverse of :func:`shortfall_draft_n`: f = (D_max - D) / (D_max - D_ref). [-]
+    """Inverse of :func:`shortfall_draft_n`: f = (D_max - D) / (D_max - D_ref) [-].
 
     Drafts outside [D_ref, D_max] give f outside [0, 1] (no clipping: a draft above the
     conventional median is a negative delivered fraction).
@@ -182,8 +182,10 @@ def sweep_drafts_n(
     n_points: int = N_SWEEP,
     fractions: ArrayLike = (SHORTFALL_FRACTION,),
 ) -> Array:
-    """Drafts of the S4 sweep: ``n_points`` evenly spaced from D_ref to D_max plus the
-    shortfall points D(f) of ``fractions``, sorted and without duplicates. [N]
+    """Drafts of the S4 sweep [N].
+
+    ``n_points`` evenly spaced from D_ref to D_max plus the shortfall points D(f) of ``fractions``,
+    sorted and without duplicates.
 
     Examples
     --------
@@ -398,7 +400,7 @@ def shortfall_point(
 
 
 def energy_penalty_ratio(sweep: CodesignSweep) -> float:
-    """Energy per decare at the sweep's largest draft over that at its smallest (D-46). [-]"""
+    """Energy per decare at the sweep's largest draft over that at its smallest (D-46) [-]."""
     i_max, i_min = int(np.argmax(sweep.draft_n)), int(np.argmin(sweep.draft_n))
     return float(sweep.energy_wh_per_decare[i_max] / sweep.energy_wh_per_decare[i_min])
 

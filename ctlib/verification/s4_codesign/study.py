@@ -77,6 +77,7 @@ class Config:
     cable_id: str = cables.DESIGN_CABLE
 
     def __post_init__(self) -> None:
+        """Validate the fields (ParameterError naming the field, the value and the range)."""
         check_in_range("draft_max_n", self.draft_max_n, 100.0, 1e6, unit="N")
         check_in_range("shortfall_fraction", self.shortfall_fraction, 0.0, 1.0)
         for name, lo in (("n_sweep", 2), ("n_dense", 2)):
@@ -121,7 +122,7 @@ class Result:
 
     @property
     def mark_draft_n(self) -> float:
-        """Draft of the marked shortfall point, D(f). [N]"""
+        """Draft of the marked shortfall point, D(f) [N]."""
         return float(
             model.shortfall_draft_n(
                 self.config.shortfall_fraction, self.params.draft_n, self.config.draft_max_n

@@ -126,6 +126,7 @@ class Pile:
     embedment_m: float = 2.0
 
     def __post_init__(self) -> None:
+        """Validate the fields (ParameterError naming the field, the value and the range)."""
         check_in_range("diameter_m", self.diameter_m, 0.01, 2.0, unit="m")
         check_in_range(
             "wall_m", self.wall_m, 0.0, self.diameter_m / 2, lower_inclusive=False, unit="m"
@@ -135,18 +136,18 @@ class Pile:
 
     @property
     def second_moment_m4(self) -> float:
-        """Second moment of area of the tube, pi (D^4 - d^4) / 64. [m^4]"""
+        """Second moment of area of the tube, pi (D^4 - d^4) / 64 [m^4]."""
         inner = self.diameter_m - 2 * self.wall_m
         return float(np.pi * (self.diameter_m**4 - inner**4) / 64)
 
     @property
     def section_modulus_m3(self) -> float:
-        """Elastic section modulus I / (D / 2); bending stress = M / this. [m^3]"""
+        """Elastic section modulus I / (D / 2); bending stress = M / this [m^3]."""
         return 2 * self.second_moment_m4 / self.diameter_m
 
     @property
     def bending_stiffness_n_m2(self) -> float:
-        """Bending stiffness EI. [N m^2]"""
+        """Bending stiffness EI [N m^2]."""
         return self.youngs_modulus_pa * self.second_moment_m4
 
 
@@ -298,8 +299,9 @@ def _spring_constants(
 def _spring(
     y: NDArray[np.float64], kz: NDArray[np.float64], apu: NDArray[np.float64]
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """Soil reaction p = A p_u tanh(k z y / A p_u) and its tangent k z sech^2(.); linear where
-    A p_u is infinite (the Hetényi check) or zero (the head, where k z = 0 as well).
+    """Soil reaction p = A p_u tanh(k z y / A p_u) and its tangent k z sech^2(.).
+
+    Linear where A p_u is infinite (the Hetényi check) or zero (the head, where k z = 0 as well).
     """
     finite = np.isfinite(apu) & (apu > 0)
     safe = np.where(finite, apu, 1.0)
@@ -628,7 +630,7 @@ def head_capacity_n(
     p_multiplier: ArrayLike = 1.0,
     n_elements: int = N_ELEMENTS,
 ) -> float | NDArray[np.float64]:
-    """Serviceability lateral capacity: the head load at which the head moves 25.4 mm. [N]
+    """Serviceability lateral capacity: the head load at which the head moves 25.4 mm [N].
 
     Parameters as in :func:`pushover`; ``deflection_limit_m`` is the IBC 2021 1-inch limit by
     default. A scalar p-multiplier gives a float.
@@ -762,7 +764,7 @@ def hetenyi_check(
 
 
 def group_efficiency(row_multipliers: ArrayLike = GROUP_ROW_MULTIPLIERS) -> float:
-    """Group efficiency of a square cluster as the mean row p-multiplier (0.8/0.4/0.3 -> 0.50). [-]"""
+    """Group efficiency of a square cluster as the mean row p-multiplier (0.8/0.4/0.3 -> 0.50) [-]."""
     fm = check_in_range("row_multipliers", row_multipliers, 0.0, 1.0, lower_inclusive=False)
     if fm.ndim != 1 or fm.size == 0:
         raise ParameterError(f"row_multipliers: expected a non-empty 1-D sequence, got {fm!r}")
@@ -776,7 +778,7 @@ def nonlinear_group_efficiency(
     row_multipliers: ArrayLike = GROUP_ROW_MULTIPLIERS,
     pile: Pile = REFERENCE_PILE,
 ) -> float:
-    """Capacity-based group efficiency: mean over rows of H(25.4 mm, f_m) / H(25.4 mm, 1). [-]
+    """Capacity-based group efficiency: mean over rows of H(25.4 mm, f_m) / H(25.4 mm, 1) [-].
 
     A diagnostic beside :func:`group_efficiency`: the nonlinear pile sheds load to depth, so
     scaling the springs by f_m lowers its capacity by less than f_m.
@@ -793,7 +795,7 @@ def working_capacity_n(
     efficiency: ArrayLike = 0.5,
     safety_factor: ArrayLike = WORKING_SAFETY_FACTOR,
 ) -> NDArray[np.float64]:
-    """Per-auger working capacity, H_single x eta_g / SF. [N]"""
+    """Per-auger working capacity, H_single x eta_g / SF [N]."""
     h = check_positive("single_pile_n", single_pile_n, unit="N")
     eff = check_in_range("efficiency", efficiency, 0.0, 1.0, lower_inclusive=False)
     sf = check_in_range("safety_factor", safety_factor, 1.0, None)
@@ -806,7 +808,7 @@ def _single_capacities() -> dict[tuple[str, bool], float]:
 
 
 def derived_auger_capacity_n(soil: str = "loose") -> float:
-    """Derived per-auger working lateral capacity of the Anchor's augers. [N]
+    """Derived per-auger working lateral capacity of the Anchor's augers [N].
 
     Free-head single-pile capacity at 25.4 mm x group efficiency 0.50 / SF 1.5 (decision
     D-20): about 1626 N in loose and 2262 N in medium-dense sand. The loose-sand value is the

@@ -81,6 +81,7 @@ class Config:
     design_load_p50_n: float = REFERENCE_P50_DRAFT_N
 
     def __post_init__(self) -> None:
+        """Validate the fields (ParameterError naming the field, the value and the range)."""
         self.pile  # noqa: B018 - the shaft's own checks (ParameterError naming the field)
         check_in_range("deflection_limit_m", self.deflection_limit_m, 1e-4, 0.5, unit="m")
         for name in ("n_elements", "mesh_check_elements", "hetenyi_n_elements"):
@@ -149,11 +150,11 @@ class Result:
 
     @property
     def group_efficiency(self) -> float:
-        """Mean row p-multiplier, the group efficiency of the working value. [-]"""
+        """Mean row p-multiplier, the group efficiency of the working value [-]."""
         return model.group_efficiency(self.config.row_multipliers)
 
     def stress_mpa(self, case: tuple[str, bool]) -> float:
-        """Peak bending stress of the shaft at capacity, max|M| / W. [MPa]"""
+        """Peak bending stress of the shaft at capacity, max|M| / W [MPa]."""
         moment = float(np.max(np.abs(self.shapes[case].moment_n_m)))
         return moment / self.config.pile.section_modulus_m3 / 1e6
 
