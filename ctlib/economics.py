@@ -245,7 +245,7 @@ def capital_recovery_factor(rate: ArrayLike, horizon_yr: ArrayLike) -> Array:
 
 
 def present_value_eur(amount_eur: ArrayLike, rate: ArrayLike, year: ArrayLike) -> Array:
-    """Present value of ``amount_eur`` paid at the end of ``year`` (``amount (1 + r)^-year``) [EUR]."""
+    """Present value ``amount (1 + r)^-year`` of ``amount_eur`` due at the end of ``year`` [EUR]."""
     a = check_finite("amount_eur", amount_eur)
     r = _rate(rate)
     t = check_nonnegative("year", year, unit="yr")
@@ -363,7 +363,7 @@ def reference_with_itemised_capex(**overrides: object) -> ReferenceParams:
 
 
 def battery_pack_eur(params: ReferenceParams) -> Array:
-    """Price of one battery pack, ``c_bat E_bat`` (3 420 EUR), charged again at replacement [EUR]."""
+    """Price of one battery pack, ``c_bat E_bat`` (3 420 EUR), paid again at replacement [EUR]."""
     return np.asarray(params.battery_eur_per_kwh * params.battery_wh / WH_PER_KWH, dtype=float)
 
 

@@ -103,7 +103,7 @@ def capacity_table() -> pd.DataFrame:
 
 
 def auger_capacity_n(reference: str) -> float:
-    """Per-auger lateral working capacity of one reference (``"khand_2024"``, ``"magnum_2024"``) [N]."""
+    """Per-auger lateral working capacity of reference ``"khand_2024"`` or ``"magnum_2024"`` [N]."""
     table = _capacity_table()
     if reference not in table.index:
         raise ParameterError(

@@ -38,7 +38,7 @@ CARRIAGE_MASS_KG = 250.0
 
 
 def grade_to_slope_rad(grade_pct: ArrayLike) -> NDArray[np.float64] | float:
-    """Slope angle of a grade given in percent (rise over run x 100), theta = atan(grade / 100) [rad]."""
+    """Slope angle of a grade in percent (rise over run x 100), theta = atan(grade / 100) [rad]."""
     g = check_in_range("grade_pct", grade_pct, -1000.0, 1000.0, unit="%")
     out = np.arctan(g / 100)
     return float(out) if np.ndim(out) == 0 else out

@@ -764,7 +764,7 @@ def hetenyi_check(
 
 
 def group_efficiency(row_multipliers: ArrayLike = GROUP_ROW_MULTIPLIERS) -> float:
-    """Group efficiency of a square cluster as the mean row p-multiplier (0.8/0.4/0.3 -> 0.50) [-]."""
+    """Group efficiency of a square cluster, the mean row p-multiplier (0.8/0.4/0.3 -> 0.50) [-]."""
     fm = check_in_range("row_multipliers", row_multipliers, 0.0, 1.0, lower_inclusive=False)
     if fm.ndim != 1 or fm.size == 0:
         raise ParameterError(f"row_multipliers: expected a non-empty 1-D sequence, got {fm!r}")
