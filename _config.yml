@@ -71,7 +71,9 @@ sphinx:
     nb_merge_streams: true
     nb_render_markdown_format: myst  # Markdown outputs (the PDF tables) may contain pipe tables
     bibtex_reference_style: author_year
-    suppress_warnings: ["mystnb.unknown_mime_type"]
+    # "ref.python": several studies name their classes Config and Result; a bare name in a
+    # signature is ambiguous to Sphinx, the qualified one in the page is not
+    suppress_warnings: ["mystnb.unknown_mime_type", "ref.python"]
     latex_additional_files: ["book/_latex/bbm.sty"]
     latex_use_xindy: false  # makeindex ships with TeX Live; xindy would be another package
     html_show_sourcelink: false

@@ -1,7 +1,7 @@
 """Random generators and seeds: the one place a ctlib model turns a seed into randomness.
 
 Every random process of ctlib takes an explicit seed (an ``int``) or a ready
-:class:`numpy.random.Generator`; nothing is seeded from the clock or from :func:`hash`, so two
+:class:`numpy.random.Generator`; nothing is seeded from the clock or from ``hash()``, so two
 builds give identical numbers.
 """
 

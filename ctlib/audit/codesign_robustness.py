@@ -2,7 +2,7 @@
 
 Owns the ledger rows ``s4_*`` (sec:v-s4) and the two degraded-scenario claims of
 sec:codesign-sensitivity (``dis_conv_energy``, ``dis_degraded_npv``). A pure consumer: our
-numbers are the keys of :meth:`ctlib.verification.s4_codesign.Result.summary`, the paper's
+numbers are the keys of :meth:`ctlib.verification.s4_codesign.study.Result.summary`, the paper's
 are read from the ledger.
 """
 
@@ -35,7 +35,7 @@ def claim_checks(summary: Mapping[str, float] | None = None) -> list[ClaimCheck]
     Parameters
     ----------
     summary : mapping, optional
-        :meth:`ctlib.verification.s4_codesign.Result.summary` at the reference design
+        :meth:`ctlib.verification.s4_codesign.study.Result.summary` at the reference design
         (default: a fresh ``s4_codesign.run()``).
     """
     s = _summary(summary)

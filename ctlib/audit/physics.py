@@ -1,7 +1,7 @@
 """Audit of the physics chapter: drivetrain, catenary, tension balance, anchor, motor, regen.
 
 Owns the ledger rows ``eta_*``, ``phys_*``, ``cat_*``, ``tb_*``, ``anc_*``, ``mot_*`` and
-``reg_*``. A pure consumer: our values come from :func:`ctlib.physics.summary` (per-implement
+``reg_*``. A pure consumer: our values come from :func:`ctlib.physics.chapter.summary` (per-implement
 loads from the soil chapter's violin sampler when it is installed, see
 :func:`ctlib.physics.drafts.implement_loads`; otherwise the loads the paper prints, which the
 notes then say), the paper's from the claims ledger.
@@ -58,8 +58,10 @@ def _count_check(
     basis: str = "spec_decision",
     parts: tuple[Part, ...] = (),
 ) -> ClaimCheck:
-    """An exact auger-count claim (the ledger's count, ±0): reproduced when it and its parts
-    hold, else diverges with ``reason``."""
+    """An exact auger-count claim (the ledger's count, ±0).
+
+    Reproduced when it and its parts hold, else diverges with ``reason``.
+    """
     check = reproduced(claim_id, ours, note=note, parts=parts)
     if check.within_tolerance:
         return check
@@ -67,7 +69,7 @@ def _count_check(
 
 
 def claim_checks() -> list[ClaimCheck]:
-    """Our value of each claim owned by this chapter, from :func:`ctlib.physics.summary`."""
+    """Our value of each claim owned by this chapter, from :func:`ctlib.physics.chapter.summary`."""
     p = params.reference()
     s = physics.summary(p)
     checks: list[ClaimCheck] = []
@@ -399,8 +401,10 @@ def paper_values() -> dict[str, float]:
 
 
 def comparison_frame() -> pd.DataFrame:
-    """Our value beside the paper's for the chapter's numeric claims that are not inputs:
-    ``quantity``, ``paper``, ``ours``, ``tolerance``, ``status``; indexed by claim id."""
+    """Our value beside the paper's for the chapter's numeric claims that are not inputs.
+
+    Columns ``quantity``, ``paper``, ``ours``, ``tolerance``, ``status``; indexed by claim id.
+    """
     frame = audit_frame({"physics": sys.modules[__name__]})
     numeric = frame[(frame["status"] != "not_numeric") & ~frame["note"].str.startswith("input")]
     return numeric.set_index("claim_id")[["quantity", "paper", "ours", "tolerance", "status"]]

@@ -1,7 +1,7 @@
 """Audit of the anchor p–y chapter (S7): single-pile capacities, group, working nominal.
 
 Owns the ledger rows ``s7_*`` (paper sec:v-s7). A pure consumer: our numbers are the keys of
-:meth:`ctlib.verification.s7_pile.Result.summary`, the paper's are read from the ledger.
+:meth:`ctlib.verification.s7_pile.study.Result.summary`, the paper's are read from the ledger.
 """
 
 from __future__ import annotations
@@ -45,7 +45,7 @@ def claim_checks(summary: Mapping[str, float] | None = None) -> list[ClaimCheck]
     Parameters
     ----------
     summary : mapping, optional
-        :meth:`ctlib.verification.s7_pile.Result.summary` at the reference set-up (default: a
+        :meth:`ctlib.verification.s7_pile.study.Result.summary` at the reference set-up (default: a
         fresh ``s7_pile.run()``).
     """
     s = _summary(summary)

@@ -68,7 +68,7 @@ def paper_values(
 ) -> dict[str, float | int]:
     """The paper's numbers the chapter quotes (from the ledger), and how close the library is.
 
-    Parameters are those of :func:`ctlib.soil.summary`.
+    Parameters are those of :func:`ctlib.soil.chapter.summary`.
 
     Returns
     -------
@@ -105,7 +105,7 @@ def comparison_table(v: Mapping[str, float]) -> pd.DataFrame:
     Parameters
     ----------
     v : mapping
-        :func:`ctlib.soil.summary` of the run shown.
+        :func:`ctlib.soil.chapter.summary` of the run shown.
 
     Returns
     -------

@@ -86,8 +86,11 @@ class ValidationRun:
         }
 
     def annual_frame(self) -> pd.DataFrame:
-        """Per typical year: GHI [kWh/m²/yr], each model's AC energy [kWh/yr] and the paper's
-        and the chain's gap to PVWatts [%]."""
+        """Per typical year: GHI, each model's AC energy and the gaps to PVWatts.
+
+        GHI [kWh/m²/yr], each model's AC energy [kWh/yr] and the paper's and the chain's gap to
+        PVWatts [%].
+        """
         ann = self.result.annual
         return pd.DataFrame(
             {
@@ -107,8 +110,10 @@ class ValidationRun:
         return frame
 
     def wind_frame(self) -> pd.DataFrame:
-        """Per typical year: mean wind [m/s] and the turbine's annual energy [kWh/yr], ours and
-        windpowerlib's with the same curve, the file's air density and the rotor height."""
+        """Per typical year: mean wind [m/s] and the turbine's annual energy [kWh/yr].
+
+        Ours and windpowerlib's with the same curve, the file's air density and the rotor height.
+        """
         wd, hub = self.result.wind, self.result.config.hub_height_m
         return pd.DataFrame(
             {
@@ -167,7 +172,7 @@ def summary(config: Config | None = None) -> dict[str, float | int | str]:
     Returns
     -------
     dict
-        The spreads over the three typical years of :meth:`Result.ranges` (``*_lo``/``*_hi``
+        The spreads over the three typical years of :meth:`ctlib.energy.validation.Result.ranges` (``*_lo``/``*_hi``
         with the unit before the suffix: the paper's and the chain's gap to PVWatts [%], the
         cell-temperature rise [K], the three effects [%], the turbine's gaps [%]); the changes
         of the six-site readouts under the chain (:func:`~ctlib.energy.validation.site_changes`:

@@ -21,7 +21,7 @@ def draft_violins(samples: soil.DraftSamples, p: ReferenceParams) -> Figure:
     Parameters
     ----------
     samples : DraftSamples
-        The ``"violin"`` run of :func:`ctlib.soil.sample_drafts`. [N]
+        The ``"violin"`` run of :func:`ctlib.soil.sampler.sample_drafts`. [N]
     p : ReferenceParams
         Reference parameters (the reference draft ``draft_n`` is drawn as a line). [N]
 

@@ -23,7 +23,7 @@ Sub-modules, one per sub-model:
 ``drafts``
     Per-implement drafts from the soil chapter, with the paper's loads as fallback.
 ``chapter``
-    The physics chapter's numbers (:func:`summary`, units in the keys) and tables.
+    The physics chapter's numbers (:func:`~ctlib.physics.chapter.summary`, units in the keys) and tables.
 
 The most used functions are re-exported here.
 """

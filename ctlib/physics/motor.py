@@ -68,7 +68,7 @@ def _efficiencies(presets: tuple[str, ...], printed: bool) -> dict[str, float]:
 
 
 def _speed(speed_kmh: float) -> float:
-    """The one carriage speed of a table (a single number >= 0). [km/h]"""
+    """The one carriage speed of a table, a single number >= 0 [km/h]."""
     return as_scalar("speed_kmh", check_nonnegative("speed_kmh", speed_kmh, unit="km/h"))
 
 

@@ -9,7 +9,7 @@
 Modules: ``ctlib.soil.library`` (bundled tables, pairing, texture factors),
 ``ctlib.soil.draft`` (eq:d497 and the moisture factor), ``ctlib.soil.sampler``
 (seeded Monte Carlo, tab:codesigned-library), ``ctlib.soil.anchor`` (auger counts and the
-fig:f4 zones), ``ctlib.soil.chapter`` (the chapter's :func:`summary` and tables).
+fig:f4 zones), ``ctlib.soil.chapter`` (the chapter's :func:`~ctlib.soil.chapter.summary` and tables).
 """
 
 from __future__ import annotations

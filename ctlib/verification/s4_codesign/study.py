@@ -77,6 +77,7 @@ class Config:
     cable_id: str = cables.DESIGN_CABLE
 
     def __post_init__(self) -> None:
+        """Validate the fields (ParameterError naming the field, the value and the range)."""
         check_in_range("draft_max_n", self.draft_max_n, 100.0, 1e6, unit="N")
         check_in_range("shortfall_fraction", self.shortfall_fraction, 0.0, 1.0)
         for name in ("n_sweep", "n_dense"):
@@ -118,7 +119,7 @@ class Result:
 
     @property
     def mark_draft_n(self) -> float:
-        """Draft of the marked shortfall point, D(f). [N]"""
+        """Draft of the marked shortfall point, D(f) [N]."""
         return float(
             model.shortfall_draft_n(
                 self.config.shortfall_fraction, self.params.draft_n, self.config.draft_max_n
@@ -250,7 +251,7 @@ class Result:
         }
 
     def frame(self) -> pd.DataFrame:
-        """The sweep, one row per draft (:meth:`CodesignSweep.to_frame`; units in the columns)."""
+        """The sweep, one row per draft (:meth:`~ctlib.verification.s4_codesign.model.CodesignSweep.to_frame`; units in the columns)."""
         return self.sweep.to_frame()
 
     def cases_frame(self) -> pd.DataFrame:
