@@ -74,22 +74,6 @@ def example_fields_table(**kwargs: object) -> pd.DataFrame:
     return table
 
 
-def results() -> dict[str, pd.DataFrame | compaction.RunningGear]:
-    """Running gear of both vehicles and the compaction of the whole corpus.
-
-    Other pages still read them from here (``book/concept``, ``book/discussion``).
-
-    A thin compatibility view over :mod:`ctlib.compaction` (no cache, no model code): new code
-    calls :func:`ctlib.compaction.corpus_compaction` and :func:`ctlib.compaction.summary`.
-    """
-    corpus = compaction.corpus_compaction().drop(columns="shape_class")
-    return {
-        "tractor": compaction.running_gear("tractor"),
-        "carriage": compaction.running_gear("carriage"),
-        "corpus": corpus,
-    }
-
-
 def claim_checks() -> list[ClaimCheck]:
     """Our value of each claim owned by this chapter."""
     s = compaction.summary()

@@ -45,30 +45,6 @@ PAPER_PCTS = {
 MODULE_AREA_M2 = chapter.EXTRA_MODULE_AREA_M2
 
 
-def results() -> dict:
-    """The chapter's run as the dict the book's discussion pages read (no cache of its own).
-
-    Kept for ``book/discussion/*`` and :mod:`ctlib.audit.narrative`; new code reads
-    :func:`ctlib.energy.chapter.run` (or its ``summary()``) directly.
-    """
-    r = chapter.run()
-    v = r.summary()
-    week = {
-        s: (r.start_day[s], int(res.grid_hours), float(res.soc_low_wh), float(res.soc_high_wh))
-        for s, (res, _) in r.week.items()
-    }
-    return {
-        "ids": list(r.ids),
-        "ghi": {s: v[f"ghi_{s}_kwh_m2"] for s in r.ids},
-        "pcts": r.pcts,
-        "week": week,
-        "sweep": r.sweep,
-        "min_grid": r.min_grid,
-        "star": r.star,
-        "konya_plus_module": r.konya_plus_h,
-    }
-
-
 def paper_values() -> dict[str, float]:
     """The paper's numbers the chapter quotes beside ours (from the ledger).
 

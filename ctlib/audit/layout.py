@@ -42,7 +42,6 @@ __all__ = [
     "claim_checks",
     "eta_class_table",
     "paper_numbers",
-    "results",
 ]
 
 
@@ -65,33 +64,6 @@ def eta_class_table(params: object = None) -> pd.DataFrame:
     paper = ["{:.3f} / {:.3f} / {:.3f}".format(*PAPER_ETA[c][1:]) for c in table.index]
     table.insert(4, "paper median / P10 / P90", paper)
     return table
-
-
-def results() -> dict:
-    """The corpus results other pages still read from here (``ctlib.audit.narrative``).
-
-    Corpus, best orientation at 50 m, class statistics, farm budget, median η and throughput.
-
-    A thin compatibility view over :mod:`ctlib.layout` (no cache, no model code): new code
-    calls :func:`ctlib.layout.corpus_analysis`, :func:`ctlib.layout.reference_farm` and
-    :func:`ctlib.layout.summary` directly.
-    """
-    c = layout.corpus_analysis()
-    per_field, budget = layout.reference_farm()
-    s = layout.summary()
-    return {
-        "fields": c.fields,
-        "best": layout.best_orientation(c.fields, span_m=50.0),
-        "stats": c.stats,
-        "fixed": c.stats_fixed,
-        "farm": per_field,
-        "budget": budget,
-        "median": s["median_eta_frac"],
-        "throughput": {
-            SCREENING_DEFAULT_ETA: s["tp_default_dec_per_day"],
-            s["median_eta_frac"]: s["tp_median_dec_per_day"],
-        },
-    }
 
 
 def claim_checks() -> list[ClaimCheck]:
