@@ -75,7 +75,7 @@ def paper_values(
     dict
         ``paper_speed_lever_pct`` [%], ``paper_ripper_2_kn`` and ``paper_ripper_8_kn`` [kN],
         ``paper_ripper_saving_pct`` [%] (ledger values); ``n_p50`` (the P50s of the paper's
-        library table) and ``max_p50_dev_n``, the largest |ours − paper| over them [N].
+        library table) and ``max_p50_dev_n``, the largest ``|ours − paper|`` over them [N].
     """
     table = soil.library_table(
         seed, n=n_samples, texture=texture, texture_mode=texture_mode, moisture_model=moisture_model

@@ -132,7 +132,7 @@ class Result:
     def frame(self) -> pd.DataFrame:
         """One row per (controller, disturbance) run.
 
-        Peak |z| [mm], lift-off [s], lowest gauge-wheel force [kN] and largest actuator force [kN].
+        Peak ``|z|`` [mm], lift-off [s], lowest gauge-wheel force [kN] and largest actuator force [kN].
         """
         rows = [
             {
