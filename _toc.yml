@@ -46,4 +46,5 @@ parts:
     chapters:
       - file: book/audit
       - file: book/reproducibility
+      - file: book/bibliography
       - file: book/api
