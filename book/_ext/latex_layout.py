@@ -1,0 +1,124 @@
+"""Sphinx extension for the PDF: tables sized to the text width, no links into HTML-only pages.
+
+**Tables.** Every table of the PDF gets column widths sized to its content.
+
+Without widths Sphinx sets a table of more than 30 rows as a ``longtable`` of ``l`` columns,
+which never wrap: a wide audit table runs hundreds of points off the page. Sphinx sets a table
+with given widths (the ``colwidths-given`` class, as ``:widths:`` gives) as ``\\X{w}{total}``
+paragraph columns that wrap inside the text width, long or short. This extension gives every
+table that has no widths of its own such widths, for the LaTeX builder only (the HTML is
+untouched), from the text of its cells:
+
+* a column's *natural* width is its longest cell, in characters (capped at ``CAP_CHARS``);
+* its *minimum* is its longest word (a number, a unit, a short identifier), so a number is
+  never broken; a word longer than ``BREAKABLE_CHARS`` counts as its longest part between
+  underscores or slashes, where the preamble lets it break (without a hyphen);
+* when the natural widths fit ``LINE_CHARS`` they are used as they are; otherwise each column
+  gets its minimum and the rest of the line is shared in proportion to what each still lacks
+  (text columns wrap, numeric columns stay whole).
+
+The preamble (``book/_latex/cabletract-preamble.tex``) sets table text smaller and ragged-right.
+
+**Links into the HTML-only library reference.** ``book/api.md`` renders its autodoc content in
+the HTML only, but the chapters' cross-references to ``ctlib`` objects resolve to it while
+the book is read; in the PDF those targets are gone and LaTeX would report each link as an
+undefined reference. For the LaTeX builder such a link keeps its text (the object's name, in
+monospace) and drops the link. Links to the page itself (its title) are kept.
+"""
+
+from __future__ import annotations
+
+import re
+
+from docutils import nodes
+from sphinx.application import Sphinx
+
+#: characters of table text (\small, FreeSerif) that fit the A4 text width, column padding
+#: included (the text width is about 470 pt, an average character about 4.3 pt)
+LINE_CHARS = 108
+#: the space between two columns (2 x \tabcolsep = 8 pt), in characters
+PAD_CHARS = 2
+#: longest natural width a column asks for [characters]
+CAP_CHARS = 48
+#: narrowest column [characters]
+MIN_CHARS = 4
+#: words longer than this [characters] may break after an underscore or a slash
+BREAKABLE_CHARS = 16
+#: pages whose body is in the HTML edition only (their title and label stay in the PDF)
+HTML_ONLY_DOCS = ("book/api",)
+
+
+def _cell_texts(tgroup: nodes.Element, ncols: int) -> list[list[str]]:
+    columns: list[list[str]] = [[] for _ in range(ncols)]
+    for row in tgroup.findall(nodes.row):
+        col = 0
+        for entry in row.children:
+            if not isinstance(entry, nodes.entry):
+                continue
+            span = int(entry.get("morecols", 0)) + 1
+            if col < ncols and span == 1:
+                columns[col].append(entry.astext().strip())
+            col += span
+    return columns
+
+
+def _unbreakable(word: str) -> int:
+    """Width [characters] a word needs on one line (see the module text)."""
+    if len(word) <= BREAKABLE_CHARS:
+        return len(word)
+    return max(BREAKABLE_CHARS, *(len(part) + 1 for part in re.split(r"[_/]", word)))
+
+
+def column_widths(columns: list[list[str]]) -> list[int]:
+    """Column widths [characters] for the cell texts of each column (see the module text)."""
+    natural = [min(max([len(t) for t in texts] + [MIN_CHARS]), CAP_CHARS) for texts in columns]
+    minimum = [
+        min(max([_unbreakable(w) for t in texts for w in t.split()] + [MIN_CHARS]), nat)
+        for texts, nat in zip(columns, natural, strict=True)
+    ]
+    natural = [n + PAD_CHARS for n in natural]
+    minimum = [m + PAD_CHARS for m in minimum]
+    if sum(natural) <= LINE_CHARS:
+        return natural
+    spare = LINE_CHARS - sum(minimum)
+    lack = [n - m for n, m in zip(natural, minimum, strict=True)]
+    if spare <= 0 or sum(lack) == 0:
+        return minimum
+    return [m + round(spare * d / sum(lack)) for m, d in zip(minimum, lack, strict=True)]
+
+
+def _unlink_html_only_targets(doctree: nodes.document) -> int:
+    """Replace links to objects of the HTML-only pages by their text; return how many."""
+    dropped = 0
+    for ref in list(doctree.findall(nodes.reference)):
+        uri = ref.get("refuri", "")
+        for doc in HTML_ONLY_DOCS:
+            # the LaTeX builder writes a link into the single document as %docname#id
+            if uri.startswith(f"%{doc}#") and not uri.startswith(f"%{doc}#ch-"):
+                ref.replace_self(ref.children)
+                dropped += 1
+                break
+    return dropped
+
+
+def _latex_layout(app: Sphinx, doctree: nodes.document, docname: str) -> None:
+    if app.builder.format != "latex":
+        return
+    _unlink_html_only_targets(doctree)
+    for table in doctree.findall(nodes.table):
+        if "colwidths-given" in table["classes"]:
+            continue
+        for tgroup in table.findall(nodes.tgroup):
+            colspecs = [c for c in tgroup.children if isinstance(c, nodes.colspec)]
+            if not colspecs:
+                continue
+            widths = column_widths(_cell_texts(tgroup, len(colspecs)))
+            for colspec, width in zip(colspecs, widths, strict=True):
+                colspec["colwidth"] = max(width, 1)
+            table["classes"].append("colwidths-given")
+            break
+
+
+def setup(app: Sphinx) -> dict[str, object]:
+    app.connect("doctree-resolved", _latex_layout)
+    return {"parallel_read_safe": True, "parallel_write_safe": True}
