@@ -20,7 +20,7 @@ export CTLIB_CHECKOUT := $(CURDIR)
 export PYTHONPATH := $(CURDIR)$(if $(PYTHONPATH),:$(PYTHONPATH))
 
 .DEFAULT_GOAL := help
-.PHONY: help env book html pdf sys-deps test unit lint format nbval book-check studies atlas baseline nb bench clean page lock wheel-check doctor copycheck new-chapter scaffold-check dem
+.PHONY: help env book html pdf pdf-check sys-deps test unit lint format nbval book-check studies atlas baseline nb bench clean page lock wheel-check doctor copycheck new-chapter scaffold-check dem
 
 help: ## list the targets
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/' | awk -F'\t' '{printf "  make %-10s %s\n", $$1, $$2}'
@@ -49,12 +49,19 @@ endif
 pdf: env ## build the PDF report (needs the TeX set of 'make sys-deps'); reuses executed notebooks
 	$(JB) build . --builder pdflatex -W -n --keep-going
 	@echo "PDF report: _build/latex/cabletract.pdf"
+	@# the HTML's download menu links to the PDF next to it (book/_static/pdf_download.js)
+	@if [ -d _build/html ]; then cp _build/latex/cabletract.pdf _build/html/cabletract.pdf.tmp \
+	  && mv _build/html/cabletract.pdf.tmp _build/html/cabletract.pdf \
+	  && echo "PDF copied to _build/html/cabletract.pdf"; fi
 
-sys-deps: ## install the Debian TeX set for the PDF (as root; about 360 MB)
+pdf-check: pdf ## build the PDF, then fail on overfull boxes > 10 pt or undefined references in its log
+	$(BIN)/python scripts/check_latex_log.py _build/latex/cabletract.log
+
+sys-deps: ## install the Debian TeX set for the PDF, and pdftoppm to look at its pages (as root)
 	apt-get update -qq
 	DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
 	  texlive-latex-recommended texlive-latex-extra texlive-fonts-recommended \
-	  texlive-xetex latexmk fonts-freefont-otf make
+	  texlive-xetex latexmk fonts-freefont-otf make poppler-utils
 
 lint: env ## ruff check and ruff format --check
 	$(BIN)/ruff check .
