@@ -55,11 +55,14 @@ html:
   home_page_in_navbar: true
 
 sphinx:
+  # merge the dictionaries below into Jupyter Book's (html_theme_options) instead of replacing them
+  recursive_update: true
   extra_extensions:
     - sphinx.ext.autodoc
     - sphinx.ext.napoleon
   local_extensions:
     offline_mathjax: book/_ext
+    latex_layout: book/_ext  # PDF: tables sized to the text width; no links into HTML-only pages
   config:
     mathjax_path: mathjax/tex-chtml.js
     nb_custom_formats:
@@ -72,11 +75,28 @@ sphinx:
     nb_render_markdown_format: myst  # Markdown outputs (the PDF tables) may contain pipe tables
     bibtex_reference_style: author_year
     suppress_warnings: ["mystnb.unknown_mime_type"]
-    latex_additional_files: ["book/_latex/bbm.sty"]
+    latex_additional_files: ["book/_latex/bbm.sty", "book/_latex/cabletract-preamble.tex"]
+    # PDF: A4, chapters may start on any page (no blank pages), no index (the library
+    # reference, whose objects it would list, is in the HTML only); cabletract-preamble.tex:
+    # identifiers never hyphenated, table cells wrap ragged-right, floats fill their pages
+    latex_elements:
+      papersize: a4paper
+      pointsize: 10pt
+      extraclassoptions: openany,oneside
+      sphinxsetup: "hmargin={2.2cm,2.2cm}, vmargin={2.4cm,2.4cm}"
+      preamble: "\\input{cabletract-preamble.tex}"
+      printindex: ""
+    latex_table_style: ["booktabs", "colorrows"]
+    latex_domain_indices: false
     latex_use_xindy: false  # makeindex ships with TeX Live; xindy would be another package
     html_show_sourcelink: false
     html_static_path: ["book/_static"]
     html_css_files: ["cabletract.css"]
+    # the download menu of every page also offers the PDF edition, which `make pdf` copies
+    # next to the HTML (book/_static/pdf_download.js)
+    html_js_files: ["pdf_download.js"]
+    html_theme_options:
+      use_download_button: true
     autodoc_member_order: bysource
     # numpydoc type phrases ("float or array", "{'a', 'b'}") are not cross-reference targets
     # and third-party targets cannot resolve offline (no intersphinx)
@@ -85,6 +105,8 @@ sphinx:
       - ["py:obj", ".*"]
       - ["py:data", ".*"]
       - ["py:(func|meth|mod|attr|exc)", "(matplotlib|numpy|scipy|pandas|shapely|pvlib|SALib|pyproj|papermill|nbformat)\\..*"]
+      # Python's builtins have no target offline either
+      - ["py:(func|class|exc)", "(hash|len|int|float|str|bool|dict|list|tuple|set|range|open|print|ValueError|TypeError)"]
     autodoc_typehints: none
     napoleon_numpy_docstring: true
     napoleon_google_docstring: false
