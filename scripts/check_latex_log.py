@@ -8,7 +8,8 @@ Fails (exit 1) when the log holds
 
 * an ``Overfull \\hbox`` wider than the limit (10 pt by default): text or a table that runs
   into the margin or off the page (a 9 pt box is typographic noise and passes);
-* an undefined reference (``LaTeX Warning: Reference `x' on page 3 undefined``) or an
+* an undefined reference (``LaTeX Warning: Reference `x' on page 3 undefined``, or hyperref's
+  ``Hyper reference `x' ... undefined``) or an
   undefined citation (``Citation `x' ... undefined``), which print as ``??`` in the PDF.
 
 It prints the count of each, the widest over-wide boxes with the log line and the output page
@@ -30,7 +31,9 @@ DEFAULT_MAX_OVERFULL_PT = 10.0
 _OVERFULL = re.compile(
     r"Overfull \\hbox \((?P<pt>[0-9.]+)pt too wide\)(?P<where>[^\n]*)", re.MULTILINE
 )
-_REFERENCE = re.compile(r"LaTeX Warning: Reference `(?P<key>[^']*)' on page \S+ undefined")
+_REFERENCE = re.compile(
+    r"LaTeX Warning: (?:Hyper r|R)eference `(?P<key>[^']*)' on page \S+ undefined"
+)
 _CITATION = re.compile(r"Warning: Citation [`'\"](?P<key>[^'\"]*)['\"][^\n]*?undefined")
 _OUTPUT = re.compile(r"Output written on (?P<file>.+?) \((?P<pages>\d+) pages?")
 # TeX reports the page it is about to ship out as "[N" (possibly "[N{...}]"); the last one

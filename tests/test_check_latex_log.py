@@ -90,6 +90,15 @@ def test_undefined_reference_fails(tmp_path, capsys):
     assert "undefined reference" in out.err
 
 
+def test_undefined_hyper_reference_fails():
+    text = (
+        _HEAD
+        + "LaTeX Warning: Hyper reference `book/audit:ch-audit' on page 1 undefined on input line 9.\n"
+        + _TAIL
+    )
+    assert check.parse_log(text).undefined_references == ["book/audit:ch-audit"]
+
+
 def test_undefined_citation_fails(tmp_path, capsys):
     assert _run(tmp_path, UNDEFINED_CITE) == 1
     assert "undefined citations: 1" in capsys.readouterr().out
