@@ -12,8 +12,9 @@ Fails (exit 1) when the log holds
   ``Hyper reference `x' ... undefined``) or an
   undefined citation (``Citation `x' ... undefined``), which print as ``??`` in the PDF.
 
-It prints the count of each, the widest over-wide boxes with the log line and the output page
-they were reported on, and the page count from the log's ``Output written on ... (N pages``
+It prints the count of each, the widest over-wide boxes with the log line and the page they
+were reported on (the printed page number, which the PDF viewer's page index exceeds by the
+front matter), and the page count from the log's ``Output written on ... (N pages``
 line. Exit 2 when the log cannot be read or holds no output line (the build did not finish).
 ``make pdf-check`` runs ``make pdf`` and then this check.
 """
@@ -136,7 +137,7 @@ def main(argv: list[str] | None = None) -> int:
         f"{len(wide)} wider than {args.max_overfull_pt:g} pt"
     )
     for box in wide[: args.show]:
-        print(f"    {box.width_pt:9.2f} pt  page ~{box.page:<4d} {box.where[:90]}")
+        print(f"    {box.width_pt:9.2f} pt  printed page ~{box.page:<4d} {box.where[:80]}")
     print(f"  undefined references: {len(report.undefined_references)}")
     for key in sorted(set(report.undefined_references))[: args.show]:
         print(f"    {key}")
