@@ -75,16 +75,16 @@ sphinx:
     nb_render_markdown_format: myst  # Markdown outputs (the PDF tables) may contain pipe tables
     bibtex_reference_style: author_year
     suppress_warnings: ["mystnb.unknown_mime_type"]
-    latex_additional_files: ["book/_latex/bbm.sty", "book/_latex/cabletract-preamble.tex"]
+    latex_additional_files: ["book/_latex/bbm.sty", "book/_latex/cabletract-layout.sty"]
     # PDF: A4, chapters may start on any page (no blank pages), no index (the library
-    # reference, whose objects it would list, is in the HTML only); cabletract-preamble.tex:
+    # reference, whose objects it would list, is in the HTML only); cabletract-layout.sty:
     # identifiers never hyphenated, table cells wrap ragged-right, floats fill their pages
     latex_elements:
       papersize: a4paper
       pointsize: 10pt
       extraclassoptions: openany,oneside
       sphinxsetup: "hmargin={2.2cm,2.2cm}, vmargin={2.4cm,2.4cm}"
-      preamble: "\\input{cabletract-preamble.tex}"
+      preamble: "\\usepackage{cabletract-layout}"
       printindex: ""
     latex_table_style: ["booktabs", "colorrows"]
     latex_domain_indices: false

@@ -17,7 +17,7 @@ untouched), from the text of its cells:
   gets its minimum and the rest of the line is shared in proportion to what each still lacks
   (text columns wrap, numeric columns stay whole).
 
-The preamble (``book/_latex/cabletract-preamble.tex``) sets table text smaller and ragged-right.
+The preamble (``book/_latex/cabletract-layout.sty``) sets table text smaller and ragged-right.
 
 **Links into the HTML-only library reference.** ``book/api.md`` renders its autodoc content in
 the HTML only, but the chapters' cross-references to ``ctlib`` objects resolve to it while
