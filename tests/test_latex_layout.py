@@ -32,7 +32,8 @@ def test_wide_table_fits_the_line_and_keeps_numbers_whole():
 def test_long_identifier_counts_as_its_longest_part():
     assert layout._unbreakable("op_days_per_year") == 16
     assert layout._unbreakable("energy_wh_per_decare_at_the_reference") == layout.BREAKABLE_CHARS
-    assert layout._unbreakable("notebooks/16_soil_tool_dem_study_summary") >= layout.BREAKABLE_CHARS
+    # LaTeX does not break plain text at a slash: such a word stays whole
+    assert layout._unbreakable("Crating/transport/commissioning") == 31
 
 
 def test_more_minimum_than_line_gives_the_minimum():
@@ -61,3 +62,8 @@ def test_links_into_the_html_only_reference_keep_their_text_only():
     refs = [r["refuri"] for r in doc.findall(nodes.reference)]
     assert refs == ["%book/api#ch-api", "%notebooks/04_energy#module-x"]
     assert para.children[0].astext() == "ctlib.audit"  # the name stays, as a literal
+
+
+def test_header_words_count_wider():
+    assert layout._widened("independent check", 1.3) == "independentmmmm checkmm"
+    assert layout._widened("tolerance", 1.0) == "tolerance"

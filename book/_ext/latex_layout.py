@@ -12,7 +12,8 @@ untouched), from the text of its cells:
 * a column's *natural* width is its longest cell, in characters (capped at ``CAP_CHARS``);
 * its *minimum* is its longest word (a number, a unit, a short identifier), so a number is
   never broken; a word longer than ``BREAKABLE_CHARS`` counts as its longest part between
-  underscores or slashes, where the preamble lets it break (without a hyphen);
+  underscores, where the preamble lets it break (without a hyphen); header words count wider
+  (bold sans);
 * when the natural widths fit ``LINE_CHARS`` they are used as they are; otherwise each column
   gets its minimum and the rest of the line is shared in proportion to what each still lacks
   (text columns wrap, numeric columns stay whole).
@@ -28,7 +29,7 @@ monospace) and drops the link. Links to the page itself (its title) are kept.
 
 from __future__ import annotations
 
-import re
+import math
 
 from docutils import nodes
 from sphinx.application import Sphinx
@@ -42,31 +43,39 @@ PAD_CHARS = 2
 CAP_CHARS = 48
 #: narrowest column [characters]
 MIN_CHARS = 4
-#: words longer than this [characters] may break after an underscore or a slash
+#: words longer than this [characters] may break after an underscore
 BREAKABLE_CHARS = 16
+#: header cells are set in bold sans, wider than the body's serif by about this factor
+HEADER_WIDTH_FACTOR = 1.3
 #: pages whose body is in the HTML edition only (their title and label stay in the PDF)
 HTML_ONLY_DOCS = ("book/api",)
+
+
+def _widened(text: str, factor: float) -> str:
+    """The text with each word lengthened to the width it takes in a font ``factor`` wider."""
+    return " ".join(w + "m" * math.ceil(len(w) * (factor - 1)) for w in text.split())
 
 
 def _cell_texts(tgroup: nodes.Element, ncols: int) -> list[list[str]]:
     columns: list[list[str]] = [[] for _ in range(ncols)]
     for row in tgroup.findall(nodes.row):
+        factor = HEADER_WIDTH_FACTOR if isinstance(row.parent, nodes.thead) else 1.0
         col = 0
         for entry in row.children:
             if not isinstance(entry, nodes.entry):
                 continue
             span = int(entry.get("morecols", 0)) + 1
             if col < ncols and span == 1:
-                columns[col].append(entry.astext().strip())
+                columns[col].append(_widened(entry.astext().strip(), factor))
             col += span
     return columns
 
 
 def _unbreakable(word: str) -> int:
     """Width [characters] a word needs on one line (see the module text)."""
-    if len(word) <= BREAKABLE_CHARS:
+    if len(word) <= BREAKABLE_CHARS or "_" not in word:
         return len(word)
-    return max(BREAKABLE_CHARS, *(len(part) + 1 for part in re.split(r"[_/]", word)))
+    return max(BREAKABLE_CHARS, *(len(part) + 1 for part in word.split("_")))
 
 
 def column_widths(columns: list[list[str]]) -> list[int]:
