@@ -46,7 +46,7 @@ MIN_CHARS = 4
 #: words longer than this [characters] may break after an underscore
 BREAKABLE_CHARS = 16
 #: header cells are set in bold sans, wider than the body's serif by about this factor
-HEADER_WIDTH_FACTOR = 1.3
+HEADER_WIDTH_FACTOR = 1.15
 #: pages whose body is in the HTML edition only (their title and label stay in the PDF)
 HTML_ONLY_DOCS = ("book/api",)
 
