@@ -67,3 +67,16 @@ def test_links_into_the_html_only_reference_keep_their_text_only():
 def test_header_words_count_wider():
     assert layout._widened("independent check", 1.3) == "independentmmmm checkmm"
     assert layout._widened("tolerance", 1.0) == "tolerance"
+
+
+def test_a_table_wider_than_the_line_is_set_smaller():
+    from docutils import nodes
+
+    section = nodes.section()
+    table = nodes.table()
+    section += [nodes.paragraph(text="before"), table]
+    layout._set_smaller(table)
+    kinds = [type(n).__name__ for n in section.children]
+    assert kinds == ["paragraph", "raw", "table", "raw"]
+    assert "footnotesize" in section.children[1].astext()
+    assert section.children[3].astext().strip() == "\\endgroup"

@@ -114,7 +114,7 @@ def _latex_layout(app: Sphinx, doctree: nodes.document, docname: str) -> None:
     if app.builder.format != "latex":
         return
     _unlink_html_only_targets(doctree)
-    for table in doctree.findall(nodes.table):
+    for table in list(doctree.findall(nodes.table)):
         if "colwidths-given" in table["classes"]:
             continue
         for tgroup in table.findall(nodes.tgroup):
@@ -125,7 +125,23 @@ def _latex_layout(app: Sphinx, doctree: nodes.document, docname: str) -> None:
             for colspec, width in zip(colspecs, widths, strict=True):
                 colspec["colwidth"] = max(width, 1)
             table["classes"].append("colwidths-given")
+            if sum(widths) > LINE_CHARS:
+                _set_smaller(table)
             break
+
+
+def _set_smaller(table: nodes.table) -> None:
+    """Set a table whose words alone exceed the line one size smaller (\\footnotesize).
+
+    Such a table has more columns than the page holds; the chapter should split it or drop
+    columns, but until then its words still fit their columns.
+    """
+    parent = table.parent
+    at = parent.index(table)
+    parent.insert(at + 1, nodes.raw("", "\\endgroup\n", format="latex"))
+    parent.insert(
+        at, nodes.raw("", "\\begingroup\\let\\ctTableSize\\footnotesize\n", format="latex")
+    )
 
 
 def setup(app: Sphinx) -> dict[str, object]:
