@@ -80,3 +80,18 @@ def test_a_table_wider_than_the_line_is_set_smaller():
     assert kinds == ["paragraph", "raw", "table", "raw"]
     assert "footnotesize" in section.children[1].astext()
     assert section.children[3].astext().strip() == "\\endgroup"
+
+
+def test_only_free_standing_tables_become_longtables():
+    from docutils import nodes
+
+    free = nodes.table()
+    nodes.section("", free)
+    assert layout._may_be_longtable(free)
+    boxed = nodes.table()
+    nodes.note("", boxed)
+    assert not layout._may_be_longtable(boxed)
+    outer, inner = nodes.table(), nodes.table()
+    outer += nodes.tgroup("", nodes.tbody("", nodes.row("", nodes.entry("", inner))))
+    assert not layout._may_be_longtable(outer)
+    assert not layout._may_be_longtable(inner)

@@ -5,7 +5,9 @@
 Without widths Sphinx sets a table of more than 30 rows as a ``longtable`` of ``l`` columns,
 which never wrap: a wide audit table runs hundreds of points off the page. Sphinx sets a table
 with given widths (the ``colwidths-given`` class, as ``:widths:`` gives) as ``\\X{w}{total}``
-paragraph columns that wrap inside the text width, long or short. This extension gives every
+paragraph columns that wrap inside the text width, long or short. Every table that is not
+nested in another becomes a ``longtable``, which breaks across pages: with wrapped cells even
+a table of a few rows can be taller than a page. This extension gives every
 table that has no widths of its own such widths, for the LaTeX builder only (the HTML is
 untouched), from the text of its cells:
 
@@ -125,9 +127,29 @@ def _latex_layout(app: Sphinx, doctree: nodes.document, docname: str) -> None:
             for colspec, width in zip(colspecs, widths, strict=True):
                 colspec["colwidth"] = max(width, 1)
             table["classes"].append("colwidths-given")
+            # wrapped cells can make even a short table taller than a page, and only a
+            # longtable breaks across pages (a nested table cannot be one)
+            if _may_be_longtable(table):
+                table["classes"].append("longtable")
             if sum(widths) > LINE_CHARS:
                 _set_smaller(table)
             break
+
+
+#: a longtable cannot sit inside these (LaTeX boxes or another table)
+_NO_LONGTABLE_INSIDE = (nodes.table, nodes.Admonition, nodes.topic, nodes.sidebar, nodes.footnote)
+
+
+def _may_be_longtable(table: nodes.table) -> bool:
+    """True unless the table holds a table or sits in a table, admonition, topic or footnote."""
+    if any(True for _ in table.findall(nodes.table, include_self=False)):
+        return False
+    node = table.parent
+    while node is not None:
+        if isinstance(node, _NO_LONGTABLE_INSIDE):
+            return False
+        node = node.parent
+    return True
 
 
 def _set_smaller(table: nodes.table) -> None:
