@@ -95,3 +95,16 @@ def test_only_free_standing_tables_become_longtables():
     outer += nodes.tgroup("", nodes.tbody("", nodes.row("", nodes.entry("", inner))))
     assert not layout._may_be_longtable(outer)
     assert not layout._may_be_longtable(inner)
+
+
+def test_height_estimate_counts_wrapped_lines():
+    from docutils import nodes
+
+    def row(*texts):
+        return nodes.row("", *(nodes.entry("", nodes.paragraph(text=t)) for t in texts))
+
+    tgroup = nodes.tgroup("", nodes.tbody("", row("a", "x" * 40), row("b", "short")))
+    # widths are shares of the line: at half the line each cell takes one line
+    assert layout._lines(tgroup, [54, 54]) == 2
+    # a second column of 6 characters wraps 40 characters over 7 lines ("short" takes 1)
+    assert layout._lines(tgroup, [100, 6 + layout.PAD_CHARS]) == 7 + 1

@@ -5,9 +5,10 @@
 Without widths Sphinx sets a table of more than 30 rows as a ``longtable`` of ``l`` columns,
 which never wrap: a wide audit table runs hundreds of points off the page. Sphinx sets a table
 with given widths (the ``colwidths-given`` class, as ``:widths:`` gives) as ``\\X{w}{total}``
-paragraph columns that wrap inside the text width, long or short. Every table that is not
-nested in another becomes a ``longtable``, which breaks across pages: with wrapped cells even
-a table of a few rows can be taller than a page. This extension gives every
+paragraph columns that wrap inside the text width, long or short. A table whose wrapped cells
+are estimated taller than ``TALL_LINES`` becomes a ``longtable``, which breaks across pages
+(unless it is nested in another table or a box): with wrapped cells even a table of a few
+rows can be taller than a page, and a tabular cannot break. This extension gives every
 table that has no widths of its own such widths, for the LaTeX builder only (the HTML is
 untouched), from the text of its cells:
 
@@ -129,11 +130,31 @@ def _latex_layout(app: Sphinx, doctree: nodes.document, docname: str) -> None:
             table["classes"].append("colwidths-given")
             # wrapped cells can make even a short table taller than a page, and only a
             # longtable breaks across pages (a nested table cannot be one)
-            if _may_be_longtable(table):
+            if _may_be_longtable(table) and _lines(tgroup, widths) > TALL_LINES:
                 table["classes"].append("longtable")
             if sum(widths) > LINE_CHARS:
                 _set_smaller(table)
             break
+
+
+#: a table estimated taller than this [lines] becomes a longtable (a page holds about 60)
+TALL_LINES = 30
+
+
+def _lines(tgroup: nodes.Element, widths: list[int]) -> int:
+    """Estimated height of the table body [lines] when its cells wrap at ``widths``."""
+    scale = LINE_CHARS / max(sum(widths), 1)  # widths are proportions of the line
+    total = 0
+    for row in tgroup.findall(nodes.row):
+        cells = [e for e in row.children if isinstance(e, nodes.entry)]
+        total += max(
+            [
+                math.ceil(len(e.astext().strip()) / max((w - PAD_CHARS) * scale, 1))
+                for e, w in zip(cells, widths, strict=False)
+            ]
+            + [1]
+        )
+    return total
 
 
 #: a longtable cannot sit inside these (LaTeX boxes or another table)
