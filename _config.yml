@@ -55,11 +55,14 @@ html:
   home_page_in_navbar: true
 
 sphinx:
+  # merge the dictionaries below into Jupyter Book's (html_theme_options) instead of replacing them
+  recursive_update: true
   extra_extensions:
     - sphinx.ext.autodoc
     - sphinx.ext.napoleon
   local_extensions:
     offline_mathjax: book/_ext
+    latex_layout: book/_ext  # PDF: tables sized to the text width; no links into HTML-only pages
   config:
     mathjax_path: mathjax/tex-chtml.js
     nb_custom_formats:
@@ -74,11 +77,28 @@ sphinx:
     # "ref.python": several studies name their classes Config and Result; a bare name in a
     # signature is ambiguous to Sphinx, the qualified one in the page is not
     suppress_warnings: ["mystnb.unknown_mime_type", "ref.python"]
-    latex_additional_files: ["book/_latex/bbm.sty"]
+    latex_additional_files: ["book/_latex/bbm.sty", "book/_latex/cabletract-layout.sty"]
+    # PDF: A4, chapters may start on any page (no blank pages), no index (the library
+    # reference, whose objects it would list, is in the HTML only); cabletract-layout.sty:
+    # identifiers never hyphenated, table cells wrap ragged-right, floats fill their pages
+    latex_elements:
+      papersize: a4paper
+      pointsize: 10pt
+      extraclassoptions: openany,oneside
+      sphinxsetup: "hmargin={2.2cm,2.2cm}, vmargin={2.4cm,2.4cm}"
+      preamble: "\\usepackage{cabletract-layout}"
+      printindex: ""
+    latex_table_style: ["booktabs", "colorrows"]
+    latex_domain_indices: false
     latex_use_xindy: false  # makeindex ships with TeX Live; xindy would be another package
     html_show_sourcelink: false
     html_static_path: ["book/_static"]
     html_css_files: ["cabletract.css"]
+    # the download menu of every page also offers the PDF edition, which `make pdf` copies
+    # next to the HTML (book/_static/pdf_download.js)
+    html_js_files: ["pdf_download.js"]
+    html_theme_options:
+      use_download_button: true
     autodoc_member_order: bysource
     # numpydoc type phrases ("float or array", "{'a', 'b'}") are not cross-reference targets
     # and third-party targets cannot resolve offline (no intersphinx)
@@ -87,6 +107,8 @@ sphinx:
       - ["py:obj", ".*"]
       - ["py:data", ".*"]
       - ["py:(func|meth|mod|attr|exc)", "(matplotlib|numpy|scipy|pandas|shapely|pvlib|SALib|pyproj|papermill|nbformat)\\..*"]
+      # Python's builtins have no target offline either
+      - ["py:(func|class|exc)", "(hash|len|int|float|str|bool|dict|list|tuple|set|range|open|print|ValueError|TypeError)"]
     autodoc_typehints: none
     napoleon_numpy_docstring: true
     napoleon_google_docstring: false

@@ -49,5 +49,6 @@ parts:
     chapters:
       - file: book/audit
       - file: book/reproducibility
+      - file: book/bibliography
       - file: book/api
       - file: book/code_map
