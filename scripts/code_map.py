@@ -99,12 +99,19 @@ def page() -> str:
         "",
         "## Figures",
         "",
-        "| figure | page | function |",
-        "|---|---|---|",
+        "Figure label, the page that shows it, and the function that draws it.",
+        "",
     ]
-    lines += [f"| `{n}` | `{p}` | `{f}` |" for n, p, f in figure_rows()]
-    lines += ["", "## Equations", "", "| equation | function |", "|---|---|"]
-    lines += [f"| `{e}` | `{f}` |" for e, f in equation_rows()]
+    # lists, not tables: long identifiers wrap between items in the PDF, never inside a cell
+    lines += [f"- `{n}` ({p}): `{f}`" for n, p, f in figure_rows()]
+    lines += [
+        "",
+        "## Equations",
+        "",
+        "Paper equation label and the function that implements it.",
+        "",
+    ]
+    lines += [f"- `{e}`: `{f}`" for e, f in equation_rows()]
     return "\n".join(lines) + "\n"
 
 
