@@ -46,6 +46,7 @@ __all__ = [
     "ANGLES_DEG",
     "CLASS_COLORS",
     "CLASS_DESCRIPTIONS",
+    "CLASS_SHORT_NAMES",
     "EXAMPLE_FIELDS",
     "HEADLINE_KEYS",
     "OFF_REFERENCE_SPANS_M",
@@ -689,7 +690,9 @@ HEADLINE_KEYS: dict[str, str] = {
     "farm_per_round_operating_h": "round_op_h",
     "farm_per_round_setup_h": "round_setup_h",
 }
-_CLASS_SHORT = {
+#: Short name of each shape class in the summary keys and the ledger ids (``n_rect_fields``,
+#: ``lay_eta_rect_median``); the audit reads it from here.
+CLASS_SHORT_NAMES = {
     "rectangle": "rect",
     "L_shape": "L",
     "real_shape": "real",
@@ -836,7 +839,7 @@ def summary(params: ReferenceParams | None = None) -> dict[str, float | int]:
             * (stats.loc["irregular_convex", "median"] - stats.loc["irregular_concave", "median"])
         ),
     }
-    for cls, short in _CLASS_SHORT.items():
+    for cls, short in CLASS_SHORT_NAMES.items():
         out[f"median_{short}_eta_frac"] = float(stats.loc[cls, "median"])
         out[f"p10_{short}_eta_frac"] = float(stats.loc[cls, "p10"])
         out[f"p90_{short}_eta_frac"] = float(stats.loc[cls, "p90"])

@@ -19,18 +19,11 @@ from ctlib.audit import (
     part,
     reproduced,
 )
+from ctlib.layout import CLASS_SHORT_NAMES as _CLASS_SHORT
 from ctlib.layout import SCREENING_DEFAULT_ETA
 
 PREFIXES = ("lay_",)
 
-#: Paper's tab:eta-classes: class -> (median, P10, P90) and the ledger's short class names.
-_CLASS_SHORT = {
-    "rectangle": "rect",
-    "L_shape": "L",
-    "real_shape": "real",
-    "irregular_convex": "convex",
-    "irregular_concave": "concave",
-}
 #: tab:eta-class of the paper (read from the ledger): class -> (short, median, P10, P90).
 PAPER_ETA = {
     cls: (short, *(ledger_value(f"lay_eta_{short}_{s}") for s in ("median", "p10", "p90")))
