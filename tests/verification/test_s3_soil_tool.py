@@ -186,24 +186,23 @@ def test_bad_calls():
         study.wall_impact(speed_m_per_s=0.0)
 
 
-# Gravity: a Config field at the stored artefact's value (to move to 9.80665 on regeneration).
+# Gravity: the book's one constant, in the configuration and in the stored artefact.
 
 
-def test_gravity_is_the_artefacts_and_keeps_its_digest():
-    manifest = ARTEFACT / "manifest.json"
+def test_gravity_is_the_books_constant_and_the_artefacts():
+    from ctlib.constants import GRAVITY_M_S2
+
     cfg = s3.Config()
-    assert cfg.gravity_m_per_s2 == study.ARTEFACT_GRAVITY_M_S2 == 9.81
+    assert cfg.gravity_m_per_s2 == GRAVITY_M_S2
+    manifest = ARTEFACT / "manifest.json"
     if manifest.exists():
         meta = json.loads(manifest.read_text())
-        assert "gravity_m_per_s2" not in meta["config"]  # computed before the field existed
+        assert meta["config"]["gravity_m_per_s2"] == GRAVITY_M_S2
         assert meta["config_sha256_16"] == cfg.digest()
 
 
 def test_another_gravity_changes_the_digest_and_is_validated():
-    from ctlib.constants import GRAVITY_M_S2
-
-    standard = s3.Config(gravity_m_per_s2=GRAVITY_M_S2)
-    assert standard.digest() != s3.Config().digest()
+    assert s3.Config(gravity_m_per_s2=9.81).digest() != s3.Config().digest()
     with pytest.raises(ParameterError, match="gravity_m_per_s2"):
         s3.Config(gravity_m_per_s2=-1.0)
 

@@ -26,13 +26,13 @@ import pandas as pd
 from numpy.typing import NDArray
 
 from ctlib import validation
+from ctlib.constants import GRAVITY_M_S2
 from ctlib.errors import ParameterError
 from ctlib.rng import check_seed
 from ctlib.verification.s3_soil_tool import dem2d as dem
 from ctlib.verification.s3_soil_tool import engine, wedge
 
 __all__ = [
-    "ARTEFACT_GRAVITY_M_S2",
     "DEFAULT_SEED",
     "Bed",
     "Config",
@@ -47,10 +47,6 @@ __all__ = [
 ]
 
 DEFAULT_SEED = 20260413
-#: Gravity of the stored sweep ``data/dem3d/`` (computed with 9.81 m/s², not the book's
-#: :data:`ctlib.constants.GRAVITY_M_S2` = 9.80665): the default of
-#: :attr:`Config.gravity_m_per_s2` until the 45-minute artefact is regenerated. [m/s²]
-ARTEFACT_GRAVITY_M_S2 = 9.81
 
 
 @dataclass(frozen=True)
@@ -99,11 +95,9 @@ class Config:
     solid_fraction_target : float
         Solid fraction the rain is sized for [-] (spec 0.613).
     gravity_m_per_s2 : float
-        Gravity of the run [m/s²]. The default, :data:`ARTEFACT_GRAVITY_M_S2` = 9.81, is the
-        value the stored sweep ``data/dem3d/`` was computed with; the book's constant is
-        :data:`ctlib.constants.GRAVITY_M_S2` (9.80665), to which the default moves when the
-        artefact is regenerated. A configuration at the artefact's gravity hashes as before the
-        field existed (:meth:`digest`).
+        Gravity of the run [m/s²]; the default is the book's one constant,
+        :data:`ctlib.constants.GRAVITY_M_S2` (9.80665), with which the stored sweep
+        ``data/dem3d/`` was computed.
     """
 
     bin_length_m: float = 0.30
@@ -132,7 +126,7 @@ class Config:
     deposition_damping_per_s: float = 3.0
     overfill: float = 1.15
     solid_fraction_target: float = field(default=0.613)
-    gravity_m_per_s2: float = ARTEFACT_GRAVITY_M_S2
+    gravity_m_per_s2: float = GRAVITY_M_S2
 
     def __post_init__(self) -> None:
         """Validate the fields (ParameterError naming the field, the value and the range)."""
@@ -225,15 +219,8 @@ class Config:
         )
 
     def digest(self) -> str:
-        """SHA-256 of the configuration's values (first 16 hex digits).
-
-        ``gravity_m_per_s2`` enters the hash only when it differs from
-        :data:`ARTEFACT_GRAVITY_M_S2`, so the stored artefact (hashed before the field existed)
-        still matches ``Config()``.
-        """
+        """SHA-256 of the configuration's values (first 16 hex digits)."""
         values = dataclasses.asdict(self)
-        if values["gravity_m_per_s2"] == ARTEFACT_GRAVITY_M_S2:
-            del values["gravity_m_per_s2"]
         text = json.dumps(values, sort_keys=True)
         return hashlib.sha256(text.encode()).hexdigest()[:16]
 
