@@ -63,6 +63,7 @@ sphinx:
   local_extensions:
     offline_mathjax: book/_ext
     latex_layout: book/_ext  # PDF: tables sized to the text width; no links into HTML-only pages
+    offline_plotly: book/_ext  # HTML: plotly.js from the plotly wheel, on pages with explorable figures
   config:
     mathjax_path: mathjax/tex-chtml.js
     nb_custom_formats:
@@ -73,6 +74,12 @@ sphinx:
     nb_execution_show_tb: true
     nb_merge_streams: true
     nb_render_markdown_format: myst  # Markdown outputs (the PDF tables) may contain pipe tables
+    # explorable figures (ctlib.figures.interactive) carry both text/html and image/png: the
+    # HTML takes the explorable one, the PDF the image, never the HTML (myst-nb's defaults, stated)
+    nb_mime_priority_overrides:
+      - ["html", "text/html", 30]
+      - ["latex", "image/png", 20]
+      - ["latex", "text/html", null]
     bibtex_reference_style: author_year
     # "ref.python": several studies name their classes Config and Result; a bare name in a
     # signature is ambiguous to Sphinx, the qualified one in the page is not

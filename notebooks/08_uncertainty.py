@@ -34,6 +34,7 @@ sobol_problem = "A"  # "A": lumped drivetrain efficiency; "B": its six component
 from ctlib import params, plotting, uncertainty
 from ctlib.audit import uncertainty as audit_uq
 from ctlib.book import report
+from ctlib.figures import interactive
 from ctlib.figures import uncertainty as uq_figures
 
 plotting.apply_style()
@@ -123,8 +124,8 @@ fig = uq_figures.mc_envelope(st)
 # ({glue:text}`sobol_resamples` resamples). Four outputs are
 # analysed: off-grid throughput, energy per decare, simple payback and surplus power.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "First-order (S1) and total-order (ST) Sobol indices of the twelve inputs with the largest total-order index over the four outputs, with bootstrap 95 % confidence intervals. The dashed line marks ST = 0.25: on throughput no input goes far beyond it. Energy per decare depends on only a few inputs; the surplus power is dominated by interactions (ST far above S1).", "name": "fig-uq-sobol"}}
-fig = uq_figures.sobol_indices(st)
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "First-order (S1) and total-order (ST) Sobol indices of the twelve inputs with the largest total-order index over the four outputs, with bootstrap 95 % confidence intervals. The dashed line marks ST = 0.25: on throughput no input goes far beyond it. Energy per decare depends on only a few inputs; the surplus power is dominated by interactions (ST far above S1). In the HTML edition, hover over a bar to read the index and its confidence interval.", "name": "fig-uq-sobol"}}
+interactive.sobol_indices(st)
 
 # %% [markdown]
 # **Throughput.** The five largest contributors are {glue:text}`top5_names`; their

@@ -34,7 +34,7 @@ wind_kwh_per_yr = 0.0  # eq:harvest is PV only (D-33); 876 kWh adds a flat wind 
 from ctlib import envelope, params, plotting
 from ctlib.audit import envelope as audit_envelope
 from ctlib.book import report
-from ctlib.figures import envelope as envelope_figures
+from ctlib.figures import interactive
 
 plotting.apply_style()
 p = params.reference(**overrides)
@@ -75,8 +75,8 @@ report.glue_many(s | audit_envelope.paper_values())
 # {glue:text}`delta_eur:,.0f` EUR difference to a used diesel tractor is at risk; in the
 # additive frame the whole machine is.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "The operating envelope. (a) Annual energy balance, harvest minus demand (green: the year's harvest covers the year's work; red: grid energy needed); the black line is the break-even. The six climate sites are placed at 25 ha/yr at their published annual irradiation; the dotted line marks what one unit can cover in a year. (b) Discounted payback of the replacement purchase against a diesel tractor; the red dashed line is the 2-year threshold. Only the smallest farms take longer, and the payback barely depends on the climate.", "name": "fig-envelope-maps"}}
-fig = envelope_figures.maps(p, wind_kwh_per_yr=wind_kwh_per_yr, **choices)
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The operating envelope. (a) Annual energy balance, harvest minus demand (green: the year's harvest covers the year's work; red: grid energy needed); the black line is the break-even. The six climate sites are placed at 25 ha/yr at their published annual irradiation; the dotted line marks what one unit can cover in a year. (b) Discounted payback of the replacement purchase against a diesel tractor; the red dashed line is the 2-year threshold. Only the smallest farms take longer, and the payback barely depends on the climate. In the HTML edition, hover over a cell to read its area, irradiation, surplus, grid import, payback and NPV, or over a site for its surplus.", "name": "fig-envelope-maps"}}
+interactive.envelope_maps(p, wind_kwh_per_yr=wind_kwh_per_yr, **choices)
 
 # %% [markdown]
 # ## Two envelopes, not one
