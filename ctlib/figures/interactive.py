@@ -46,6 +46,7 @@ from ctlib.validation import check_integer
 
 __all__ = [
     "CONFIG",
+    "RESIZE_SCRIPT",
     "InteractiveFigure",
     "calendars",
     "envelope_maps",
@@ -56,6 +57,16 @@ __all__ = [
 #: Plotly options of every explorable figure: no Plotly logo in the tool bar; resize with
 #: the page.
 CONFIG: dict[str, Any] = {"displaylogo": False, "responsive": True}
+
+#: Run after the plot is drawn (``{plot_id}`` is its ``<div>``): redraw at the width of the
+#: column whenever it changes. The figure's script runs while the page is still being read,
+#: before the theme's side bars take their share of the width, and Plotly's own ``responsive``
+#: follows only the window.
+RESIZE_SCRIPT = (
+    "var gd = document.getElementById('{plot_id}');"
+    " if (window.ResizeObserver) {"
+    " new ResizeObserver(function () { Plotly.Plots.resize(gd); }).observe(gd.parentElement); }"
+)
 
 #: Full month names for the hover text of the calendars (the axis keeps one letter).
 MONTH_NAMES = (
@@ -121,6 +132,7 @@ class InteractiveFigure:
             include_mathjax=False,
             full_html=False,
             div_id=self.div_id,
+            post_script=RESIZE_SCRIPT,
             default_width="100%",
             default_height=f"{self.height_px}px",
         )
@@ -233,12 +245,13 @@ def envelope_maps(
         [np.round(env.grid_kwh / 1000, 2), np.round(env.npv_replacement_eur, 0)], axis=-1
     ).tolist()
     surplus_mwh = env.surplus_kwh / 1000
+    spacing = 0.2  # between the panels: room for the colour bar of (a)
     limit = float(np.abs(surplus_mwh).max())
     fig = make_subplots(
         1,
         2,
         shared_yaxes=True,
-        horizontal_spacing=0.16,
+        horizontal_spacing=spacing,
         subplot_titles=("(a) energy balance", "(b) payback, replacement frame"),
     )
     cell_hover = (
@@ -255,7 +268,11 @@ def envelope_maps(
             zmid=0.0,
             zmin=-limit,
             zmax=limit,
-            colorbar={"title": {"text": "Annual surplus [MWh/yr]", "side": "right"}, "x": 0.42},
+            colorbar={
+                "title": {"text": "Annual surplus [MWh/yr]", "side": "right"},
+                "x": (1 - spacing) / 2 + 0.01,  # just right of panel (a)
+                "thickness": 14,
+            },
             hovertemplate=cell_hover + "<extra></extra>",
             name="surplus",
         ),
@@ -318,7 +335,11 @@ def envelope_maps(
             z=_rounded(env.payback_yr, 3),
             customdata=cell_data,
             colorscale="Viridis",
-            colorbar={"title": {"text": "Discounted payback [yr]", "side": "right"}, "x": 1.0},
+            colorbar={
+                "title": {"text": "Discounted payback [yr]", "side": "right"},
+                "x": 1.01,
+                "thickness": 14,
+            },
             hovertemplate=(
                 "worked area %{x:,.1f} ha/yr<br>GHI %{y:,.0f} kWh/m²/yr<br>"
                 "payback %{z:.2f} yr<br>NPV %{customdata[1]:+,.0f} EUR<extra></extra>"
@@ -364,7 +385,7 @@ def envelope_maps(
         bgcolor="rgba(255, 255, 255, 0.85)",
         bordercolor="black",
         borderwidth=1,
-        font={"size": 11},
+        font={"size": 10},
     )
     fig.update_xaxes(type="log", title_text="Annual worked area [ha/yr]")
     fig.update_yaxes(title_text="Annual GHI [kWh/m²/yr]", row=1, col=1)
