@@ -33,11 +33,11 @@ pv_model = "paper"  # or "pvlib": the physical chain of the validation chapter (
 
 # %% tags=["hide-input"]
 import ctlib.figures.energy  # noqa: F401 (loads figures.energy)
-import ctlib.figures.interactive  # noqa: F401 (loads figures.interactive)
 from ctlib import figures, params, plotting
 from ctlib.audit import energy as audit_energy
 from ctlib.book import report
 from ctlib.energy import chapter
+from ctlib.figures import interactive
 
 plotting.apply_style()
 p = params.reference(**overrides)
@@ -143,7 +143,7 @@ report.format_table(
 # while Ludhiana's dry season keeps its tenth percentile at {glue:text}`p10_ludhiana_decares_per_day:.1f`.
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Decares a day the harvest of 15 m² of PV and the 600 W turbine alone could pay for, day by day (rows: months, columns: day of the month; blank cells do not exist). Summer bands stand out at the northern sites; São Paulo's year is flatter and peaks in its January summer; Ludhiana dips in the monsoon months. In the HTML edition, hover over a day to read its date and value.", "name": "fig-energy-calendar"}}
-figures.interactive.calendars(run)
+interactive.calendars(run)
 
 # %% tags=["hide-input"]
 audit_energy.percentiles_table(run)
@@ -177,7 +177,7 @@ fig = figures.energy.best_weeks(run)
 # and São Paulo reach zero, and only with at least {glue:text}`area_zero_m2:.0f` m² of PV.
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Annual grid hours over PV area and battery size at the six sites (colour on a log(1 + hours) scale shared by all panels). The white star is the reference hardware with its value computed directly; the circle marks the smallest value of the sweep. Beauce never falls below several hundred hours. In the HTML edition, hover over a cell to read its PV area, battery and grid hours.", "name": "fig-energy-grid-hours"}}
-figures.interactive.grid_hours_maps(run)
+interactive.grid_hours_maps(run)
 
 # %% tags=["hide-input"]
 report.format_table(
