@@ -36,6 +36,7 @@ from ctlib.params import ReferenceParams
 from ctlib.validation import (
     as_scalar,
     check_in_range,
+    check_integer,
     check_nonnegative,
     check_positive,
     guard_params,
@@ -52,6 +53,7 @@ __all__ = [
     "IDLE_KWH_PER_YR",
     "IDLE_POWER_W",
     "INVESTOR_THRESHOLD_YR",
+    "MAX_AXIS_POINTS",
     "OFF_REFERENCE_DESIGNS",
     "OFF_SEASON_IDLE_KWH_PER_YR",
     "REFERENCE_CHOICES",
@@ -98,14 +100,20 @@ REFERENCE_CHOICES = {"alpha": ALPHA, "idle_kwh_per_yr": IDLE_KWH_PER_YR, "wind_k
 INVESTOR_THRESHOLD_YR = 2.0
 #: Annual area at which the six sites are placed in fig:f21. [ha/yr]
 SITE_AREA_HA_PER_YR = 25.0
+#: Most points an axis of the sweep may have (the grid holds n_ghi × n_area cells).
+MAX_AXIS_POINTS = 10_000
 
 
 def ghi_axis(
     n: int = GRID_SIZE, lower: float = GHI_RANGE_KWH_M2[0], upper: float = GHI_RANGE_KWH_M2[1]
 ) -> Array:
-    """Linearly spaced annual GHI values of the sweep [kWh/m²/yr]."""
-    _check_axis("ghi", n, lower, upper)
-    return np.linspace(lower, upper, n)
+    """Linearly spaced annual GHI values of the sweep [kWh/m²/yr].
+
+    ``n`` points (an integer, 2 to :data:`MAX_AXIS_POINTS`) from ``lower`` to ``upper``, one
+    number each with ``0 < lower < upper``.
+    """
+    count, lo, hi = _check_axis("ghi", n, lower, upper, "kWh/m2/yr")
+    return np.linspace(lo, hi, count)
 
 
 def area_axis(
@@ -113,18 +121,47 @@ def area_axis(
     lower: float = AREA_RANGE_HA_PER_YR[0],
     upper: float = AREA_RANGE_HA_PER_YR[1],
 ) -> Array:
-    """Logarithmically spaced annual worked areas of the sweep [ha/yr]."""
-    _check_axis("area", n, lower, upper)
-    return np.logspace(np.log10(lower), np.log10(upper), n)
+    """Logarithmically spaced annual worked areas of the sweep [ha/yr].
+
+    ``n`` points (an integer, 2 to :data:`MAX_AXIS_POINTS`) from ``lower`` to ``upper``, one
+    number each with ``0 < lower < upper``.
+    """
+    count, lo, hi = _check_axis("area", n, lower, upper, "ha/yr")
+    return np.logspace(np.log10(lo), np.log10(hi), count)
 
 
-def _check_axis(name: str, n: Any, lower: float, upper: float) -> None:
-    if isinstance(n, bool) or not isinstance(n, int | np.integer) or n < 2:
-        raise ParameterError(f"{name} axis: n must be an integer >= 2, got {n!r}")
-    check_positive(f"{name} lower bound", lower)
-    check_positive(f"{name} upper bound", upper)  # finite: an inf bound gave NaN cells
-    if not upper > lower:
-        raise ParameterError(f"{name} axis: upper bound {upper:g} must exceed lower {lower:g}")
+def _check_axis(axis: str, n: Any, lower: Any, upper: Any, unit: str) -> tuple[int, float, float]:
+    """An axis' point count in [2, :data:`MAX_AXIS_POINTS`] and its bounds ``0 < lower < upper``.
+
+    The bounds are one finite number each (an infinite bound gave NaN cells); the messages
+    name the argument (``n``, ``lower``, ``upper``).
+    """
+    count = check_integer("n", n, 2, MAX_AXIS_POINTS)
+    lo = _scalar("lower", lower, 0.0, lower_inclusive=False, unit=unit)
+    hi = _scalar("upper", upper, 0.0, lower_inclusive=False, unit=unit)
+    if not hi > lo:
+        raise ParameterError(
+            f"upper: the {axis} axis' upper bound {hi:g} must exceed its lower bound {lo:g}"
+        )
+    return count, lo, hi
+
+
+def _scalar(
+    name: str,
+    value: Any,
+    lower: float,
+    upper: float | None = None,
+    *,
+    lower_inclusive: bool = True,
+    unit: str = "",
+) -> float:
+    """``value`` as one finite float in ``[lower, upper]`` (``(lower, ...`` if not inclusive).
+
+    A :class:`ParameterError` naming ``name`` for a value out of range (with the range), or for
+    an array (empty included) where one number is expected.
+    """
+    checked = check_in_range(name, value, lower, upper, lower_inclusive=lower_inclusive, unit=unit)
+    return as_scalar(name, checked)
 
 
 def annual_harvest_kwh(
@@ -277,16 +314,19 @@ def sweep(
     ghi_kwh_m2, area_ha_per_yr : array_like, optional
         The axes (default: 60 linear GHI values 800–2300, 60 log areas 1–1000).
     alpha : float
-        Harvest coefficient of eq:harvest (default 0.169).
+        Harvest coefficient of eq:harvest, one number in (0, 1] (default 0.169).
     idle_kwh_per_yr : float
-        Idle load over the year (default 50 W × 8760 h = 438 kWh; 234 kWh is the
-        off-season-only alternative of D-33). [kWh/yr]
+        Idle load over the year, one number ≥ 0 (default 50 W × 8760 h = 438 kWh; 234 kWh is
+        the off-season-only alternative of D-33). [kWh/yr]
     wind_kwh_per_yr : float
-        Annual wind harvest added to every cell (default 0: eq:harvest is PV only; 876 kWh
-        is D-33's alternative). [kWh/yr]
+        Annual wind harvest added to every cell, one number ≥ 0 (default 0: eq:harvest is PV
+        only; 876 kWh is D-33's alternative). [kWh/yr]
     throughput_mode : {"energy", "min"}
         Passed to the screening call (energy per decare does not depend on it).
     """
+    a = _scalar("alpha", alpha, 0.0, 1.0, lower_inclusive=False)
+    idle = _scalar("idle_kwh_per_yr", idle_kwh_per_yr, 0.0, unit="kWh/yr")
+    wind = _scalar("wind_kwh_per_yr", wind_kwh_per_yr, 0.0, unit="kWh/yr")
     p = params.reference() if p is None else p
     e_ha = energy_kwh_per_ha(p, throughput_mode)
     ghi = ghi_axis() if ghi_kwh_m2 is None else check_positive("ghi_kwh_m2", ghi_kwh_m2)
@@ -295,13 +335,13 @@ def sweep(
         if area_ha_per_yr is None
         else check_positive("area_ha_per_yr", area_ha_per_yr, unit="ha/yr")
     )
-    if ghi.ndim != 1 or area.ndim != 1:
-        raise ParameterError("ghi_kwh_m2 and area_ha_per_yr must be 1-d axes")
-    wind = as_scalar(
-        "wind_kwh_per_yr", check_nonnegative("wind_kwh_per_yr", wind_kwh_per_yr, unit="kWh/yr")
-    )
-    harvest = annual_harvest_kwh(ghi[:, None], p.pv_area_m2, alpha) + wind
-    demand = annual_demand_kwh(area[None, :], e_ha, idle_kwh_per_yr)
+    for name, axis in (("ghi_kwh_m2", ghi), ("area_ha_per_yr", area)):
+        if axis.ndim != 1 or axis.size == 0:
+            raise ParameterError(
+                f"{name}: expected a 1-d axis of at least one value, got shape {axis.shape}"
+            )
+    harvest = annual_harvest_kwh(ghi[:, None], p.pv_area_m2, a) + wind
+    demand = annual_demand_kwh(area[None, :], e_ha, idle)
     surplus = harvest - demand
     grid = np.maximum(demand - harvest, 0.0)
     # The economics broadcast over the farm-size axis and the grid import of every cell.
@@ -313,9 +353,9 @@ def sweep(
     return EnvelopeResult(
         ghi_kwh_m2=ghi,
         area_ha_per_yr=area,
-        alpha=float(alpha),
+        alpha=a,
         energy_kwh_per_ha=e_ha,
-        idle_kwh_per_yr=float(idle_kwh_per_yr),
+        idle_kwh_per_yr=idle,
         harvest_kwh=harvest,
         demand_kwh=demand,
         surplus_kwh=surplus,
@@ -336,6 +376,17 @@ def site_points(
 ) -> pd.DataFrame:
     """The bundled climate sites placed in the envelope at their published annual GHI.
 
+    Parameters
+    ----------
+    p : ReferenceParams, optional
+        Scalar design (default: the reference); its PV area sets the harvest.
+    area_ha_per_yr : float
+        Annual worked area of every site, one number ≥ 0. [ha/yr]
+    alpha : float
+        Harvest coefficient of eq:harvest, one number in (0, 1]. [-]
+    idle_kwh_per_yr : float
+        Idle load over the year, one number ≥ 0. [kWh/yr]
+
     Returns
     -------
     DataFrame
@@ -344,17 +395,20 @@ def site_points(
     """
     from ctlib.energy import site_table
 
+    area = _scalar("area_ha_per_yr", area_ha_per_yr, 0.0, unit="ha/yr")
+    a = _scalar("alpha", alpha, 0.0, 1.0, lower_inclusive=False)
+    idle = _scalar("idle_kwh_per_yr", idle_kwh_per_yr, 0.0, unit="kWh/yr")
     p = params.reference() if p is None else p
     sites = site_table().set_index("site_id")
     ghi = sites["published_ghi_kwh_m2"].to_numpy(float)
-    harvest = annual_harvest_kwh(ghi, p.pv_area_m2, alpha)
-    demand = annual_demand_kwh(area_ha_per_yr, energy_kwh_per_ha(p), idle_kwh_per_yr)
+    harvest = annual_harvest_kwh(ghi, p.pv_area_m2, a)
+    demand = annual_demand_kwh(area, energy_kwh_per_ha(p), idle)
     surplus = harvest - demand
     return pd.DataFrame(
         {
             "name": sites["name"],
             "ghi_kwh_m2": ghi,
-            "area_ha_per_yr": float(area_ha_per_yr),
+            "area_ha_per_yr": area,
             "harvest_kwh": harvest,
             "demand_kwh": float(demand),
             "surplus_kwh": surplus,
@@ -384,9 +438,9 @@ def energy_positive_ghi_kwh_m2(
     float
         Break-even annual GHI [kWh/m²/yr].
     """
+    area = _scalar("area_ha_per_yr", area_ha_per_yr, 0.0, lower_inclusive=False, unit="ha/yr")
     p = params.reference() if p is None else p
-    check_positive("area_ha_per_yr", area_ha_per_yr, unit="ha/yr")
-    demand = float(annual_demand_kwh(area_ha_per_yr, energy_kwh_per_ha(p)))
+    demand = float(annual_demand_kwh(area, energy_kwh_per_ha(p)))
     return demand / (ALPHA * float(p.pv_area_m2))
 
 
@@ -455,6 +509,7 @@ def summary(
     )
     area = np.broadcast_to(env.area_ha_per_yr, env.shape)
     slow = env.payback_yr > INVESTOR_THRESHOLD_YR
+    paying = env.npv_additive_eur > 0
     lowest, highest = sites["surplus_kwh"].idxmin(), sites["surplus_kwh"].idxmax()
     return {
         "n_cells": s["cells"],
@@ -482,7 +537,8 @@ def summary(
         "payback_min_yr": s["payback_min_yr"],
         "payback_2yr_pct": s["payback_within_threshold_pct"],
         "slow_area_max_ha_per_yr": float(area[slow].max()) if slow.any() else 0,
-        "add_area_min_ha_per_yr": float(area[env.npv_additive_eur > 0].min()),
+        # inf: no farm of the grid has a positive additive NPV (e.g. a huge idle load)
+        "add_area_min_ha_per_yr": float(area[paying].min()) if paying.any() else float("inf"),
         "worst_npv_eur": s["worst_npv_replacement_eur"],
         "best_npv_eur": s["best_npv_replacement_eur"],
         "capacity_ha_per_yr": single_unit_capacity_ha_per_yr(p),

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pandas as pd
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -148,12 +149,12 @@ def test_cell_sign_property(ghi, area, alpha, idle):
         (lambda: envelope.sweep(area_ha_per_yr=[0.0]), "area_ha_per_yr: value 0"),
         (lambda: envelope.sweep(idle_kwh_per_yr=-1.0), "idle_kwh_per_yr"),
         (lambda: envelope.sweep(wind_kwh_per_yr=-1.0), "wind_kwh_per_yr"),
-        (lambda: envelope.sweep(ghi_kwh_m2=[[1000.0]]), "1-d axes"),
+        (lambda: envelope.sweep(ghi_kwh_m2=[[1000.0]]), "ghi_kwh_m2: expected a 1-d axis"),
         (
             lambda: envelope.sweep(params.reference(draft_n=np.array([1800.0, 2000.0]))),
             "one design",
         ),
-        (lambda: envelope.ghi_axis(n=1), "n must be an integer >= 2"),
+        (lambda: envelope.ghi_axis(n=1), r"^n: value 1 is outside the allowed range \[2, 10000\]"),
         (lambda: envelope.area_axis(lower=10, upper=5), "must exceed"),
     ],
 )
@@ -218,3 +219,112 @@ def test_off_reference_and_headline():
     q = params.reference(**inputs.iloc[1].to_dict())
     assert outputs.iloc[1]["capacity_ha_per_yr"] == envelope.single_unit_capacity_ha_per_yr(q)
     assert set(envelope.HEADLINE.values()) <= set(envelope.summary())
+
+
+# --- boundary checks: one number where one number is meant (issue 13) ----------------------
+
+NOT_ONE_NUMBER = {
+    "empty": np.array([]),
+    "mis_shaped": np.ones((2, 3, 4)),
+    "two_values": [1.0, 2.0],
+    "none": None,
+    "text": "abc",
+    "nan": float("nan"),
+    "inf": float("inf"),
+}
+
+
+@pytest.mark.parametrize("label", NOT_ONE_NUMBER)
+@pytest.mark.parametrize("arg", ["lower", "upper"])
+@pytest.mark.parametrize("axis", [envelope.ghi_axis, envelope.area_axis])
+def test_axis_bounds_must_be_one_number(axis, arg, label):
+    with pytest.raises(ParameterError, match=rf"^{arg}: "):
+        axis(**{arg: NOT_ONE_NUMBER[label]})
+
+
+@pytest.mark.parametrize(
+    ("axis", "unit"), [(envelope.ghi_axis, "kWh/m2/yr"), (envelope.area_axis, "ha/yr")]
+)
+@pytest.mark.parametrize("arg", ["lower", "upper"])
+def test_axis_bound_out_of_range_names_value_and_range(axis, unit, arg):
+    with pytest.raises(ParameterError, match=rf"^{arg}: value -5 {unit} .*\(0, inf\] {unit}"):
+        axis(**{arg: -5.0})
+
+
+@pytest.mark.parametrize("n", [1, 2.0, True, None, "60", np.ones(3), 10**7])
+@pytest.mark.parametrize("axis", [envelope.ghi_axis, envelope.area_axis])
+def test_axis_count_is_a_bounded_integer(axis, n):
+    with pytest.raises(ParameterError, match=r"^n: .*\[2, 10000\]"):
+        axis(n=n)
+
+
+def test_axis_order_names_upper():
+    with pytest.raises(ParameterError, match=r"^upper: the ghi axis' upper bound 800"):
+        envelope.ghi_axis(lower=900.0, upper=800.0)
+
+
+def test_axes_unchanged_for_numpy_scalars():
+    np.testing.assert_array_equal(envelope.ghi_axis(), np.linspace(800.0, 2300.0, 60))
+    np.testing.assert_array_equal(envelope.area_axis(), np.logspace(0.0, 3.0, 60))
+    np.testing.assert_array_equal(
+        envelope.area_axis(np.int64(60), np.float64(1.0), np.array(1000)), envelope.area_axis()
+    )
+
+
+@pytest.mark.parametrize("label", NOT_ONE_NUMBER)
+@pytest.mark.parametrize("arg", ["area_ha_per_yr", "alpha", "idle_kwh_per_yr"])
+def test_site_points_settings_must_be_one_number(arg, label):
+    with pytest.raises(ParameterError, match=rf"^{arg}: "):
+        envelope.site_points(**{arg: NOT_ONE_NUMBER[label]})
+
+
+@pytest.mark.parametrize(
+    ("arg", "value", "allowed"),
+    [
+        ("area_ha_per_yr", -1.0, r"\[0, inf\] ha/yr"),
+        ("alpha", 0.0, r"\(0, 1\]"),
+        ("alpha", 1.5, r"\(0, 1\]"),
+        ("idle_kwh_per_yr", -2.0, r"\[0, inf\] kWh/yr"),
+    ],
+)
+def test_site_points_out_of_range_names_value_and_range(arg, value, allowed):
+    with pytest.raises(ParameterError, match=rf"^{arg}: value {value:g}.*{allowed}"):
+        envelope.site_points(**{arg: value})
+
+
+def test_site_points_unchanged_for_numpy_scalars():
+    ref = envelope.site_points()
+    got = envelope.site_points(
+        area_ha_per_yr=np.array(25), alpha=np.float64(envelope.ALPHA), idle_kwh_per_yr=[438.0]
+    )
+    pd.testing.assert_frame_equal(got, ref, check_exact=True)
+
+
+@pytest.mark.parametrize(
+    "value", [np.array([]), np.full((2, 3, 4), 0.5), [0.1, 0.2]], ids=["empty", "3-d", "two"]
+)
+@pytest.mark.parametrize(
+    ("call", "arg"),
+    [
+        (lambda v: envelope.sweep(alpha=v), "alpha"),
+        (lambda v: envelope.sweep(idle_kwh_per_yr=v), "idle_kwh_per_yr"),
+        (lambda v: envelope.summary(alpha=v), "alpha"),
+        (lambda v: envelope.site_balance_table(idle_kwh_per_yr=v), "idle_kwh_per_yr"),
+        (lambda v: envelope.energy_positive_ghi_kwh_m2(v), "area_ha_per_yr"),
+    ],
+)
+def test_callers_of_the_cell_model_refuse_arrays(call, arg, value):
+    with pytest.raises(ParameterError, match=rf"^{arg}: expected a single number"):
+        call(value)
+
+
+def test_sweep_refuses_an_empty_axis():
+    with pytest.raises(ParameterError, match=r"^area_ha_per_yr: expected a 1-d axis"):
+        envelope.sweep(area_ha_per_yr=np.array([]))
+
+
+def test_summary_without_a_paying_farm_says_inf():
+    """A huge idle load: no farm of the grid has a positive additive NPV; inf, not a crash."""
+    s = envelope.summary(idle_kwh_per_yr=1e9)
+    assert s["add_area_min_ha_per_yr"] == np.inf
+    assert s["energy_pos_pct"] == 0.0

@@ -10,6 +10,7 @@ broadcasts against them, so a whole PV-area × battery sweep is one pass over th
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -17,11 +18,12 @@ from numpy.typing import ArrayLike, NDArray
 
 from ctlib.errors import ParameterError
 from ctlib.validation import (
+    as_scalar,
     broadcast_shapes_named,
     check_finite,
     check_in_range,
+    check_integer,
     check_nonnegative,
-    check_unit_interval,
 )
 
 __all__ = [
@@ -33,6 +35,30 @@ __all__ = [
 
 #: An hour counts as a grid hour if its import exceeds this [Wh] (decision D-51).
 GRID_HOUR_THRESHOLD_WH = 1e-9
+
+
+def _scalar(
+    name: str,
+    value: object,
+    lower: float,
+    upper: float | None = None,
+    *,
+    lower_inclusive: bool = True,
+    unit: str = "",
+) -> float:
+    """One number in ``[lower, upper]`` (``(lower, ...`` if not ``lower_inclusive``) as a float.
+
+    The dispatch runs once per site-year in the sweeps, so a plain Python float inside the
+    interval returns at once; anything else takes the full checks of :mod:`ctlib.validation`,
+    which raise a :class:`ParameterError` naming ``name``, the value and the allowed range (or
+    the shape, for an array or an empty array where one number is expected).
+    """
+    if type(value) is float and math.isfinite(value):
+        above = value >= lower if lower_inclusive else value > lower
+        if above and (upper is None or value <= upper):
+            return value
+    checked = check_in_range(name, value, lower, upper, lower_inclusive=lower_inclusive, unit=unit)
+    return as_scalar(name, checked)
 
 
 def duty_load_w(
@@ -54,6 +80,10 @@ def duty_load_w(
     ----------
     hour : array_like of int
         Clock hour 0…23 of each row.
+    active_w, idle_w : float
+        Operating and idle draw, one number each [W], ≥ 0.
+    start_hour, end_hour : int
+        Operating window in clock hours, integers with ``0 ≤ start_hour ≤ end_hour ≤ 24``.
     day_of_year : array_like of int, optional
         Day 1…365 of each row; needed only with ``active_days``.
     active_days : array_like of bool, optional
@@ -61,13 +91,15 @@ def duty_load_w(
         pass a seasonal mask for the "operating season" alternative).
     """
     h = check_in_range("hour", hour, 0, 23)
-    check_nonnegative("active_w", active_w, "W")
-    check_nonnegative("idle_w", idle_w, "W")
-    if not 0 <= start_hour <= end_hour <= 24:
+    active = _scalar("active_w", active_w, 0.0, unit="W")
+    idle = _scalar("idle_w", idle_w, 0.0, unit="W")
+    start = check_integer("start_hour", start_hour, 0, 24)
+    end = check_integer("end_hour", end_hour, 0, 24)
+    if not start <= end:
         raise ParameterError(
-            f"start_hour, end_hour: got {start_hour}, {end_hour}; need 0 <= start <= end <= 24"
+            f"start_hour, end_hour: got {start}, {end}; need 0 <= start_hour <= end_hour <= 24"
         )
-    working = (h >= start_hour) & (h < end_hour)
+    working = (h >= start) & (h < end)
     if active_days is not None:
         days = np.asarray(active_days, dtype=bool)
         if days.shape != (365,):
@@ -76,7 +108,7 @@ def duty_load_w(
             raise ParameterError("day_of_year: required when active_days is given")
         n = check_in_range("day_of_year", day_of_year, 1, 365).astype(int)
         working &= days[n - 1]
-    return np.where(working, float(active_w), float(idle_w))
+    return np.where(working, active, idle)
 
 
 @dataclass(frozen=True)
@@ -138,11 +170,12 @@ def dispatch(
     capacity_wh : array_like
         Battery capacity [Wh]; broadcasts against ``net_w.shape[1:]``.
     soc_start_frac, soc_min_frac, soc_max_frac : float
-        Initial state of charge and the allowed band, as fractions of capacity [-].
+        Initial state of charge and the allowed band, as fractions of capacity [-], one number
+        each with ``0 ≤ soc_min_frac ≤ soc_start_frac ≤ soc_max_frac ≤ 1``.
     eta_charge, eta_discharge : float
-        Charge and discharge efficiencies [-].
+        Charge and discharge efficiencies [-], one number each in (0, 1].
     max_charge_w, max_discharge_w : float
-        Power limits at the bus [W].
+        Power limits at the bus [W], one number each, ≥ 0.
     record : bool
         Keep the hourly series (memory ``hours × cells`` per series).
 
@@ -154,22 +187,19 @@ def dispatch(
     if net.ndim < 1 or net.shape[0] < 1:
         raise ParameterError(f"net_w: expected hours on the first axis, got shape {net.shape}")
     cap = check_nonnegative("capacity_wh", capacity_wh, "Wh")
-    check_unit_interval("eta_charge", eta_charge)
-    check_unit_interval("eta_discharge", eta_discharge)
-    check_nonnegative("max_charge_w", max_charge_w, "W")
-    check_nonnegative("max_discharge_w", max_discharge_w, "W")
-    check_in_range("soc_min_frac", soc_min_frac, 0.0, 1.0)
-    check_in_range("soc_max_frac", soc_max_frac, soc_min_frac, 1.0)
-    check_in_range("soc_start_frac", soc_start_frac, soc_min_frac, soc_max_frac)
-    cells = broadcast_shapes_named({"net_w[hour]": net[0], "capacity_wh": cap})
+    # the battery's settings are one number each (both kernels take them as floats)
     limits = (
-        float(eta_charge),
-        float(eta_discharge),
-        float(max_charge_w),
-        float(max_discharge_w),
+        _scalar("eta_charge", eta_charge, 0.0, 1.0, lower_inclusive=False),
+        _scalar("eta_discharge", eta_discharge, 0.0, 1.0, lower_inclusive=False),
+        _scalar("max_charge_w", max_charge_w, 0.0, unit="W"),
+        _scalar("max_discharge_w", max_discharge_w, 0.0, unit="W"),
     )
+    soc_min = _scalar("soc_min_frac", soc_min_frac, 0.0, 1.0)
+    soc_max = _scalar("soc_max_frac", soc_max_frac, soc_min, 1.0)
+    soc_start = _scalar("soc_start_frac", soc_start_frac, soc_min, soc_max)
+    cells = broadcast_shapes_named({"net_w[hour]": net[0], "capacity_wh": cap})
     kernel = _dispatch_compiled() or _dispatch_loop_numpy
-    return kernel(net, cap, cells, soc_start_frac, soc_min_frac, soc_max_frac, limits, record)
+    return kernel(net, cap, cells, soc_start, soc_min, soc_max, limits, record)
 
 
 def _pack(grid_hours, grid_total, curtail_total, low, high, series) -> DispatchResult:

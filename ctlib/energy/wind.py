@@ -5,7 +5,11 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ctlib.validation import check_in_range, check_nonnegative, check_positive
+from ctlib.errors import ParameterError
+from ctlib.validation import as_scalar, check_in_range, check_nonnegative
+
+#: Betz limit, the largest power coefficient a rotor can reach [-].
+_BETZ = 16 / 27
 
 __all__ = [
     "AIR_DENSITY_KG_M3",
@@ -44,16 +48,34 @@ def wind_power_w(
     Parameters
     ----------
     wind_m_s : array_like
-        Wind speed [m/s].
+        Wind speed [m/s], ≥ 0.
+    rated_power_w : float
+        Nameplate power [W], ≥ 0.
+    swept_area_m2 : float
+        Rotor swept area [m²], > 0.
+    power_coeff : float
+        Power coefficient C_p [-], in [0, 16/27] (Betz limit).
+    cut_in_m_s, cut_out_m_s : float
+        Operating window [m/s], ``0 ≤ cut_in_m_s ≤ cut_out_m_s``, cut-out > 0.
+    air_density_kg_m3 : float
+        Air density ρ [kg/m³], > 0.
+
+    The turbine's parameters are one number each (one turbine); ``wind_m_s`` may be an array.
     """
     v = check_nonnegative("wind_m_s", wind_m_s, "m/s")
-    check_nonnegative("rated_power_w", rated_power_w, "W")
-    check_positive("air_density_kg_m3", air_density_kg_m3, "kg/m3")
-    check_positive("swept_area_m2", swept_area_m2, "m2")
-    check_in_range("power_coeff", power_coeff, 0.0, 16 / 27)  # Betz limit
-    check_in_range("cut_in_m_s", cut_in_m_s, 0.0, cut_out_m_s)
-    p = np.minimum(0.5 * air_density_kg_m3 * swept_area_m2 * v**3 * power_coeff, rated_power_w)
-    return np.where((v >= cut_in_m_s) & (v <= cut_out_m_s), p, 0.0)
+    rated = _scalar("rated_power_w", rated_power_w, 0.0, unit="W")
+    rho = _scalar("air_density_kg_m3", air_density_kg_m3, 0.0, lower_inclusive=False, unit="kg/m3")
+    area = _scalar("swept_area_m2", swept_area_m2, 0.0, lower_inclusive=False, unit="m2")
+    cp = _scalar("power_coeff", power_coeff, 0.0, _BETZ)
+    cut_out = _scalar("cut_out_m_s", cut_out_m_s, 0.0, lower_inclusive=False, unit="m/s")
+    cut_in = _scalar("cut_in_m_s", cut_in_m_s, 0.0, unit="m/s")
+    if cut_in > cut_out:
+        raise ParameterError(
+            f"cut_in_m_s, cut_out_m_s: cut-in {cut_in:g} m/s is above cut-out {cut_out:g} m/s; "
+            "need 0 <= cut_in_m_s <= cut_out_m_s"
+        )
+    p = np.minimum(0.5 * rho * area * v**3 * cp, rated)
+    return np.where((v >= cut_in) & (v <= cut_out), p, 0.0)
 
 
 def rated_speed_m_s(
@@ -63,9 +85,31 @@ def rated_speed_m_s(
     power_coeff: float = POWER_COEFF,
     air_density_kg_m3: float = AIR_DENSITY_KG_M3,
 ) -> float:
-    """Wind speed at which the cubic curve reaches the nameplate [m/s] (paper ≈ 12 m/s)."""
-    check_nonnegative("rated_power_w", rated_power_w, "W")
-    check_positive("swept_area_m2", swept_area_m2, "m2")
-    check_in_range("power_coeff", power_coeff, 0.0, 16 / 27, lower_inclusive=False)
-    check_positive("air_density_kg_m3", air_density_kg_m3, "kg/m3")
-    return float((2 * rated_power_w / (air_density_kg_m3 * swept_area_m2 * power_coeff)) ** (1 / 3))
+    """Wind speed at which the cubic curve reaches the nameplate [m/s] (paper ≈ 12 m/s).
+
+    ``v_rated = (2 P_rated / (ρ A C_p))^(1/3)``; the arguments are one number each, with the
+    ranges of :func:`wind_power_w` (here ``C_p > 0``).
+    """
+    rated = _scalar("rated_power_w", rated_power_w, 0.0, unit="W")
+    area = _scalar("swept_area_m2", swept_area_m2, 0.0, lower_inclusive=False, unit="m2")
+    cp = _scalar("power_coeff", power_coeff, 0.0, _BETZ, lower_inclusive=False)
+    rho = _scalar("air_density_kg_m3", air_density_kg_m3, 0.0, lower_inclusive=False, unit="kg/m3")
+    return float((2 * rated / (rho * area * cp)) ** (1 / 3))
+
+
+def _scalar(
+    name: str,
+    value: object,
+    lower: float,
+    upper: float | None = None,
+    *,
+    lower_inclusive: bool = True,
+    unit: str = "",
+) -> float:
+    """``value`` as one finite float in ``[lower, upper]`` (``(lower, ...`` if not inclusive).
+
+    A :class:`ctlib.errors.ParameterError` naming ``name`` for a value out of range (with the
+    range), or an array (empty included) where one number is expected.
+    """
+    checked = check_in_range(name, value, lower, upper, lower_inclusive=lower_inclusive, unit=unit)
+    return as_scalar(name, checked)
