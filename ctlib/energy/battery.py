@@ -101,14 +101,33 @@ def duty_load_w(
         )
     working = (h >= start) & (h < end)
     if active_days is not None:
-        days = np.asarray(active_days, dtype=bool)
-        if days.shape != (365,):
-            raise ParameterError(f"active_days: expected 365 flags, got shape {days.shape}")
+        days = _day_flags(active_days)
         if day_of_year is None:
             raise ParameterError("day_of_year: required when active_days is given")
-        n = check_in_range("day_of_year", day_of_year, 1, 365).astype(int)
-        working &= days[n - 1]
+        d = check_in_range("day_of_year", day_of_year, 1, 365)
+        if (d != np.round(d)).any():
+            bad = float(d[d != np.round(d)].flat[0])
+            raise ParameterError(f"day_of_year: value {bad:g} is not a whole day in [1, 365]")
+        broadcast_shapes_named({"hour": h, "day_of_year": d})
+        working = working & days[d.astype(int) - 1]
     return np.where(working, active, idle)
+
+
+def _day_flags(active_days: object) -> NDArray[np.bool_]:
+    """``active_days`` as 365 booleans; numbers are accepted only as 0 and 1."""
+    if isinstance(active_days, (str, bytes)) or active_days is None:
+        raise ParameterError(f"active_days: expected 365 flags (booleans), got {active_days!r}")
+    days = np.asarray(active_days)
+    if days.shape != (365,):
+        raise ParameterError(f"active_days: expected 365 flags, got shape {days.shape}")
+    if days.dtype != bool:
+        if days.dtype.kind not in "iuf" or not np.isin(days, (0, 1)).all():
+            raise ParameterError(
+                "active_days: expected 365 flags (booleans, or the numbers 0 and 1), "
+                f"got values of dtype {days.dtype} other than 0 and 1"
+            )
+        days = days.astype(bool)
+    return days
 
 
 @dataclass(frozen=True)
@@ -183,6 +202,8 @@ def dispatch(
     -------
     DispatchResult
     """
+    if not isinstance(record, (bool, np.bool_)):
+        raise ParameterError(f"record: expected True or False, got {record!r}")
     net = check_finite("net_w", net_w)
     if net.ndim < 1 or net.shape[0] < 1:
         raise ParameterError(f"net_w: expected hours on the first axis, got shape {net.shape}")

@@ -164,3 +164,40 @@ def test_duty_load_same_values_for_numpy_scalars():
     )
     np.testing.assert_array_equal(got, ref)
     assert ref.sum() == 2000.0 * 6 + 50.0 * 18
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "match"),
+    [
+        ({"active_days": "abc", "day_of_year": 1}, r"^active_days: expected 365 flags"),
+        ({"active_days": [1.5] * 365, "day_of_year": 1}, r"^active_days: .*0 and 1"),
+        ({"active_days": np.ones(10, bool), "day_of_year": 1}, r"^active_days: .*shape \(10,\)"),
+        ({"active_days": np.ones(365, bool)}, r"^day_of_year: required"),
+        ({"active_days": np.ones(365, bool), "day_of_year": 1.5}, r"^day_of_year: value 1.5"),
+        ({"active_days": np.ones(365, bool), "day_of_year": 366}, r"^day_of_year: value 366"),
+        (
+            {"active_days": np.ones(365, bool), "day_of_year": np.arange(1, 366)},
+            r"hour \(24,\), day_of_year \(365,\)",
+        ),
+    ],
+)
+def test_duty_load_season_inputs_checked(kwargs, match):
+    with pytest.raises(ParameterError, match=match):
+        battery.duty_load_w(HOURS, **kwargs)
+
+
+def test_duty_load_season_accepts_zero_one_numbers():
+    flags = np.zeros(365)
+    flags[100:200] = 1
+    day = np.full(24, 150)
+    np.testing.assert_array_equal(
+        battery.duty_load_w(HOURS, day, active_days=flags),
+        battery.duty_load_w(HOURS, day, active_days=flags.astype(bool)),
+    )
+    assert battery.duty_load_w(HOURS, np.full(24, 50), active_days=flags).sum() == 24 * 50.0
+
+
+@pytest.mark.parametrize("record", ["abc", 1, None])
+def test_dispatch_record_is_a_bool(record):
+    with pytest.raises(ParameterError, match=r"^record: expected True or False"):
+        battery.dispatch(NET_W, 9000.0, record=record)
