@@ -383,7 +383,7 @@ def site_points(
     area_ha_per_yr : float
         Annual worked area of every site, one number ≥ 0. [ha/yr]
     alpha : float
-        Harvest coefficient of eq:harvest, one number in (0, 1]. [-]
+        Harvest coefficient α of the linear fit, one number in (0, 1]. [-]
     idle_kwh_per_yr : float
         Idle load over the year, one number ≥ 0. [kWh/yr]
 
