@@ -31,6 +31,14 @@
 #   the paper contradicts itself, the specification decided otherwise, or our model is simpler;
 # - **not checkable**: the claim carries nothing to compare (a recommendation, a statement about
 #   the original software); the note says why.
+#
+# How to read the numbers: the columns *paper* and *ours* are in the unit named in brackets at
+# the end of the quantity (a dash means dimensionless). Values of 1,000 or more are printed as
+# whole numbers with a comma between thousands, smaller ones with four significant digits, and
+# none in exponent notation. A deviation smaller than a billionth of the values compared is
+# binary rounding, not a difference, and is printed as 0 (the threshold is
+# `ctlib.formatting.NOISE_REL`); a tolerance that only allows such rounding reads
+# "rounding only".
 
 # %% tags=["hide-input", "remove-stderr"]
 # (remove-stderr: the corpus loader logs its five known polygon repairs, see the layout chapter)

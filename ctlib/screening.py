@@ -37,6 +37,7 @@ from numpy.typing import NDArray
 
 from ctlib.constants import KMH_PER_MS, M2_PER_DECARE, SECONDS_PER_HOUR
 from ctlib.errors import ParameterError
+from ctlib.formatting import number_text
 from ctlib.params import ReferenceParams, diesel_fuel_eur_per_decare, reference, specs
 from ctlib.physics import cables, tension
 from ctlib.physics.work import work_split
@@ -612,13 +613,17 @@ def parameter_frame(p: ReferenceParams, group: str) -> pd.DataFrame:
     (range), ``tag`` (provenance) and ``meaning``; indexed by parameter name.
     """
     frame = p.to_frame(group)
+    spec = specs()
     return pd.DataFrame(
         {
             "value": [
-                f"{v:g} {u}" if np.ndim(v) == 0 else f"array {np.shape(v)}"
+                f"{number_text(v, 6)} {u}" if np.ndim(v) == 0 else f"array {np.shape(v)}"
                 for v, u in zip(frame["value"], frame["unit"], strict=True)
             ],
-            "allowed": frame["range"],
+            "allowed": [
+                f"[{number_text(spec[n].lower, 6)}, {number_text(spec[n].upper, 6)}]"
+                for n in frame.index
+            ],
             "tag": frame["tag"],
             "meaning": frame["description"],
         },

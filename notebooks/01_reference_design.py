@@ -206,7 +206,7 @@ report.format_table(
 designs = report.OFF_REFERENCE_SCREENING
 report.off_reference_table(pd.DataFrame(designs), screening.off_reference(p, designs))
 
-# %% tags=["hide-input"]
+# %% tags=["remove-cell"]
 report.headline(screening.headline(p, uni_p))
 
 # %% tags=["remove-cell"]

@@ -35,6 +35,7 @@ from ctlib import audit, params, physics, plotting
 from ctlib.audit import physics as audit_physics
 from ctlib.book import report
 from ctlib.figures import physics as figures
+from ctlib.formatting import number_text
 from ctlib.physics import cables, chapter, motor
 
 plotting.apply_style()
@@ -274,7 +275,7 @@ fig = figures.regen_energy(p, s["credit_kj"])
 # rounded to one digit.
 
 # %% tags=["hide-input"]
-report.format_table(audit_physics.comparison_frame(), {"paper": "{:.4g}", "ours": "{:.4g}"})
+report.format_table(audit_physics.comparison_frame(), {"paper": number_text, "ours": number_text})
 
 # %% [markdown]
 # ## Away from the reference
@@ -285,7 +286,7 @@ report.format_table(audit_physics.comparison_frame(), {"paper": "{:.4g}", "ours"
 # %% tags=["hide-input"]
 report.off_reference_table(chapter.OFF_REFERENCE_DESIGNS, chapter.off_reference_frame())
 
-# %% tags=["hide-input"]
+# %% tags=["remove-cell"]
 report.headline(chapter.headline(s))
 
 # %% tags=["remove-cell"]

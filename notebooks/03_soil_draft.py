@@ -289,7 +289,7 @@ audit_soil.comparison_table(values)
 # %% tags=["hide-input"]
 report.off_reference_table(*soil.off_reference_designs())
 
-# %% tags=["hide-input"]
+# %% tags=["remove-cell"]
 report.headline(soil.headline(values))
 
 # %% tags=["remove-cell"]

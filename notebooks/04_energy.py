@@ -240,7 +240,7 @@ report.format_table(run.alpha_frame(), {"α [-]": "{:.4f}"})
 # %% tags=["hide-input"]
 report.off_reference_table(*run.off_reference())
 
-# %% tags=["hide-input"]
+# %% tags=["remove-cell"]
 report.headline(run.headline())
 
 # %% tags=["remove-cell"]

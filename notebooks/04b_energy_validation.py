@@ -208,5 +208,5 @@ fig = figures.energy.validation_sites(run)
 # %% tags=["hide-input"]
 run.verdict
 
-# %% tags=["hide-input"]
+# %% tags=["remove-cell"]
 report.headline(run.headline())

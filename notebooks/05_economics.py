@@ -292,7 +292,7 @@ audit_economics.comparison_table()
 # %% tags=["hide-input"]
 report.off_reference_table(*economics.off_reference_cases())
 
-# %% tags=["hide-input"]
+# %% tags=["remove-cell"]
 report.headline({name: s[key] for name, key in economics.HEADLINE_KEYS.items()})
 
 # %% tags=["remove-cell"]

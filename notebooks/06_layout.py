@@ -254,7 +254,7 @@ fig = figures.time_budget(p)
 # %% tags=["hide-input"]
 report.off_reference_table(*layout.off_reference_cases())
 
-# %% tags=["hide-input"]
+# %% tags=["remove-cell"]
 report.headline({name: s[key] for name, key in layout.HEADLINE_KEYS.items()})
 
 # %% tags=["remove-cell"]

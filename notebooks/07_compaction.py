@@ -183,7 +183,7 @@ report.format_table(
 # %% tags=["hide-input"]
 report.off_reference_table(*compaction.off_reference_cases())
 
-# %% tags=["hide-input"]
+# %% tags=["remove-cell"]
 report.headline({name: s[key] for name, key in compaction.HEADLINE_KEYS.items()})
 
 # %% tags=["remove-cell"]

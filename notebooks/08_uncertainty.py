@@ -193,7 +193,7 @@ audit_uq.comparison_table(s)
 # %% tags=["hide-input"]
 report.off_reference_table(*uncertainty.off_reference())
 
-# %% tags=["hide-input"]
+# %% tags=["remove-cell"]
 report.headline({name: s[key] for name, key in uncertainty.HEADLINE.items()})
 
 # %% tags=["remove-cell"]

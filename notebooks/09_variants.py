@@ -182,7 +182,7 @@ audit_variants.comparison_table(p)
 # %% tags=["hide-input"]
 report.off_reference_table(*variants.off_reference())
 
-# %% tags=["hide-input"]
+# %% tags=["remove-cell"]
 report.headline({name: s[key] for name, key in variants.HEADLINE.items()})
 
 # %% tags=["remove-cell"]

@@ -153,7 +153,7 @@ audit_envelope.comparison_table(s)
 # %% tags=["hide-input"]
 report.off_reference_table(*envelope.off_reference())
 
-# %% tags=["hide-input"]
+# %% tags=["remove-cell"]
 report.headline({name: s[key] for name, key in envelope.HEADLINE.items()})
 
 # %% tags=["remove-cell"]

@@ -93,7 +93,7 @@ competitors.shown_table(p)
 # %% tags=["hide-input"]
 report.off_reference_table(*competitors.off_reference())
 
-# %% tags=["hide-input"]
+# %% tags=["remove-cell"]
 report.headline({name: s[key] for name, key in competitors.HEADLINE.items()})
 
 # %% tags=["remove-cell"]

@@ -211,7 +211,7 @@ report.format_table(audit_s4.claim_frame(), {"paper": "{:g}", "ours": "{:.4g}"})
 # (`ctlib.verification.s7_pile.model.derived_auger_capacity_n`), not copied from the spec. Every claim of this
 # chapter is checked in the {ref}`audit <ch-audit>`.
 
-# %% tags=["hide-input"]
+# %% tags=["remove-cell"]
 report.headline(result.headline())
 
 # %% tags=["remove-cell"]

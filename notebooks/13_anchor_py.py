@@ -207,7 +207,7 @@ report.format_table(
 # %% tags=["hide-input"]
 audit_pile.comparison_frame(summary)
 
-# %% tags=["hide-input"]
+# %% tags=["remove-cell"]
 report.headline(result.headline())
 
 # %% tags=["remove-cell"]

@@ -41,6 +41,7 @@ from ctlib import params, plotting
 from ctlib.audit import depth_control as audit_depth
 from ctlib.book import report
 from ctlib.figures import depth_control as figures_dc
+from ctlib.formatting import number_format
 from ctlib.verification import s1_depth
 
 plotting.apply_style()
@@ -83,7 +84,7 @@ report.glue_many(audit_depth.paper_values())
 # cable is slightly stiffer, {glue:text}`k_cable_sag_n_per_m:.1f` N/m; it changes nothing here.)
 
 # %% tags=["hide-input"]
-report.format_table(result.cable_checks_frame(), {"ours": "{:.3g}"})
+report.format_table(result.cable_checks_frame(), {"ours": number_format(3)})
 
 # %% [markdown]
 # ## The vertical plant
@@ -197,7 +198,7 @@ fig = figures_dc.envelope_map(result)
 # %% tags=["hide-input"]
 report.format_table(result.comparison_frame(), {})
 
-# %% tags=["hide-input"]
+# %% tags=["remove-cell"]
 report.headline(result.headline())
 
 # %% tags=["remove-cell"]

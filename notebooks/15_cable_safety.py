@@ -217,7 +217,7 @@ report.format_table(
 claims = audit_cable_safety.claim_checks(result)
 audit_cable_safety.claim_table(claims)
 
-# %% tags=["hide-input"]
+# %% tags=["remove-cell"]
 report.headline(result.headline())
 
 # %% tags=["remove-cell"]

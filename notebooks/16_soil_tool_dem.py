@@ -186,7 +186,7 @@ QUANTITIES = {
 }
 result.ours_columns().assign(Quantity=list(QUANTITIES), Paper=list(QUANTITIES.values()))[
     ["Quantity", "Paper", "Ours (DEM)", "Ours (wedge)"]
-]
+].set_index("Quantity")
 
 # %% [markdown]
 # * **Bed and wedge.** The bulk density of the paper is reproduced
@@ -219,7 +219,7 @@ result.ours_columns().assign(Quantity=list(QUANTITIES), Paper=list(QUANTITIES.va
 #
 # Every claim of the chapter is listed in the {ref}`audit <ch-audit>`.
 
-# %% tags=["hide-input"]
+# %% tags=["remove-cell"]
 report.headline(result.headline())
 
 # %% tags=["remove-cell"]

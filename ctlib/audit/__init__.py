@@ -48,6 +48,7 @@ import numpy as np
 import pandas as pd
 
 from ctlib.data import read_table
+from ctlib.formatting import deviation_pct_text, number_text, tolerance_text
 
 __all__ = [
     "BASES",
@@ -144,11 +145,11 @@ class Part:
     def text(self) -> str:
         """The part in one line, e.g. ``"lower end: 0.53 vs 0.4 ±20 % - fails"``."""
         if self.paper is not None:
-            what = f"{self.ours:.4g} vs {self.paper:.4g}"
+            what = f"{number_text(self.ours)} vs {number_text(self.paper)}"
         else:
-            lo = "" if self.low is None else f"{self.low:.4g} ≤ "
-            hi = "" if self.high is None else f" ≤ {self.high:.4g}"
-            what = f"{lo}{self.ours:.4g}{hi}"
+            lo = "" if self.low is None else f"{number_text(self.low)} ≤ "
+            hi = "" if self.high is None else f" ≤ {number_text(self.high)}"
+            what = f"{lo}{number_text(self.ours)}{hi}"
         return f"{self.label}: {what} ({'holds' if self.holds else 'fails'})"
 
 
@@ -267,13 +268,10 @@ class ClaimCheck:
 
     @property
     def tolerance_text(self) -> str:
-        """The tolerance as text (``±5 %``, ``±0.1`` or both; empty when there is none)."""
-        parts = []
-        if self.rel_tol is not None:
-            parts.append(f"±{self.rel_tol * 100:g} %")
-        if self.abs_tol is not None:
-            parts.append(f"±{self.abs_tol:g}")
-        return " / ".join(parts)
+        """The tolerance as text (``±5 %``, ``±0.1``, both, or ``rounding only``; see
+        :func:`ctlib.formatting.tolerance_text`; empty when there is none).
+        """
+        return tolerance_text(self.rel_tol, self.abs_tol)
 
     @property
     def parts_text(self) -> str:
@@ -650,12 +648,12 @@ def chapter_table(frame: pd.DataFrame) -> pd.DataFrame:
     return table
 
 
-def _num(v: float | None) -> str:
-    return "" if v is None or pd.isna(v) else f"{v:.4g}"
-
-
 def claims_table(frame: pd.DataFrame, status: str, columns: list[str]) -> pd.DataFrame:
-    """The checks of one status as the audit page shows them (numbers to 4 digits, as text).
+    """The checks of one status as the audit page shows them (numbers as text).
+
+    Numbers follow :mod:`ctlib.formatting`: 4 significant digits, whole numbers with thousands
+    separators from 1,000 up, never scientific notation; a deviation that is floating-point
+    noise (below :data:`ctlib.formatting.NOISE_REL` of the values) is shown as 0.
 
     Parameters
     ----------
@@ -670,9 +668,12 @@ def claims_table(frame: pd.DataFrame, status: str, columns: list[str]) -> pd.Dat
         raise ValueError(f"status={status!r} not in {STATUSES}")
     rows = frame[frame["status"] == status]
     out = rows.assign(
-        paper=[_num(v) for v in rows["paper"]],
-        ours=[_num(v) for v in rows["ours"]],
-        deviation_pct=[_num(v) for v in rows["deviation_pct"]],
+        paper=[number_text(v) for v in rows["paper"]],
+        ours=[number_text(v) for v in rows["ours"]],
+        deviation_pct=[
+            deviation_pct_text(d, o, p)
+            for d, o, p in zip(rows["deviation_pct"], rows["ours"], rows["paper"], strict=True)
+        ],
     )
     return out.set_index("claim_id")[columns].rename(columns={"deviation_pct": "deviation [%]"})
 

@@ -20,6 +20,7 @@ from ctlib.audit import (
     part,
     reproduced,
 )
+from ctlib.formatting import number_text
 from ctlib.verification import s2_cable
 
 PREFIXES = ("s2_",)
@@ -42,8 +43,8 @@ def claim_table(claims: list[ClaimCheck]) -> pd.DataFrame:
     """The chapter's table of its claims: ours, the paper's, status and note."""
     return pd.DataFrame(
         {
-            "ours": ["" if c.ours is None else f"{c.ours:.4g}" for c in claims],
-            "paper": ["" if c.paper is None else f"{c.paper:.4g}" for c in claims],
+            "ours": [number_text(c.ours) for c in claims],
+            "paper": [number_text(c.paper) for c in claims],
             "status": [c.status for c in claims],
             "note": [c.note for c in claims],
         },

@@ -19,6 +19,7 @@ from ctlib.audit import (
     part,
     reproduced,
 )
+from ctlib.formatting import number_text
 
 PREFIXES = ("eco_", "cf_", "npv_", "tor_", "lca_")
 
@@ -71,8 +72,8 @@ def comparison_table(claims: tuple[str, ...] = COMPARED_CLAIMS) -> pd.DataFrame:
     return pd.DataFrame(
         {
             "quantity": [quantity[i] for i in claims],
-            "paper": [f"{checks[i].paper:,.6g}" for i in claims],
-            "ours": [f"{checks[i].ours:,.6g}" for i in claims],
+            "paper": [number_text(checks[i].paper, 6) for i in claims],
+            "ours": [number_text(checks[i].ours, 6) for i in claims],
             "tolerance": [checks[i].tolerance_text for i in claims],
             "status": [checks[i].status for i in claims],
         },

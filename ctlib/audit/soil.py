@@ -21,6 +21,7 @@ from ctlib.audit import (
     part,
     reproduced,
 )
+from ctlib.formatting import number_text
 
 PREFIXES = ("lib_", "drf_")
 
@@ -96,7 +97,7 @@ def paper_values(
 
 
 def _fmt(value: object) -> str:
-    return f"{value:,.4g}" if isinstance(value, float) else str(value)
+    return number_text(value) if isinstance(value, float) else str(value)
 
 
 def comparison_table(v: Mapping[str, float]) -> pd.DataFrame:

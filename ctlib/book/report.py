@@ -86,7 +86,9 @@ def format_table(
 def headline(values: Mapping[str, float], digits: int = 4) -> pd.DataFrame:
     """One-column table of a chapter's headline numbers at ``digits`` significant figures.
 
-    The notebook's last output, which the nbval baseline pins.
+    The notebook's last output, which the nbval baseline pins. It is a regression pin, not a
+    table for readers (the prose quotes every number with its unit): the chapters tag its cell
+    ``remove-cell``, so the book never shows it while nbval still compares it.
     """
     rows = {k: float(f"{float(v):.{digits}g}") for k, v in values.items()}
     return pd.DataFrame({"value": rows.values()}, index=pd.Index(list(rows), name="quantity"))
@@ -162,7 +164,10 @@ def frame_to_markdown(frame: pd.DataFrame) -> str:
 
 
 def _register_markdown_tables() -> None:
-    """Inside a Jupyter kernel, also display every DataFrame as Markdown (for the PDF)."""
+    """Inside a Jupyter kernel, also display every DataFrame as Markdown (for the PDF).
+
+    Also lifts pandas' 50-character cell limit, so that no table cell of the book ends in "...".
+    """
     try:
         from IPython import get_ipython
     except ImportError:  # pragma: no cover - IPython ships with the book environment
@@ -170,6 +175,7 @@ def _register_markdown_tables() -> None:
     shell = get_ipython()
     if shell is None:
         return
+    pd.set_option("display.max_colwidth", None)
     formatter = shell.display_formatter.formatters["text/markdown"]
     formatter.for_type(pd.DataFrame, frame_to_markdown)
 

@@ -51,6 +51,7 @@ def test_frame_is_the_lab_sweep(result):
 def test_tables_have_units_in_their_columns(result):
     shown = result.shown_table()
     assert len(shown) == 11 and "DEM draft [N]" in shown.columns
+    assert list(shown.index.names) == ["Tool (w × d)", "μp"] and shown.index.is_unique
     ours = result.ours_columns()
     assert list(ours.columns) == ["Ours (DEM)", "Ours (wedge)"] and len(ours) == 6
 

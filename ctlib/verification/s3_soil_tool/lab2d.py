@@ -126,7 +126,10 @@ class Result:
         )
 
     def shown_table(self) -> pd.DataFrame:
-        """The sweep as the chapter shows it (units in the column names, drafts as mean ± sd)."""
+        """The sweep as the chapter shows it (units in the column names, drafts as mean ± sd).
+
+        Indexed by the tool and the grain friction μp (no row-number column).
+        """
         s = self.sweep
         return pd.DataFrame(
             {
@@ -144,7 +147,7 @@ class Result:
                 "DEM disturbed [cm²]": [f"{1e4 * v:.1f}" for v in s["dem_disturbed_area_m2"]],
                 "Wedge disturbed [cm²]": [f"{1e4 * v:.1f}" for v in s["wedge_disturbed_area_m2"]],
             }
-        )
+        ).set_index(["Tool (w × d)", "μp"])
 
     def ours_columns(self) -> pd.DataFrame:
         """Our side of the paper comparison: columns ``Ours (DEM)`` and ``Ours (wedge)``.
