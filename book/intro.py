@@ -22,8 +22,8 @@
 # tonnes of battery, motor and frame never roll over the crop land, soil compaction falls and
 # the energy of a pass goes into the soil rather than into moving a tractor.
 #
-# This report re-derives the published feasibility study of that machine from first
-# principles, as code. **Every number, table and figure in it is computed while the book is
+# This report re-derives the published feasibility study of that machine
+# {cite:p}`yilmaz2026cabletract` from first principles, as code. **Every number, table and figure in it is computed while the book is
 # built**, by the small Python library `ctlib` that ships with it: nothing is typed in by
 # hand. Where the paper states a number, the {ref}`audit <ch-audit>` sets our value beside
 # the paper's, claim by claim, with the tolerance it is checked at, and says why the few that

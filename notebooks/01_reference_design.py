@@ -78,9 +78,9 @@ screening.parameter_frame(p, "economic")
 #
 # A round pulls the carriage once along the {glue:text}`span_m:.0f` m span over a
 # {glue:text}`strip_width_m:.1f` m strip, so a decare needs {glue:text}`rounds_per_decare:.2f`
-# rounds. The mechanical work of a round has three parts (eq:pass of the paper):
+# rounds. The mechanical work of a round has three parts:
 #
-# $$E_\text{round} = (F_d + F_i)\,L + F_s\,W .$$
+# $$E_\text{round} = (F_d + F_i)\,L + F_s\,W .$$ (eq-round-work)
 #
 # The draft term pays for cutting the soil, {glue:text}`work_draft_kj:.1f` kJ
 # ({glue:text}`share_draft_pct:.1f` %); the transport term charges the carriage and cable drag
@@ -122,7 +122,11 @@ fig = figures.round_energy(p)
 # grid**, the throughput the paper reports.
 #
 # The paper defines daily area as the smallest of a time-, an energy- and a power-limited
-# area (its eq:time). The screening model reproduces the paper's numbers only with the energy
+# area,
+#
+# $$A_\text{day} = \min\left(A_\text{time},\ A_\text{energy},\ A_\text{power}\right).$$ (eq-daily-area)
+#
+# The screening model reproduces the paper's numbers only with the energy
 # limit (spec decision D-02), so the two other limits are computed and shown beside it rather
 # than applied: at the nominal {glue:text}`speed_ref_kmh:.1f` km/h the time budget allows
 # {glue:text}`decares_per_day_time:.1f` decares, the motor's peak power {glue:text}`decares_per_day_power:.1f`. At the

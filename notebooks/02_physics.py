@@ -57,10 +57,14 @@ report.glue_many(audit_physics.paper_values())
 # Electrical energy leaves the battery and reaches the cable through six stages in series:
 # the permanent-magnet motor, its inverter, a two-stage planetary gearbox, the winch drum
 # (capstan friction and rope bending), the redirect sheave and the rope's own cyclic loss.
-# Their efficiencies multiply (eq:eta-chain):
+# Their efficiencies multiply:
 #
-# $$\eta_\text{drivetrain} = \eta_\text{motor}\,\eta_\text{ctrl}\,\eta_\text{gearbox}\,
-#   \eta_\text{drum}\,\eta_\text{pulley}\,\eta_\text{cable}.$$
+# $$
+# \begin{aligned}
+# \eta_\text{drivetrain} &= \eta_\text{motor}\,\eta_\text{ctrl}\,\eta_\text{gearbox}\\
+#   &\quad\times \eta_\text{drum}\,\eta_\text{pulley}\,\eta_\text{cable}.
+# \end{aligned}
+# $$ (eq-eta-chain)
 #
 # Two presets are bundled in `data/drivetrain_presets.csv`. The low-cost one multiplies out to
 # {glue:text}`eta_base_frac:.4f`, which is the lumped "about one half" that agricultural
@@ -89,11 +93,15 @@ report.format_table(
 # ## How taut must the cable be?
 #
 # A flexible rope of weight $w$ per metre, held at horizontal tension $T_h$ between two
-# supports $L$ apart, hangs as a catenary (eq:catenary, eq:sag-exact) and its shallow-cable
-# approximation is a parabola (eq:sag-parabolic):
+# supports $L$ apart, hangs as a catenary (first line of {eq}`eq-catenary-sag`); its midspan
+# sag $s$ follows exactly, and the shallow-cable approximation is a parabola (second line):
 #
-# $$y(x) = a\left(\cosh\frac{x}{a}-1\right),\quad a=\frac{T_h}{w},\qquad
-#   s = a\left(\cosh\frac{L}{2a}-1\right) \approx \frac{wL^2}{8T_h}.$$
+# $$
+# \begin{aligned}
+# y(x) &= a\left(\cosh\frac{x}{a}-1\right), \qquad a=\frac{T_h}{w},\\
+# s &= a\left(\cosh\frac{L}{2a}-1\right) \approx \frac{wL^2}{8T_h}.
+# \end{aligned}
+# $$ (eq-catenary-sag)
 #
 # The two agree to within $u^2/12$ in relative terms, where $u = wL/(2T_h)$; at the reference
 # pull $u$ is only {glue:text}`u_ref_ratio:.4f`, so the parabola is as good as exact throughout the
@@ -222,10 +230,9 @@ fig = figures.motor_power(p, motor_speed_kmh)
 # ## What the return leg can give back
 #
 # On the way back the carriage pulls nothing. If the field slopes down toward the Anchor, a
-# four-quadrant drive can recover the carriage's potential energy less the rolling losses
-# (eq:regen):
+# four-quadrant drive can recover the carriage's potential energy less the rolling losses:
 #
-# $$E_\text{regen} = \eta_\text{regen}\left(m g \sin\theta - \mu_r\, m g \cos\theta\right) d,$$
+# $$E_\text{regen} = \eta_\text{regen}\left(m g \sin\theta - \mu_r\, m g \cos\theta\right) d,$$ (eq-regen)
 #
 # with $\eta_\text{regen}$ = {glue:text}`eta_regen_frac:.2f`, $\mu_r$ = {glue:text}`mu_r_ratio:.2f`, the
 # {glue:text}`carriage_kg:.0f` kg carriage and $d$ the span, clipped at zero because a drive

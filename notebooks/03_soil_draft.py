@@ -23,7 +23,7 @@
 # need compared with the tractor tool it replaces? Where does the saving come from? And which
 # tools can a nine-auger Anchor hold in loose sand, which only in firmer soil?
 #
-# Every draft below comes from the ASABE D497.7 draft equation evaluated by `ctlib.soil`, sampled
+# Every draft below comes from the ASABE D497.7 draft equation {cite:p}`asabe-d497` evaluated by `ctlib.soil`, sampled
 # over speed, depth and soil moisture with a fixed seed.
 
 # %% tags=["parameters", "remove-cell"]
@@ -62,9 +62,9 @@ report.glue_many(values)
 # ## The draft model
 #
 # D497.7 writes the pull an implement needs as a product of a speed polynomial, a size and a soil
-# term (the paper's eq:d497, extended by a moisture factor):
+# term; we extend it by a moisture factor $F_m$:
 #
-# $$D = F_i \, F_m(\theta)\,\left(A + B\,v + C\,v^2\right) W\,T .$$
+# $$D = F_i \, F_m(\theta)\,\left(A + B\,v + C\,v^2\right) W\,T .$$ (eq-d497)
 #
 # Here $v$ is the field speed in km/h, $W$ the implement size in its own unit (metres of width,
 # tools, rows or shanks), $T$ the working depth in cm for tools whose draft scales with depth (for

@@ -50,7 +50,10 @@ report.glue_many(run.summary() | audit_energy.paper_values())
 # The site library (`data/sites.csv`) holds {glue:text}`n_sites` locations chosen by the
 # paper to span the climates a farm might face, from the Anatolian steppe to the Paris basin
 # and from the Punjab to the São Paulo plateau. For each we keep its coordinates, the annual
-# global horizontal irradiation (GHI) published by a solar-resource database, and twelve
+# global horizontal irradiation (GHI) published by a solar-resource database (PVGIS-SARAH2
+# {cite:p}`huld2012pvgis,pfeifroth2017sarah2` for the three European sites, the NSRDB
+# {cite:p}`sengupta2018nsrdb` for Des Moines, NIWE {cite:p}`niwe-solar` for Ludhiana and
+# INMET / SWERA {cite:p}`inmet-normals,swera` for São Paulo, as the paper lists them), and twelve
 # monthly values each of clearness index, mean wind speed and mean air temperature: that is
 # all the hourly model is given. Adding a row adds a site to this chapter and to the
 # {ref}`site atlas <ch-atlas>`.
@@ -84,16 +87,20 @@ report.format_table(
 # {glue:text}`n_hours_per_year` hours of a non-leap year. For day $n$ and clock hour $h$ the sun's position follows
 # from Cooper's declination and the hour angle at mid-hour in local solar time,
 #
-# $$\delta = 23.45^\circ \sin\frac{2\pi(284+n)}{365},\qquad
-# \cos z = \sin\varphi\sin\delta + \cos\varphi\cos\delta\cos\omega,\quad
-# \omega = 15^\circ(h + 0.5 - 12).$$
+# $$
+# \begin{aligned}
+# \delta &= 23.45^\circ \sin\frac{2\pi(284+n)}{365},\\
+# \cos z &= \sin\varphi\sin\delta + \cos\varphi\cos\delta\cos\omega,\\
+# \omega &= 15^\circ(h + 0.5 - 12).
+# \end{aligned}
+# $$ (eq-sun-position)
 #
 # The top-of-atmosphere irradiance on the ground plane,
 # $G_{ET} = 1361\,(1 + 0.033\cos\tfrac{2\pi n}{365})\cos z$, is scaled by the month's clearness
 # index $K_t$ and by a random cloud factor $c = 2\,\mathrm{Beta}(4,4)$ (mean 1, between 0 and
 # 2), and the result may not exceed the Haurwitz clear-sky irradiance:
 #
-# $$G = \min\!\left(K_t\, G_{ET}\, c,\; 1098\cos z\, e^{-0.057/\cos z}\right).$$
+# $$G = \min\!\left(K_t\, G_{ET}\, c,\; 1098\cos z\, e^{-0.057/\cos z}\right).$$ (eq-ghi-hourly)
 #
 # Wind is drawn hour by hour from a Weibull distribution of shape 2 whose mean is the month's
 # mean speed, and the air temperature swings {glue:text}`diurnal_amplitude_k:.0f` K either side of the
@@ -106,8 +113,12 @@ report.format_table(
 #
 # Both harvesters follow the paper. The array is horizontal; its output is
 #
-# $$P_{PV} = G\,A\;0.20\,[1 - 0.004\,(T_\text{cell} - 25)]\;0.95\cdot 0.96,
-# \qquad T_\text{cell} = T_\text{air} + 25\ \text{K},$$
+# $$
+# \begin{aligned}
+# P_{PV} &= G\,A\;0.20\,[1 - 0.004\,(T_\text{cell} - 25)]\;0.95\cdot 0.96,\\
+# T_\text{cell} &= T_\text{air} + 25\ \text{K},
+# \end{aligned}
+# $$ (eq-pv-power)
 #
 # with soiling and inverter factors of {glue:text}`soiling_ratio:.2f` and {glue:text}`inverter_eff_ratio:.2f`. The turbine gives
 # $P_w = \min(\tfrac12\rho A_s v^3 C_p,\ 600\ \text{W})$ with $A_s$ = {glue:text}`swept_m2:.0f` m²,
@@ -191,7 +202,7 @@ report.format_table(
 # ## The harvest coefficient α
 #
 # The operating envelope replaces the hourly model by one line, annual PV harvest
-# $= \alpha\,A\,\text{GHI}$ (the paper's eq:harvest). Fitted per site as the year's raw PV
+# $= \alpha\,A\,\text{GHI}$ (the harvest line {eq}`eq-harvest` of the envelope chapter). Fitted per site as the year's raw PV
 # energy of the {glue:text}`area_m2:.0f` m² array divided by $A$ times the synthesised annual GHI (decision D-44),
 # α ranges from {glue:text}`alpha_min_ratio:.4f` to {glue:text}`alpha_max_ratio:.4f`; the median,
 # **α = {glue:text}`alpha_ratio:.4f`**, is what `ctlib.energy.harvest_alpha()` returns to the envelope

@@ -23,8 +23,9 @@
 # matters for what the paper concludes about its six sites.
 #
 # Two independent models serve as the yardstick. The first is NREL's PVWatts v8, the
-# reference calculator of the US solar industry, run offline through the `nrel-pysam`
-# package. The second is a physical chain assembled here from pvlib
+# reference calculator of the US solar industry {cite:p}`dobos2014pvwatts`, run offline through
+# the `nrel-pysam` package {cite:p}`pysam`. The second is a physical chain assembled here from
+# pvlib {cite:p}`holmgren2018pvlib`
 # (`ctlib.energy.pvchain`), which keeps the paper's module, soiling and nominal inverter
 # efficiency but models the three things the paper simplifies. The yardstick weather is not
 # synthetic: it is the three measured typical years that ship with pvlib (two TMY3 stations,
@@ -127,7 +128,7 @@ fig = figures.energy.validation_monthly(run)
 # %% [markdown]
 # ## The wind turbine
 #
-# The turbine model is simpler to check: `windpowerlib`, a standard open-source wind-power
+# The turbine model is simpler to check: `windpowerlib` {cite:p}`windpowerlib`, a standard open-source wind-power
 # library, computes the same annual energy from the same power curve: the largest
 # difference over the three files is {glue:text}`wind_curve_max_pct:.2f` %. Two of the paper's assumptions move
 # it more. The paper uses sea-level standard air; with the density each hour's pressure and
@@ -199,11 +200,12 @@ fig = figures.energy.validation_sites(run)
 # `ctlib.energy.validation.run()`; its parameters cell takes the fields of
 # `validation.Config` (array rating, thermal model, rotor height and roughness).
 #
-# Sources: PVWatts v8 through NREL's System Advisor Model (`nrel-pysam`; the core of the
-# model is documented in the version 5 manual, Dobos, 2014); pvlib python
-# (Holmgren et al., 2018) for the solar position, transposition, cover loss, cell
-# temperature (King et al., 2004; Faiman, 2008) and inverter curve; Marion (2017) for the
-# diffuse cover loss; windpowerlib 0.2.2 (Haas, Krien, Schachler and others) for the turbine.
+# Sources: PVWatts v8 through NREL's System Advisor Model {cite:p}`pysam` (the core of the
+# model is documented in the version 5 manual, {cite:t}`dobos2014pvwatts`); pvlib python
+# {cite:p}`holmgren2018pvlib` for the solar position, transposition, cover loss, cell
+# temperature {cite:p}`king2004sapm,faiman2008temperature` and inverter curve;
+# {cite:t}`marion2017diffuse` for the diffuse cover loss; windpowerlib 0.2.2
+# {cite:p}`windpowerlib` for the turbine.
 
 # %% tags=["hide-input"]
 run.verdict

@@ -69,7 +69,12 @@ economics.parameter_table(p)
 # saves the diesel the tractor would have burned and the tractor's maintenance, and costs its
 # own maintenance, any grid electricity and (optionally) a new cable now and then:
 #
-# $$S = L_\text{ha}\,A\,p_d + f_D\,C_D - f_{CT}\,C_{CT} - p_\text{grid}\,E_\text{grid} - c_\text{cable},$$
+# $$
+# \begin{aligned}
+# S &= L_\text{ha}\,A\,p_d + f_D\,C_D\\
+#   &\quad - f_{CT}\,C_{CT} - p_\text{grid}\,E_\text{grid} - c_\text{cable},
+# \end{aligned}
+# $$ (eq-saving)
 #
 # with $L_\text{ha}$ = {glue:text}`diesel_l_per_ha:.0f` L/ha, $A$ = {glue:text}`farm_area_ha_per_yr:.0f`
 # ha/yr, $p_d$ = {glue:text}`diesel_price_eur_per_l:.2f` EUR/L, $f_D$ = {glue:text}`diesel_maint_pct:.0f` %
@@ -81,8 +86,12 @@ economics.parameter_table(p)
 # {glue:text}`horizon_yr:.0f` years at a discount rate $r$ = {glue:text}`rate_pct:.0f` %, with one
 # new battery pack $C_\text{bat}$ in year $Y_b$ = {glue:text}`battery_replacement_yr:.0f`,
 #
-# $$\mathrm{NPV} = -\Delta + S\,\mathrm{AF}(r,H) - \frac{C_\text{bat}}{(1+r)^{Y_b}},\qquad
-# \mathrm{AF}(r,H) = \sum_{t=1}^{H}(1+r)^{-t} = \frac{1-(1+r)^{-H}}{r},$$
+# $$
+# \begin{aligned}
+# \mathrm{NPV} &= -\Delta + S\,\mathrm{AF}(r,H) - \frac{C_\text{bat}}{(1+r)^{Y_b}},\\
+# \mathrm{AF}(r,H) &= \sum_{t=1}^{H}(1+r)^{-t} = \frac{1-(1+r)^{-H}}{r},
+# \end{aligned}
+# $$ (eq-npv)
 #
 # and AF = {glue:text}`annuity_factor_yr:.6f` at the reference. The discounted payback is the first year $n$
 # whose cumulative discounted saving covers $\Delta$, interpolated linearly inside that year,

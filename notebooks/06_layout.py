@@ -87,9 +87,9 @@ report.format_table(
 # height $L$ over the field's height $h$. Each band is intersected with the field, and every
 # connected part of that intersection is a *piece*: one Anchor placement, with the Main Unit
 # and the Anchor travelling along the piece's whole $x$-extent $\ell_i$, worked or not. The
-# shape efficiency is the share of that billed area the crop actually occupies (eq:eta-shape):
+# shape efficiency is the share of that billed area the crop actually occupies:
 #
-# $$\eta(\theta, L) = \min\left(\frac{A}{\sum_i L\,\ell_i},\ 1\right).$$
+# $$\eta(\theta, L) = \min\left(\frac{A}{\sum_i L\,\ell_i},\ 1\right).$$ (eq-eta-shape)
 #
 # The planner tries {glue:text}`n_angles` orientations, {glue:text}`angle_first_deg:.0f`° to
 # {glue:text}`angle_last_deg:.0f`° in steps of {glue:text}`angle_step_deg:.0f`°, and keeps

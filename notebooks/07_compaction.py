@@ -171,7 +171,7 @@ report.format_table(
 # {glue:text}`n_fields` fields, under the paper's
 # accounting. Under the per-strip accounting the area claim falls short of the {glue:text}`c1_area_pct:.0f` %
 # threshold, while the pressure claim does not depend on it. A depth-resolved stress model
-# (Söhne's kernel) would refine the index but is not needed for any number of the paper.
+# (Söhne's kernel, {cite:p}`sohne1953druck`) would refine the index but is not needed for any number of the paper.
 # All claims are listed in the {ref}`audit <ch-audit>`.
 
 # %% [markdown]

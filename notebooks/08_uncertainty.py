@@ -114,9 +114,10 @@ fig = uq_figures.mc_envelope(st)
 # ## Sobol indices
 #
 # The first-order index $S_1$ of an input is the share of the output variance it causes on
-# its own; the total-order index $S_T$ adds every interaction it takes part in, so
+# its own {cite:p}`sobol2001indices`; the total-order index $S_T$ adds every interaction it takes part in, so
 # $S_T \geq S_1$ and $1 - \sum S_1$ measures how much of the variance comes from interactions.
-# They are estimated with SALib from a scrambled Sobol design of base size
+# They are estimated with SALib {cite:p}`herman2017salib,iwanaga2022salib` from a scrambled
+# Sobol design {cite:p}`saltelli2008primer` of base size
 # {glue:text}`n_base` with second-order terms on, {glue:text}`n_base` × (2 × {glue:text}`n_params` + 2) =
 # {glue:text}`n_sobol` evaluations (seed {glue:text}`sobol_seed`), again one screening call.
 # The whiskers are bootstrap {glue:text}`sobol_conf_pct:.0f` % confidence intervals

@@ -120,7 +120,7 @@ fig = variants_figures.bars(p)
 # **The time limit is not applied.** As everywhere in the book the throughput is the
 # energy-limited off-grid area (spec decision D-02). CableTract+ reaches it at an implied
 # {glue:text}`plus_speed_kmh:.2f` km/h, inside the {glue:text}`speed_max_kmh:.1f` km/h window, but
-# at the nominal {glue:text}`speed_ref_kmh:.1f` km/h the time budget of eq:time would allow
+# at the nominal {glue:text}`speed_ref_kmh:.1f` km/h the time budget (the time-limited area of {eq}`eq-daily-area`, reference-design chapter) would allow
 # only {glue:text}`plus_tp_min_dec_per_day:.1f` decares a day ({glue:text}`plus_tp_min_ratio:.2f`×). The
 # {glue:text}`paper_plus_tp_ratio:.2f`× of the paper therefore assumes that the robot pulls faster than nominal all day.
 #

@@ -51,21 +51,25 @@ report.glue_many(s | audit_envelope.paper_values())
 # {glue:text}`ghi_hi_kwh_m2:.0f` kWh/m² ({glue:text}`n_ghi_steps` linear steps) and worked area from {glue:text}`area_lo_ha_per_yr:.0f`
 # to {glue:text}`area_hi_ha_per_yr:,.0f` ha a year ({glue:text}`n_area_steps` logarithmic steps), {glue:text}`n_cells:,.0f`
 # cells. To keep every cell a closed formula, the hourly energy model is replaced by a linear
-# fit of its annual PV yield (eq:harvest),
+# fit of its annual PV yield,
 #
-# $$E_\text{harv} = \alpha\,A_\text{PV}\,\text{GHI}, \qquad \alpha = 0.169,$$
+# $$E_\text{harv} = \alpha\,A_\text{PV}\,\text{GHI}, \qquad \alpha = 0.169,$$ (eq-harvest)
 #
 # with the {glue:text}`pv_area_m2:.0f` m² array of the reference; the energy chapter's fit, the
 # median over its six synthetic site-years of the hourly PV model, gives
 # {glue:text}`alpha_fit:.4f` (site range {glue:text}`alpha_fit_lo:.3f`–{glue:text}`alpha_fit_hi:.3f`),
 # and the tests keep the two within {glue:text}`alpha_tol:.3f` (spec decision D-44). The harvest thus runs from
 # {glue:text}`harvest_lo_kwh_per_yr:,.0f` to {glue:text}`harvest_hi_kwh_per_yr:,.0f` kWh a year. Wind is left out,
-# as in eq:harvest. The demand is the screening model's {glue:text}`energy_kwh_per_ha:.2f` kWh
+# as in {eq}`eq-harvest`. The demand is the screening model's {glue:text}`energy_kwh_per_ha:.2f` kWh
 # per hectare times the area, plus an idle load of {glue:text}`idle_w:.0f` W around the clock
 # ({glue:text}`idle_kwh_per_yr:.0f` kWh a year, D-33):
 #
-# $$E_\text{dem} = e_\text{ha}\,A + E_\text{idle}, \qquad
-#   E_\text{grid} = \max(0,\ E_\text{dem} - E_\text{harv}).$$
+# $$
+# \begin{aligned}
+# E_\text{dem} &= e_\text{ha}\,A + E_\text{idle},\\
+# E_\text{grid} &= \max(0,\ E_\text{dem} - E_\text{harv}).
+# \end{aligned}
+# $$ (eq-grid-energy)
 #
 # The economics are those of the {ref}`economics chapter <ch-economics>`, called with the area
 # and the grid import of every cell as arrays: the annual saving is avoided fuel and tractor
@@ -140,8 +144,8 @@ audit_envelope.comparison_table(s)
 
 # %% [markdown]
 # All the paper's envelope statistics are reproduced. Two details of its figure caption deserve
-# a remark: it labels panel (a) as a PV and wind balance, while eq:harvest, which its numbers
-# need, has no wind term; and its "most cells within {glue:text}`investor_yr:.0f` years" is, precisely, two cells in
+# a remark: it labels panel (a) as a PV and wind balance, while the harvest line its numbers
+# need, {eq}`eq-harvest`, has no wind term; and its "most cells within {glue:text}`investor_yr:.0f` years" is, precisely, two cells in
 # three. Every claim is checked in the {ref}`audit <ch-audit>`.
 
 # %% [markdown]

@@ -70,7 +70,8 @@ report.glue_many({**summary, **audit_s4.paper_numbers()})
 # The draft is swept over {glue:text}`n_sweep` even steps plus the marked point,
 # {glue:text}`n_drafts` designs in all. Each is the reference parameter set with only
 # `draft_n` replaced, and all of them go through one call of the screening model, which
-# gives the energy per decare of eq:pass and the off-grid daily area. The same drafts then go
+# gives the energy per decare of the round's work {eq}`eq-round-work` (reference-design
+# chapter) and the off-grid daily area. The same drafts then go
 # through three more links of the chain:
 #
 # * **Anchor load.** The tension balance of the physics chapter decides whether the draft or
@@ -96,7 +97,7 @@ fig = codesign_figures.sweep_panels(result)
 # ## What the sweep shows
 #
 # **Energy rises linearly, but by less than the draft.** Energy per decare is a
-# straight line in the draft, because the draft enters eq:pass linearly while the transport
+# straight line in the draft, because the draft enters {eq}`eq-round-work` linearly while the transport
 # and repositioning terms stay fixed. At the marked point it rises from
 # {glue:text}`e_ref_wh_per_decare:.1f` to {glue:text}`e_mark_wh_per_decare:.1f` Wh/dec (×{glue:text}`e_ratio_mark:.2f`), and
 # with no co-design at all it reaches {glue:text}`e_end_wh_per_decare:.1f` Wh/dec,

@@ -60,9 +60,13 @@ report.glue_many({**summary, **audit_pile.paper_numbers(summary)})
 # curves of API RP 2A (after Reese and co-workers, with Murchison and O'Neill's hyperbolic
 # tangent form):
 #
-# $$p = A\,p_u \tanh\!\left(\frac{k\,z\,y}{A\,p_u}\right), \qquad
-# A = \max\!\left(3 - 0.8\,\frac{z}{D},\ 0.9\right), \qquad
-# p_u = \min\big[(C_1 z + C_2 D)\,\gamma' z,\; C_3 D\,\gamma' z\big].$$
+# $$
+# \begin{aligned}
+# p &= A\,p_u \tanh\!\left(\frac{k\,z\,y}{A\,p_u}\right),\\
+# A &= \max\!\left(3 - 0.8\,\frac{z}{D},\ 0.9\right),\\
+# p_u &= \min\big[(C_1 z + C_2 D)\,\gamma' z,\; C_3 D\,\gamma' z\big].
+# \end{aligned}
+# $$
 #
 # Near the surface a wedge of sand is pushed up and out ($C_1$, $C_2$); deeper down the sand
 # flows round the shaft ($C_3$, which is {glue:text}`c3_loose_ratio:.0f` at {glue:text}`phi_loose_deg:.0f`° and

@@ -70,7 +70,7 @@ report.glue_many(audit_depth.paper_values())
 #   taut-string value $f_1 = \frac{1}{2L}\sqrt{T/\mu}$ = {glue:text}`f1_hz:.4f` Hz
 #   ({glue:text}`f_err_pct:.4f` %, the known discretisation error $\frac{N}{\pi}\sin\frac{\pi}{2N}-1$);
 #   with its sag the in-plane mode rises to {glue:text}`f_sag_hz:.3f` Hz because stretching the
-#   hanging cable adds stiffness (Irvine parameter $\lambda^2$ = {glue:text}`irvine_lambda2_ratio:.2f`), so that
+#   hanging cable adds stiffness (Irvine parameter {cite:p}`irvine1981cables` $\lambda^2$ = {glue:text}`irvine_lambda2_ratio:.2f`), so that
 #   case is reported and not compared with the string formula;
 # * released from a {glue:text}`amp_cm:.0f` cm first-mode shape and integrated for {glue:text}`energy_dur_s:.0f` s with velocity Verlet at
 #   {glue:text}`energy_dt_us:.0f` µs (the axial wave would allow {glue:text}`cfl_us:.0f` µs), the total energy wanders by
@@ -99,8 +99,12 @@ report.format_table(result.cable_checks_frame(), {"ours": number_format(3)})
 # compresses it by $\delta_0 = N_0/k_g$ = {glue:text}`delta0_mm:.2f` mm. It can push but not
 # pull:
 #
-# $$N = \max\bigl(0,\ k_g(\delta_0 - z) - c_g \dot z\bigr) \text{ while } z < \delta_0,
-# \qquad N = 0 \text{ otherwise,}$$
+# $$
+# N = \begin{cases}
+#   \max\bigl(0,\ k_g(\delta_0 - z) - c_g \dot z\bigr) & \text{while } z < \delta_0,\\
+#   0 & \text{otherwise,}
+# \end{cases}
+# $$
 #
 # with $c_g$ = {glue:text}`c_g_ns_per_m:.0f` N s/m (damping ratio {glue:text}`zeta_carriage_ratio:.2f`). When the tool rises by more than
 # $\delta_0$ the wheel leaves the ground; that is *lift-off*. The controller adds down-pressure

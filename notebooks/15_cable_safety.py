@@ -64,10 +64,14 @@ report.glue_many(audit_cable_safety.paper_values(result))
 # load, {glue:text}`wl_frac_pct:.0f` % of its breaking load (decision D-41).
 #
 # **Bending fatigue.** Each round bends the rope {glue:text}`n_bends_per_round` times over the
-# drum and the sheave. A Feyrer-type power law gives the bending cycles to failure,
+# drum and the sheave. A Feyrer-type power law {cite:p}`feyrer2015wireropes` gives the bending cycles to failure,
 #
-# $$N_b = N^\ast \left(\frac{D/d}{25}\right)^{2.5} \left(\frac{S^\ast}{S}\right)^{3}, \qquad
-# S^\ast = 0.05\,\text{MBL},\; N^\ast = 10^9 ,$$
+# $$
+# \begin{aligned}
+# N_b &= N^\ast \left(\frac{D/d}{25}\right)^{2.5} \left(\frac{S^\ast}{S}\right)^{3},\\
+# S^\ast &= 0.05\,\text{MBL},\qquad N^\ast = 10^9 ,
+# \end{aligned}
+# $$
 #
 # with constants chosen to the right order of magnitude (D-41). At the reference throughput
 # the rope sees {glue:text}`rounds_per_yr:,.0f` rounds, i.e. {glue:text}`bends_per_yr:,.0f`

@@ -15,13 +15,14 @@
 # (ch-soil-tool-dem)=
 # # Soil–tool DEM of the co-designed implements (S3)
 #
-# The screening model takes its draft forces from the ASABE D497 regressions of the
+# The screening model takes its draft forces from the ASABE D497 regressions
+# {cite:p}`asabe-d497` of the
 # {ref}`draft chapter <ch-soil>`. Two questions are left open by a regression: does the
 # force of a small co-designed tine behave the way soil mechanics says it should, and is a
 # shallow, narrow pass really gentler on the soil than a deep, wide one? This chapter
 # answers both with two independent idealisations of a tine in tilled soil: a small
-# discrete-element model (DEM) in which the soil is a bed of grains, and the classical
-# analytic wedge of soil-cutting theory. Neither is a substitute for a soil bin; what we
+# discrete-element model (DEM) {cite:p}`cundall1979discrete` in which the soil is a bed of
+# grains, and the classical analytic wedge of soil-cutting theory {cite:p}`reece1965fundamental`. Neither is a substitute for a soil bin; what we
 # look for is whether their *trends* agree and whether they bracket the D497 number.
 
 # %% tags=["parameters", "remove-cell"]
@@ -57,7 +58,8 @@ report.glue_many(
 # **The wedge.** A tine of width $w$ and rake $\alpha$ working at depth $d$ shears off a
 # wedge of soil along a plane at angle $\beta$ below the surface, plus a crescent on each
 # side. Balancing the weight of the wedge, the cohesion $c$ on the failure surfaces and the
-# friction on the plane and on the tool (McKyes; Godwin and Spoor for the crescents) gives
+# friction on the plane and on the tool {cite:p}`mckyes1985soil` (with the side crescents of
+# {cite:t}`godwin1977soil`) gives
 # the tool force
 #
 # $$ P = w\left(\gamma d^2 N_\gamma + c\, d\, N_c\right), \qquad H = P \sin(\alpha + \delta), $$

@@ -123,7 +123,7 @@ fig = schematics.coverage_comparison(
 # A conventional planter or disk harrow is built for a heavy tractor at tractor speed; pulled
 # by a cable it would need a far bigger motor, battery and anchor. The study therefore pairs
 # the machine with {glue:text}`n_tools:d` tools sized for it, each derived from an entry of the ASABE
-# D497.7 draft standard. Three levers lower the draft, all visible in the D497 equation
+# D497.7 draft standard {cite:p}`asabe-d497`. Three levers lower the draft, all visible in the D497 equation
 # $D = F_i (A + B v + C v^2) W T$:
 #
 # * **Width** — strips of {glue:text}`strip_width_m:.1f` m, e.g. a planter with half the rows

@@ -49,7 +49,7 @@ report.glue_many(
 # ## What the model leaves out
 #
 # 1. **No machine has been built.** Every number is computed. The inputs lean on calibrated
-#    or measured sources where they exist: the ASABE D497.7 draft standard, the cautious end of
+#    or measured sources where they exist: the ASABE D497.7 draft standard {cite:p}`asabe-d497`, the cautious end of
 #    the helical-pile literature, measured tractor contact pressures, published LCA inventories;
 #    the Sobol study brackets the rest.
 # 2. **Control is reduced-order.** The verification studies add a lumped cable with depth
