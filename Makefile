@@ -50,9 +50,12 @@ endif
 pdf: env ## build the PDF report (needs the TeX set of 'make sys-deps'); reuses executed notebooks
 	$(JB) build . --builder pdflatex -W -n --keep-going
 	@echo "PDF report: _build/latex/cabletract.pdf"
-	@# the HTML's download menu links to the PDF next to it (book/_static/pdf_download.js)
+	@# the HTML's download menu links to the PDF next to it (book/_static/pdf_download.js); the
+	@# marker cabletract-pdf.js tells the pages that it is there (readable from file:// too)
 	@if [ -d _build/html ]; then cp _build/latex/cabletract.pdf _build/html/cabletract.pdf.tmp \
 	  && mv _build/html/cabletract.pdf.tmp _build/html/cabletract.pdf \
+	  && echo 'window.cabletractPdf = "cabletract.pdf";' > _build/html/cabletract-pdf.js.tmp \
+	  && mv _build/html/cabletract-pdf.js.tmp _build/html/cabletract-pdf.js \
 	  && echo "PDF copied to _build/html/cabletract.pdf"; fi
 
 pdf-check: pdf ## build the PDF, then fail on overfull boxes > 10 pt or undefined references in its log

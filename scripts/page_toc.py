@@ -19,6 +19,7 @@ import yaml
 from ctlib.book.studies import write_atomic
 
 ROOT = Path(__file__).resolve().parents[1]
+BIBLIOGRAPHY = "book/bibliography"
 CROSS_CHAPTER = ["ref.ref", "ref.doc", "ref.numref", "ref.eq", "myst.xref_missing"]
 
 
@@ -31,7 +32,10 @@ def main(argv: list[str]) -> int:
         print(f"page: {chapter} does not exist", file=sys.stderr)
         return 2
     out.mkdir(parents=True, exist_ok=True)
-    write_atomic(out / "_toc.yml", f"format: jb-book\nroot: {chapter.with_suffix('').as_posix()}\n")
+    # the bibliography page comes along, so that the chapter's {cite} keys resolve (and a key
+    # missing from book/references.bib is still reported)
+    toc = f"format: jb-book\nroot: {chapter.with_suffix('').as_posix()}\n"
+    write_atomic(out / "_toc.yml", toc + f"chapters:\n- file: {BIBLIOGRAPHY}\n")
     config = yaml.safe_load((ROOT / "_config.yml").read_text())
     sphinx = config.setdefault("sphinx", {})
     # paths of the configuration are relative to the repository: make them absolute

@@ -54,7 +54,9 @@ def test_never_scientific_and_rounds_back(value):
 
 def test_deviation_noise_is_zero_and_real_deviations_are_not():
     assert deviation_pct_text(-1.153478e-14, 3.85, 3.85) == "0"
-    assert deviation_pct_text(100 * (3.85 * (1 + 2e-9) - 3.85) / 3.85, 3.85 * (1 + 2e-9), 3.85) != "0"
+    assert (
+        deviation_pct_text(100 * (3.85 * (1 + 2e-9) - 3.85) / 3.85, 3.85 * (1 + 2e-9), 3.85) != "0"
+    )
     assert deviation_pct_text(-0.2516844, 17854.95, 17900.0) == "-0.252"
     assert deviation_pct_text(6.6554e-4) == "0.000666"
     assert deviation_pct_text(5e-8) == "0"  # below 100 * NOISE_REL percent without the values
