@@ -95,7 +95,7 @@ sphinx:
     html_static_path: ["book/_static"]
     html_css_files: ["cabletract.css"]
     # the download menu of every page also offers the PDF edition, which `make pdf` copies
-    # next to the HTML, with the marker cabletract-pdf.js (book/_static/pdf_download.js)
+    # next to the HTML (book/_static/pdf_download.js)
     html_js_files: ["pdf_download.js"]
     html_theme_options:
       use_download_button: true
