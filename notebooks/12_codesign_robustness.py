@@ -38,6 +38,7 @@ from ctlib import params, plotting
 from ctlib.audit import codesign_robustness as audit_s4
 from ctlib.book import report
 from ctlib.figures import codesign as codesign_figures
+from ctlib.formatting import number_text
 from ctlib.verification import s4_codesign
 
 plotting.apply_style()
@@ -148,19 +149,7 @@ fig = codesign_figures.sweep_panels(result)
 # {glue:text}`npv_grid_conv_eur:,.0f` EUR.
 
 # %% tags=["hide-input"]
-report.format_table(
-    result.cases_frame(),
-    {
-        "draft [kN]": "{:.2f}",
-        "f [-]": "{:.2f}",
-        "energy [Wh/dec]": "{:.1f}",
-        "off-grid [dec/day]": "{:.2f}",
-        "capacity [ha/yr]": "{:.0f}",
-        "NPV off-grid [EUR]": "{:,.0f}",
-        "NPV grid-backed [EUR]": "{:,.0f}",
-    },
-    default="{:d}",
-)
+result.cases_table()
 
 # %% [markdown]
 # ## What it means
@@ -183,7 +172,7 @@ report.format_table(
 # its numbers:
 
 # %% tags=["hide-input"]
-report.format_table(audit_s4.claim_frame(), {"paper": "{:g}", "ours": "{:.4g}"})
+report.format_table(audit_s4.claim_frame(), {"paper": number_text, "ours": number_text})
 
 # %% [markdown]
 # * **Energy and throughput at the {glue:text}`f_mark_frac:.2f`× point** ({glue:text}`e_mark_wh_per_decare:.1f` Wh/dec and

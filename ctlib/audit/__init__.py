@@ -268,8 +268,9 @@ class ClaimCheck:
 
     @property
     def tolerance_text(self) -> str:
-        """The tolerance as text (``±5 %``, ``±0.1``, both, or ``rounding only``; see
-        :func:`ctlib.formatting.tolerance_text`; empty when there is none).
+        """The tolerance as text: ``±5 %``, ``±0.1``, both, or ``rounding only``.
+
+        See :func:`ctlib.formatting.tolerance_text`; empty when there is none.
         """
         return tolerance_text(self.rel_tol, self.abs_tol)
 

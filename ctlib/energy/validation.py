@@ -48,6 +48,7 @@ __all__ = [
     "pvwatts_ac_w",
     "read_pvlib_tmy",
     "run",
+    "site_by_model",
     "site_changes",
     "site_conclusions",
     "site_results",
@@ -647,6 +648,49 @@ SIDE_BY_SIDE_COLUMNS = {
     "p90_dec_per_day": "P90 [dec/day]",
     "alpha": "α [-]",
 }
+
+
+#: Column headings of :func:`site_by_model` (units in brackets).
+SITE_BY_MODEL_COLUMNS = {
+    "grid_hours_ref_h": "grid hours, reference hardware [h/yr]",
+    "min_grid_hours_h": "min grid hours over sweep [h/yr]",
+    "p10_dec_per_day": "P10 [dec/day]",
+    "p50_dec_per_day": "P50 [dec/day]",
+    "p90_dec_per_day": "P90 [dec/day]",
+    "alpha": "α [-]",
+}
+
+
+def site_by_model(results: dict[str, pd.DataFrame]) -> pd.DataFrame:
+    """The six-site readouts of every PV model, one row per site and model.
+
+    The same numbers as :func:`site_side_by_side`, but long instead of wide: six readout
+    columns (:data:`SITE_BY_MODEL_COLUMNS`, units in the headings) rather than one per readout
+    and model, so that the table fits the text width of the PDF at the normal table size.
+
+    Parameters
+    ----------
+    results : dict of str to DataFrame
+        Model name -> :func:`site_results` frame (sites as rows).
+
+    Returns
+    -------
+    DataFrame
+        Indexed by ``("site", "PV model")``, the models of a site in adjacent rows in the
+        order of ``results``.
+    """
+    if not results:
+        raise ParameterError("results: need at least one model's site_results")
+    cols = SITE_BY_MODEL_COLUMNS
+    long = pd.concat(
+        {m: f[list(cols)].rename(columns=cols) for m, f in results.items()}, names=["PV model"]
+    )
+    long = long.swaplevel(0, 1)
+    sites = list(dict.fromkeys(long.index.get_level_values(0)))
+    order = pd.MultiIndex.from_product([sites, list(results)])
+    long = long.reindex(order)
+    long.index.names = ["site", "PV model"]
+    return long
 
 
 def site_side_by_side(results: dict[str, pd.DataFrame]) -> pd.DataFrame:

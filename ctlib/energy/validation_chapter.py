@@ -126,8 +126,12 @@ class ValidationRun:
         ).rename(index=FILE_NAMES)
 
     def sites_frame(self) -> pd.DataFrame:
-        """The six-site readouts of both PV models side by side, rows by place name."""
-        return validation.site_side_by_side(self.both).rename(index=self.names)
+        """The six-site readouts of both PV models, one row per place name and model.
+
+        Long rather than wide (:func:`ctlib.energy.validation.site_by_model`): six readout
+        columns with units, so that the table fits the PDF's text width.
+        """
+        return validation.site_by_model(self.both).rename(index=self.names, level="site")
 
     def headline(self) -> dict[str, float]:
         """The chapter's headline numbers (its last output, pinned by nbval)."""

@@ -151,3 +151,31 @@ def test_typical_year_is_a_full_checked_year():
         assert np.all(ty.pressure_pa > 8e4) and np.all(ty.pressure_pa < 1.1e5)
         # the chain accepts the file's geometry
         assert pvchain.pv_chain(ty.weather, ty.geometry).ac_w_per_m2.sum() > 0
+
+
+def _fake_site_results(offset: float):
+    import pandas as pd
+
+    cols = list(validation.SITE_BY_MODEL_COLUMNS)
+    data = {c: [offset + 10 * i + j for i in range(3)] for j, c in enumerate(cols)}
+    return pd.DataFrame(data, index=pd.Index(["A", "B", "C"], name="site_id"))
+
+
+def test_site_by_model_is_the_side_by_side_table_in_long_form():
+    results = {"paper": _fake_site_results(0.0), "pvlib": _fake_site_results(0.5)}
+    long = validation.site_by_model(results)
+    wide = validation.site_side_by_side(results)
+    assert list(long.index.names) == ["site", "PV model"]
+    assert list(long.index) == [(s, m) for s in "ABC" for m in ("paper", "pvlib")]
+    assert list(long.columns) == list(validation.SITE_BY_MODEL_COLUMNS.values())
+    assert all("[" in c for c in long.columns)  # units in every heading
+    for key, heading in validation.SITE_BY_MODEL_COLUMNS.items():
+        for model in results:
+            side = wide[f"{validation.SIDE_BY_SIDE_COLUMNS[key]} ({model})"]
+            assert list(long.xs(model, level="PV model")[heading]) == list(side)
+    assert len(long.columns) + long.index.nlevels <= 8  # fits the A4 width
+
+
+def test_site_by_model_needs_a_model():
+    with pytest.raises(ParameterError, match="results"):
+        validation.site_by_model({})

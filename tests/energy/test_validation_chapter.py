@@ -43,6 +43,8 @@ def test_frames(r):
     assert list(r.annual_frame().index) == list(validation_chapter.FILE_NAMES.values())
     assert all(c.endswith("[%]") for c in r.decomposition_frame().columns)
     assert "and rotor at 3 m [kWh/yr]" in r.wind_frame().columns
-    assert len(r.sites_frame()) == 6
+    sites = r.sites_frame()
+    assert len(sites) == 12 and list(sites.index.names) == ["site", "PV model"]
+    assert sites.index.get_level_values("site").nunique() == 6
     head = r.headline()
     assert head["alpha_pvlib"] == r.both["pvlib"].attrs["alpha_median"]

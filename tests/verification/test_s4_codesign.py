@@ -319,3 +319,14 @@ def test_sweep_drafts_numpy_integer_count():
 def test_shortfall_point_refuses_bad_input_by_name(kwargs, match):
     with pytest.raises(ParameterError, match=match):
         cr.shortfall_point(**kwargs)
+
+
+def test_cases_table_is_the_cases_frame_transposed_as_text(study):
+    cases = study.cases_frame()
+    table = study.cases_table()
+    assert list(table.columns) == list(cases.index) and len(table.columns) == 4
+    assert list(table.index) == list(cases.columns)
+    assert table.loc["draft [kN]"].tolist() == [f"{v:.2f}" for v in cases["draft [kN]"]]
+    assert table.loc["NPV off-grid [EUR]"].iloc[0] == f"{cases['NPV off-grid [EUR]'].iloc[0]:,.0f}"
+    assert all(t.isdigit() for t in table.loc["augers Khand"])
+    assert set(s4_codesign.study.CASE_FORMATS) == set(s4_codesign.study.CASE_COLUMNS.values())

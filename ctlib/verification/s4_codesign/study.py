@@ -24,7 +24,7 @@ from ctlib.rng import check_seed
 from ctlib.validation import check_in_range, check_integer
 from ctlib.verification.s4_codesign import model
 
-__all__ = ["CASE_COLUMNS", "DEFAULT_SEED", "Config", "Result", "run"]
+__all__ = ["CASE_COLUMNS", "CASE_FORMATS", "DEFAULT_SEED", "Config", "Result", "run"]
 
 #: The study is deterministic; the seed is accepted for a uniform face and not used.
 DEFAULT_SEED = 0
@@ -42,6 +42,21 @@ CASE_COLUMNS: dict[str, str] = {
     "augers_s7_medium_dense": "augers S7 dense",
     "npv_offgrid_eur": "NPV off-grid [EUR]",
     "npv_grid_backed_eur": "NPV grid-backed [EUR]",
+}
+
+#: Text format of each quantity of :meth:`Result.cases_table`; the auger counts are whole numbers.
+CASE_FORMATS: dict[str, str] = {
+    "draft [kN]": "{:.2f}",
+    "f [-]": "{:.2f}",
+    "energy [Wh/dec]": "{:.1f}",
+    "off-grid [dec/day]": "{:.2f}",
+    "capacity [ha/yr]": "{:.0f}",
+    "augers Khand": "{:d}",
+    "augers Magnum": "{:d}",
+    "augers S7 loose": "{:d}",
+    "augers S7 dense": "{:d}",
+    "NPV off-grid [EUR]": "{:,.0f}",
+    "NPV grid-backed [EUR]": "{:,.0f}",
 }
 
 
@@ -270,6 +285,22 @@ class Result:
         ).set_index("case")
         rows["draft_kn"] = rows["draft_n"] / 1e3
         return rows[list(CASE_COLUMNS)].rename(columns=CASE_COLUMNS)
+
+    def cases_table(self) -> pd.DataFrame:
+        """The four cases as the chapter shows them: one column per case, one row per quantity.
+
+        :meth:`cases_frame` transposed (eleven quantities by four cases rather than four rows
+        of twelve columns, so that it fits the PDF's text width), each quantity as text in its
+        format of :data:`CASE_FORMATS` (the auger rows are counts), units in the row labels.
+        """
+        frame = self.cases_frame()
+        text = pd.DataFrame(
+            {col: [CASE_FORMATS[col].format(v) for v in frame[col]] for col in frame.columns},
+            index=frame.index,
+        ).T
+        text.index.name = "quantity"
+        text.columns.name = None
+        return text
 
     def headline(self) -> dict[str, float]:
         """The chapter's headline numbers (the last table of the chapter)."""
