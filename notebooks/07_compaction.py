@@ -171,7 +171,7 @@ report.format_table(
 # {glue:text}`n_fields` fields, under the paper's
 # accounting. Under the per-strip accounting the area claim falls short of the {glue:text}`c1_area_pct:.0f` %
 # threshold, while the pressure claim does not depend on it. A depth-resolved stress model
-# (Söhne's kernel) would refine the index but is not needed for any number of the paper.
+# (Söhne's kernel, {cite:p}`sohne1953druck`) would refine the index but is not needed for any number of the paper.
 # All claims are listed in the {ref}`audit <ch-audit>`.
 
 # %% [markdown]
@@ -183,7 +183,7 @@ report.format_table(
 # %% tags=["hide-input"]
 report.off_reference_table(*compaction.off_reference_cases())
 
-# %% tags=["hide-input"]
+# %% tags=["remove-cell"]
 report.headline({name: s[key] for name, key in compaction.HEADLINE_KEYS.items()})
 
 # %% tags=["remove-cell"]

@@ -38,6 +38,7 @@ from ctlib import params, plotting
 from ctlib.audit import codesign_robustness as audit_s4
 from ctlib.book import report
 from ctlib.figures import codesign as codesign_figures
+from ctlib.formatting import number_text
 from ctlib.verification import s4_codesign
 
 plotting.apply_style()
@@ -70,7 +71,8 @@ report.glue_many({**summary, **audit_s4.paper_numbers()})
 # The draft is swept over {glue:text}`n_sweep` even steps plus the marked point,
 # {glue:text}`n_drafts` designs in all. Each is the reference parameter set with only
 # `draft_n` replaced, and all of them go through one call of the screening model, which
-# gives the energy per decare of eq:pass and the off-grid daily area. The same drafts then go
+# gives the energy per decare of the round's work {eq}`eq-round-work` (reference-design
+# chapter) and the off-grid daily area. The same drafts then go
 # through three more links of the chain:
 #
 # * **Anchor load.** The tension balance of the physics chapter decides whether the draft or
@@ -96,7 +98,7 @@ fig = codesign_figures.sweep_panels(result)
 # ## What the sweep shows
 #
 # **Energy rises linearly, but by less than the draft.** Energy per decare is a
-# straight line in the draft, because the draft enters eq:pass linearly while the transport
+# straight line in the draft, because the draft enters {eq}`eq-round-work` linearly while the transport
 # and repositioning terms stay fixed. At the marked point it rises from
 # {glue:text}`e_ref_wh_per_decare:.1f` to {glue:text}`e_mark_wh_per_decare:.1f` Wh/dec (×{glue:text}`e_ratio_mark:.2f`), and
 # with no co-design at all it reaches {glue:text}`e_end_wh_per_decare:.1f` Wh/dec,
@@ -147,19 +149,7 @@ fig = codesign_figures.sweep_panels(result)
 # {glue:text}`npv_grid_conv_eur:,.0f` EUR.
 
 # %% tags=["hide-input"]
-report.format_table(
-    result.cases_frame(),
-    {
-        "draft [kN]": "{:.2f}",
-        "f [-]": "{:.2f}",
-        "energy [Wh/dec]": "{:.1f}",
-        "off-grid [dec/day]": "{:.2f}",
-        "capacity [ha/yr]": "{:.0f}",
-        "NPV off-grid [EUR]": "{:,.0f}",
-        "NPV grid-backed [EUR]": "{:,.0f}",
-    },
-    default="{:d}",
-)
+result.cases_table()
 
 # %% [markdown]
 # ## What it means
@@ -182,7 +172,7 @@ report.format_table(
 # its numbers:
 
 # %% tags=["hide-input"]
-report.format_table(audit_s4.claim_frame(), {"paper": "{:g}", "ours": "{:.4g}"})
+report.format_table(audit_s4.claim_frame(), {"paper": number_text, "ours": number_text})
 
 # %% [markdown]
 # * **Energy and throughput at the {glue:text}`f_mark_frac:.2f`× point** ({glue:text}`e_mark_wh_per_decare:.1f` Wh/dec and
@@ -211,7 +201,7 @@ report.format_table(audit_s4.claim_frame(), {"paper": "{:g}", "ours": "{:.4g}"})
 # (`ctlib.verification.s7_pile.model.derived_auger_capacity_n`), not copied from the spec. Every claim of this
 # chapter is checked in the {ref}`audit <ch-audit>`.
 
-# %% tags=["hide-input"]
+# %% tags=["remove-cell"]
 report.headline(result.headline())
 
 # %% tags=["remove-cell"]
