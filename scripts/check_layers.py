@@ -2,7 +2,7 @@
 
 Layers, bottom to top::
 
-    core          ctlib.constants errors validation rng data params (and ctlib itself)
+    core          ctlib.constants errors validation rng data params formatting (and ctlib itself)
     models        physics soil energy screening economics lca layout fields_io compaction
                   competitors uncertainty variants envelope narrative farm verification
     presentation  plotting schematics figures
@@ -34,6 +34,7 @@ PREFIX_LAYER: dict[str, str] = {
     "ctlib.rng": "core",
     "ctlib.data": "core",
     "ctlib.params": "core",
+    "ctlib.formatting": "core",
     **{
         f"ctlib.{m}": "models"
         for m in (
