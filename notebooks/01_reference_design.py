@@ -134,7 +134,7 @@ fig = figures.round_energy(p)
 # with the energy-limited rounds implies a loaded speed of {glue:text}`loaded_speed_kmh:.2f`
 # km/h, inside the cable robot's speed window.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "The three daily-area limits of eq:time as the draft varies, all other parameters at the reference. The off-grid energy limit (solid) is the lowest over the whole co-designed draft range, so it sets the throughput; the star is the reference design.", "name": "fig-area-limits"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The three daily-area limits of the daily-area equation above as the draft varies, all other parameters at the reference. The off-grid energy limit (solid) is the lowest over the whole co-designed draft range, so it sets the throughput; the star is the reference design.", "name": "fig-area-limits"}}
 fig = figures.area_limits(p)
 
 # %% [markdown]

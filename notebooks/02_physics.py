@@ -246,7 +246,7 @@ fig = figures.motor_power(p, motor_speed_kmh)
 # therefore an optimistic allowance, which is why the unidirectional variant of the book is
 # evaluated alongside.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Energy recovered on one return leg of the carriage over the reference span against the downhill grade (eq:regen, clipped at zero). Nothing comes back below the grade at which the slope force beats rolling resistance; the dashed line is what the energy budget's efficiency credit is worth per round, out of reach on this range.", "name": "fig-physics-regen"}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Energy recovered on one return leg of the carriage over the reference span against the downhill grade (the regeneration balance of this chapter, clipped at zero). Nothing comes back below the grade at which the slope force beats rolling resistance; the dashed line is what the energy budget's efficiency credit is worth per round, out of reach on this range.", "name": "fig-physics-regen"}}
 fig = figures.regen_energy(p, s["credit_kj"])
 
 # %% [markdown]

@@ -26,9 +26,9 @@
 # papermill overrides these; the paper's values are checked only when nothing is overridden.
 overrides = {}
 check_reference = True
-alpha = 0.169  # linear harvest coefficient of eq:harvest (D-44)
+alpha = 0.169  # linear harvest coefficient of the harvest equation (D-44)
 idle_kwh_per_yr = 438.0  # 50 W all year (D-33); 234 kWh counts the off-season only
-wind_kwh_per_yr = 0.0  # eq:harvest is PV only (D-33); 876 kWh adds a flat wind yield
+wind_kwh_per_yr = 0.0  # the harvest equation is PV only (D-33); 876 kWh adds a flat wind yield
 
 # %% tags=["hide-input"]
 from ctlib import envelope, params, plotting
