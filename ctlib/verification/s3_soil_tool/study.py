@@ -40,6 +40,7 @@ __all__ = [
     "Result",
     "cases",
     "cut",
+    "cut_bed",
     "pack_bed",
     "run",
     "tilth_comparison",
@@ -384,7 +385,17 @@ class CutResult:
 
 @functools.cache
 def _cut(cfg: Config, seed: int, width_m: float, depth_m: float, friction: float) -> CutResult:
-    bed = _packed(cfg, seed)
+    return cut_bed(_packed(cfg, seed), width_m, depth_m, friction)
+
+
+def cut_bed(bed: Bed, width_m: float, depth_m: float, friction: float) -> CutResult:
+    """One blade pass through a given packed bed (not cached; what :func:`cut` computes).
+
+    The pass depends only on the bed (its configuration included) and the tool, so passes of
+    one bed are independent of each other: the sweep's ``--jobs`` runs them in worker
+    processes, each handed the bed.
+    """
+    cfg = bed.config
     t0 = time.perf_counter()
     dt = cfg.time_step_s()
     tip = cfg.bed_depth_m - depth_m

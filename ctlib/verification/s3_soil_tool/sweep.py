@@ -1,6 +1,7 @@
 """Run the S3 sweep and write it as a versioned artefact.
 
     python -m ctlib.verification.s3_soil_tool.sweep --out data/dem3d/ [--reduced] [--force]
+        [--jobs N]
 
 Writes, atomically (temporary file then rename), into ``--out``:
 
@@ -13,19 +14,25 @@ Writes, atomically (temporary file then rename), into ``--out``:
   after every pass, so an interrupted sweep leaves an honest partial artefact).
 
 Refuses to write into a folder that already holds an artefact unless ``--force``.
-A tqdm progress bar goes to stderr.
+A tqdm progress bar goes to stderr. ``--jobs N`` runs the passes in ``N`` worker processes
+(the passes of one bed are independent: each worker is handed the packed bed and computes
+its passes exactly as the serial sweep does); the passes are gathered in their original
+order, so the artefact is the same for any ``N`` except the wall times.
 """
 
 from __future__ import annotations
 
 import argparse
+import concurrent.futures
 import dataclasses
 import json
+import multiprocessing
 import os
 import platform
 import sys
 import tempfile
 import time
+from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
@@ -52,7 +59,14 @@ def _atomic_write(path: Path, text: str) -> None:
 
 
 def _write(
-    out: Path, cfg: study.Config, seed: int, bed: study.Bed, runs: list, n_cases: int, wall_s: float
+    out: Path,
+    cfg: study.Config,
+    seed: int,
+    bed: study.Bed,
+    runs: list,
+    n_cases: int,
+    wall_s: float,
+    jobs: int = 1,
 ) -> None:
     res = study.Result(cfg, seed, bed, tuple(runs), wall_s)
     frame = res.frame()
@@ -83,6 +97,7 @@ def _write(
         "config": dataclasses.asdict(cfg),
         "seed": seed,
         "wall_time_s": round(wall_s, 1),
+        "jobs": jobs,
         "written_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
         "command": "python -m ctlib.verification.s3_soil_tool.sweep " + " ".join(sys.argv[1:]),
     }
@@ -94,6 +109,34 @@ def _write(
     _atomic_write(out / "manifest.json", json.dumps(manifest, indent=2, default=str) + "\n")
 
 
+def _passes(
+    bed: study.Bed, todo: list[tuple[float, float, float]], jobs: int
+) -> Iterator[tuple[int, study.CutResult]]:
+    """Yield ``(index, pass)`` for every case of ``todo``, serially or in a process pool.
+
+    With ``jobs > 1`` the passes come in the order they finish; the caller orders them.
+    """
+    cfg, seed = bed.config, bed.seed
+    if jobs == 1:
+        for k, (w, d, mu) in enumerate(todo):
+            yield k, study.cut(w, d, mu, cfg, seed)
+        return
+    # spawn: fresh interpreters that load the compiled kernel from numba's cache (no fork of
+    # a process that holds compiled code and threads)
+    ctx = multiprocessing.get_context("spawn")
+    with concurrent.futures.ProcessPoolExecutor(max_workers=jobs, mp_context=ctx) as pool:
+        futures = {
+            pool.submit(study.cut_bed, bed, w, d, mu): k for k, (w, d, mu) in enumerate(todo)
+        }
+        try:
+            for fut in concurrent.futures.as_completed(futures):
+                yield futures[fut], fut.result()
+        except BaseException:
+            for fut in futures:
+                fut.cancel()
+            raise
+
+
 def main(argv: list[str] | None = None) -> int:
     """Command-line entry point; returns the exit status."""
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -101,8 +144,15 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--reduced", action="store_true", help="the CI bed (Config.reduced())")
     ap.add_argument("--seed", type=int, default=study.DEFAULT_SEED)
     ap.add_argument("--force", action="store_true", help="overwrite an existing artefact")
+    ap.add_argument(
+        "--jobs", type=int, default=1, help="worker processes for the passes (default 1)"
+    )
     args = ap.parse_args(argv)
     out: Path = args.out
+    max_jobs = os.cpu_count() or 1
+    if not 1 <= args.jobs <= max_jobs:
+        print(f"--jobs: got {args.jobs}; allowed 1 to {max_jobs} (the CPUs)", file=sys.stderr)
+        return 2
     existing = [f for f in FILES if (out / f).exists()]
     if existing and not args.force:
         print(
@@ -110,29 +160,33 @@ def main(argv: list[str] | None = None) -> int:
             file=sys.stderr,
         )
         return 2
-    out.mkdir(parents=True, exist_ok=True)
     cfg = study.Config.reduced() if args.reduced else study.Config()
     try:
         seed = check_seed(args.seed)
     except ParameterError as exc:
         print(exc, file=sys.stderr)
         return 2
+    out.mkdir(parents=True, exist_ok=True)
     todo = study.cases(cfg)
+    jobs = min(args.jobs, len(todo))
     t0 = time.perf_counter()
     bar = tqdm(total=len(todo) + 1, desc="S3 DEM", unit="pass", file=sys.stderr)
     bar.set_postfix_str("packing the bed")
     bed = study.pack_bed(cfg, seed)
     bar.update(1)
-    runs: list[study.CutResult] = []
-    _write(out, cfg, seed, bed, runs, len(todo), time.perf_counter() - t0)
-    for w, d, mu in todo:
-        bar.set_postfix_str(f"w {100 * w:.1f} cm, d {100 * d:.0f} cm, mu {mu:.1f}")
-        runs.append(study.cut(w, d, mu, cfg, seed))
-        _write(out, cfg, seed, bed, runs, len(todo), time.perf_counter() - t0)
+    done: dict[int, study.CutResult] = {}
+    _write(out, cfg, seed, bed, [], len(todo), time.perf_counter() - t0, args.jobs)
+    bar.set_postfix_str(f"{len(todo)} passes on {jobs} process(es)")
+    for k, res in _passes(bed, todo, jobs):
+        done[k] = res
+        runs = [done[i] for i in sorted(done)]  # the original order (a partial artefact too)
+        _write(out, cfg, seed, bed, runs, len(todo), time.perf_counter() - t0, args.jobs)
+        w, d, mu = todo[k]
+        bar.set_postfix_str(f"done w {100 * w:.1f} cm, d {100 * d:.0f} cm, mu {mu:.1f}")
         bar.update(1)
     bar.close()
     print(
-        f"wrote {out} ({len(runs)} passes, {np.round(time.perf_counter() - t0)} s)", file=sys.stderr
+        f"wrote {out} ({len(done)} passes, {np.round(time.perf_counter() - t0)} s)", file=sys.stderr
     )
     return 0
 
