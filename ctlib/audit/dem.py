@@ -1,4 +1,10 @@
-"""Audit of the soil-tool DEM chapter (S3, sec:v-s3): ledger rows ``s3_*``."""
+"""Audit of the soil-tool DEM chapter (S3, sec:v-s3): ledger rows ``s3_*``.
+
+Our values are the stored 3-D sweep's (:func:`ctlib.verification.s3_soil_tool.artefact.load`,
+the study the spec specifies); each reason also quotes the 2-D slice
+(:func:`ctlib.verification.s3_soil_tool.lab2d.run`), the chapter's secondary comparison, and
+the wedge. The field wedge at 40 cm does not depend on the DEM (lab2d's summary).
+"""
 
 from __future__ import annotations
 
@@ -9,7 +15,7 @@ from ctlib.audit import (
     part,
     reproduced,
 )
-from ctlib.verification.s3_soil_tool import lab2d
+from ctlib.verification.s3_soil_tool import artefact, lab2d
 
 PREFIXES = ("s3_",)
 
@@ -20,57 +26,73 @@ TREND_GATES = (
     "rises_with_friction",
     "above_cohesionless_wedge",
 )
+#: Tolerance of our sphere count on the spec's design count (that of its bulk density, ±3 %).
+PARTICLES_EXPECTED_REL_TOL = 0.03
 
 
 def claim_checks() -> list[ClaimCheck]:
-    """Our value of each claim owned by this chapter, from the chapter's study summary.
+    """Our value of each claim owned by this chapter.
 
-    Takes :func:`ctlib.verification.s3_soil_tool.lab2d.run` at its defaults (five seeded DEM
-    passes, ~6 s the first time in a process; the DEM caches its passes, the audit nothing).
+    Reads the stored 3-D sweep ``data/dem3d/`` (no pass is recomputed) and runs the 2-D slice
+    at its defaults (five seeded passes, ~6 s the first time in a process).
     """
-    result = lab2d.run()
-    s = result.summary()
-    gates = result.gates()
+    art = artefact.load()
+    s = art.summary()
+    gates = art.gates()
+    s2 = lab2d.run().summary()
     failed = [k for k, ok in gates.items() if not ok]
+    three = f"3-D {s['n_particles']:,} spheres"
     return [
         diverges(
             "s3_particles",
             s["n_particles"],
-            reason=f"scope cut: a {s['n_particles']}-disk 2-D plane-strain slice stands in for the "
-            "specified ~8 300-sphere 3-D bed (pending the S3 issue); the trends, not the "
-            "particle count, are what the chapter reproduces",
-            basis="simpler_model",
+            reason=f"spec decision (models.md §24): the spec's bin, {s['bin_length_cm']:.0f} x "
+            f"{s['bin_width_cm']:.0f} x {s['bed_depth_cm']:.0f} cm packed to solid fraction "
+            f"{s['solid_frac_target']:.3f} with radii {s['r_min_mm']:.1f}-{s['r_max_mm']:.1f} mm, "
+            f"holds {s['n_particles_target']:,.0f} spheres, not the paper's ~8000; the gravity-"
+            f"deposited bed has {s['n_particles']:,} (the 2-D slice {s2['n_particles']} disks)",
+            basis="spec_decision",
+            expected=s["n_particles_target"],
+            expected_rel_tol=PARTICLES_EXPECTED_REL_TOL,
         ),
         reproduced(
             "s3_bulk_density",
             s["bulk_density_kg_per_m3"],
-            note="grain density set from the nominal 2-D solid fraction 0.80; packing measured",
+            note=f"{three}, solid fraction {s['solid_frac']:.3f} (core "
+            f"{s['core_solid_frac']:.3f}); 2-D slice {s2['bulk_density_kg_per_m3']:.0f} kg/m³",
         ),
         reproduced(
             "s3_wedge_40cm",
-            s["wedge_40_kn"],
-            note=f"field cohesion {s['cohesion_kpa']:.2f} kPa chosen to give it (D-39); "
-            f"{s['field_width_cm']:.0f}-cm tine",
+            s2["wedge_40_kn"],
+            note=f"field cohesion {s2['cohesion_kpa']:.2f} kPa chosen to give it (D-39); "
+            f"{s2['field_width_cm']:.0f}-cm tine",
         ),
         diverges(
             "s3_disturbance_ratio",
             s["dem_area_ratio"],
-            reason=f"D-39: geometrically similar tools (x3) give ~9x by geometry (wedge "
-            f"{s['wedge_area_ratio']:.1f}x); our DEM disturbs below the shallow tip, "
-            "which lowers the ratio",
+            reason=f"D-39: tools x{s['scale_ratio']:.0f} apart in every dimension give "
+            f"~{s['scale_sq_ratio']:.0f}x by geometry (wedge {s['wedge_area_ratio']:.1f}x); the "
+            f"{three} give {s['dem_area_ratio']:.2f}x: the shallow-narrow blade disturbs "
+            f"{s['area_sn_cm2']:.1f} cm² (wedge {s['wedge_area_sn_cm2']:.1f}), the deep-wide "
+            f"{s['area_dw_cm2']:.1f} cm² (wedge {s['wedge_area_dw_cm2']:.1f}), i.e. "
+            f"{s['area_over_section_sn_ratio']:.1f}x and {s['area_over_section_dw_ratio']:.1f}x "
+            "their own sections: the small tool loosens relatively more, not less; "
+            f"2-D slice {s2['dem_area_ratio']:.2f}x",
             basis="spec_decision",
         ),
         diverges(
             "s3_draft_ratio",
             s["dem_draft_ratio"],
             reason=f"D-39: draft grows ~ size^3 for similar tools (wedge "
-            f"{s['wedge_draft_ratio']:.3f}); half the draft is not reachable",
+            f"{s['wedge_draft_ratio']:.3f}); half the draft is not reachable ({three} "
+            f"{s['dem_draft_ratio']:.3f}, 2-D slice {s2['dem_draft_ratio']:.3f})",
             basis="spec_decision",
         ),
         reproduced(
             "s3_trends",
             None,
-            note="the lab sweep of the chapter (D-39); the D497 bracket is not modelled"
+            note=f"the {three} sweep (D-39; the 2-D slice holds {s2['n_gates_ok']} of "
+            f"{s2['n_gates']} gates); the D497 bracket is not modelled"
             + ("" if not failed else f"; failing: {', '.join(failed)}"),
             parts=[
                 part(name.replace("_", " "), float(gates[name]), low=1.0) for name in TREND_GATES
@@ -80,7 +102,8 @@ def claim_checks() -> list[ClaimCheck]:
             "s3_draft_per_area",
             s["dem_per_area_ratio"],
             reason=f"D-39: the narrow tool needs less draft per disturbed area, "
-            f"ratio narrow / wide {s['dem_per_area_ratio']:.2f} (DEM) and "
+            f"ratio narrow / wide {s['dem_per_area_ratio']:.2f} ({three}), "
+            f"{s2['dem_per_area_ratio']:.2f} (2-D slice) and "
             f"{s['wedge_per_area_ratio']:.2f} (wedge), not more",
             basis="spec_decision",
             parts=[

@@ -296,7 +296,10 @@ def test_named_dodges_are_classified_honestly():
     assert status["cf_payback_r0_limit"] == "not_checkable"
     assert status["risk_setup_decomp"] == "input"
     particles = next(c for _, c in CHECKS if c.claim_id == "s3_particles")
-    assert particles.basis == "simpler_model" and "scope cut" in particles.note
+    # The 3-D bed is the spec's (models.md §24): its count is checked against the spec's design
+    # count of spheres, not called a scope cut any more.
+    assert particles.basis == "spec_decision" and particles.expected is not None
+    assert "spec" in particles.note
 
 
 def test_ledger_value_columns_are_numbers():

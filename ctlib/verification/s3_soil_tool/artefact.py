@@ -174,11 +174,13 @@ class Artefact:
         ``r_min_mm``, ``particle_density_kg_per_m3``, ``young_mpa``, ``restitution_ratio``,
         ``friction*_ratio``, ``widths_cm`` and ``depths_cm`` as text, ``speed_m_per_s``,
         ``travel_cm``, ``dt_us``, ``n_steps``, ``gravity_m_per_s2``); the bed
-        (``n_particles``, ``bulk_density_kg_per_m3``, ``solid_frac``, ``core_solid_frac`` and
-        the spec's targets ``*_target_*``, deviations ``*_dev_pct``); the drafts of the
+        (``n_particles``, ``bulk_density_kg_per_m3``, ``solid_frac``, ``core_solid_frac``, the
+        spec's targets ``*_target*`` (``n_particles_target``: the spheres that fill the bin to
+        the target solid fraction) and the deviations ``*_dev_pct``); the drafts of the
         shallow-narrow (``*_sn_*``), middle (``*_mid_*``) and deep-wide (``*_dw_*``) tools [N],
         the friction sweep (``draft_mu_lo_n``, ``draft_mu_hi_n``) and the DEM over wedge ratio
-        ranges (``over_*_ratio``); the tilth (``area_*_cm2``, ``section_*_cm2``,
+        ranges (``over_*_ratio``); the tilth (``area_*_cm2`` and ``wedge_area_*_cm2`` disturbed, ``section_*_cm2`` = w d,
+        ``area_over_section_*_ratio``,
         ``{dem,wedge}_{area,draft,per_area}_ratio``, geometric ``scale_*ratio``); the gates
         (``n_gates_ok`` of ``n_gates``) and the sweep's speed (``particle_steps_per_s``:
         particle-steps of all passes over their wall time).
@@ -255,6 +257,7 @@ class Artefact:
             "solid_frac": solid,
             "core_solid_frac": float(self.bed["core_solid_fraction"]),
             "solid_frac_target": cfg.solid_fraction_target,
+            "n_particles_target": _target_count(cfg),
             "bulk_density_target_kg_per_m3": bulk_target,
             "bulk_density_dev_pct": 100 * (bulk / bulk_target - 1),
             "solid_frac_dev_pct": 100 * (solid / cfg.solid_fraction_target - 1),
@@ -281,6 +284,10 @@ class Artefact:
             "area_dw_cm2": 1e4 * float(dw["dem_disturbed_area_m2"]),
             "section_sn_cm2": 1e4 * w_sn * d_sn,
             "section_dw_cm2": 1e4 * w_dw * d_dw,
+            "wedge_area_sn_cm2": 1e4 * float(sn["wedge_disturbed_area_m2"]),
+            "wedge_area_dw_cm2": 1e4 * float(dw["wedge_disturbed_area_m2"]),
+            "area_over_section_sn_ratio": float(sn["dem_disturbed_area_m2"]) / (w_sn * d_sn),
+            "area_over_section_dw_ratio": float(dw["dem_disturbed_area_m2"]) / (w_dw * d_dw),
             **study.tilth_comparison(r, cfg),
             "scale_ratio": scale,
             "scale_sq_ratio": scale**2,
@@ -291,6 +298,18 @@ class Artefact:
                 (r["n_particles"] * r["n_steps"]).sum() / r["wall_time_s"].sum()
             ),
         }
+
+
+def _target_count(cfg: study.Config) -> float:
+    """Spheres that fill the bin to the target solid fraction [-].
+
+    ``phi V / E[4/3 pi r^3]`` with r uniform on [r_min, r_max]:
+    ``E[r^3] = (r_max^4 - r_min^4) / (4 (r_max - r_min))``.
+    """
+    a, b = cfg.radius_min_m, cfg.radius_max_m
+    mean_r3 = (b**4 - a**4) / (4 * (b - a)) if b > a else a**3
+    volume = cfg.bin_length_m * cfg.bin_width_m * cfg.bed_depth_m
+    return float(cfg.solid_fraction_target * volume / (4 / 3 * np.pi * mean_r3))
 
 
 def _config_from_manifest(values: Mapping[str, Any], where: Path) -> study.Config:
