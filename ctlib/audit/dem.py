@@ -8,9 +8,12 @@ the wedge. The field wedge at 40 cm does not depend on the DEM (lab2d's summary)
 
 from __future__ import annotations
 
+import pandas as pd
+
 from ctlib.audit import (
     ClaimCheck,
     diverges,
+    ledger,
     ledger_value,
     part,
     reproduced,
@@ -115,3 +118,62 @@ def claim_checks() -> list[ClaimCheck]:
             ],
         ),
     ]
+
+
+def claims_frame() -> pd.DataFrame:
+    """The S3 claims: the paper's wording, the 3-D sweep, the 2-D slice, the wedge, the status.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Indexed by claim id; columns ``Quantity`` and ``Paper`` (the ledger's text), ``3-D DEM``,
+        ``2-D slice`` and ``Wedge`` (formatted; ``–`` where a model has no such number) and
+        ``Status`` (of :func:`claim_checks`, with the basis of a divergence).
+    """
+    s = artefact.load().summary()
+    s2 = lab2d.run().summary()
+    checks = {c.claim_id: c for c in claim_checks()}
+    dash = "–"
+    gates = f"{s['n_gates_ok']} of {s['n_gates']} gates"
+    gates2 = f"{s2['n_gates_ok']} of {s2['n_gates']} gates"
+    values = {
+        "s3_particles": (f"{s['n_particles']:,} spheres", f"{s2['n_particles']} disks", dash),
+        "s3_bulk_density": (
+            f"{s['bulk_density_kg_per_m3']:,.0f}",
+            f"{s2['bulk_density_kg_per_m3']:,.0f}",
+            "input",
+        ),
+        "s3_wedge_40cm": (dash, dash, f"{s2['wedge_40_kn']:.2f}"),
+        "s3_disturbance_ratio": (
+            f"{s['dem_area_ratio']:.2f}",
+            f"{s2['dem_area_ratio']:.2f}",
+            f"{s['wedge_area_ratio']:.1f}",
+        ),
+        "s3_draft_ratio": (
+            f"{s['dem_draft_ratio']:.3f}",
+            f"{s2['dem_draft_ratio']:.3f}",
+            f"{s['wedge_draft_ratio']:.3f}",
+        ),
+        "s3_trends": (gates, gates2, dash),
+        "s3_draft_per_area": (
+            f"{s['dem_per_area_ratio']:.2f}",
+            f"{s2['dem_per_area_ratio']:.2f}",
+            f"{s['wedge_per_area_ratio']:.2f}",
+        ),
+    }
+    rows = ledger().loc[list(values)]
+    status = [
+        checks[c].status + (f" ({checks[c].basis.replace('_', ' ')})" if checks[c].basis else "")
+        for c in values
+    ]
+    return pd.DataFrame(
+        {
+            "Quantity": rows["quantity"].to_list(),
+            "Paper": rows["value"].to_list(),
+            "3-D DEM": [v[0] for v in values.values()],
+            "2-D slice": [v[1] for v in values.values()],
+            "Wedge": [v[2] for v in values.values()],
+            "Status": status,
+        },
+        index=pd.Index(list(values), name="Claim"),
+    )

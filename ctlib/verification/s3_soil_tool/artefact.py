@@ -11,7 +11,8 @@ statistics are the stored ones, and the ratios and gates are those of
 Also here: the engine comparison of the prototypes (``data/dem_engine_prototypes.csv``),
 the validation cases computed live (:func:`validation_frame`, :func:`validation_summary`)
 and the chapter's summary that puts the 3-D artefact beside the 2-D slice
-(:func:`chapter_summary`).
+(:func:`chapter_summary`); the claims table beside the paper is the audit's
+(:func:`ctlib.audit.dem.claims_frame`).
 """
 
 from __future__ import annotations
@@ -37,11 +38,12 @@ __all__ = [
     "PROTOTYPES_FILE",
     "Artefact",
     "chapter_summary",
-    "comparison_frame",
     "engine_comparison",
+    "engine_summary",
     "load",
     "validation_frame",
     "validation_summary",
+    "validation_table",
 ]
 
 #: Folder of the stored sweep inside the data folder.
@@ -164,6 +166,29 @@ class Artefact:
         """The D-39 trend gates of the stored passes (:func:`study.trends`)."""
         return study.trends(self.runs, self.config)
 
+    def headline(self) -> dict[str, float | int]:
+        """The chapter's headline numbers (the ``report.headline`` table), units in the keys."""
+        s = self.summary()
+        keys = (
+            "n_particles",
+            "bulk_density_kg_per_m3",
+            "solid_frac",
+            "draft_sn_n",
+            "draft_mid_n",
+            "draft_dw_n",
+            "draft_mu_lo_n",
+            "draft_mu_hi_n",
+            "wedge_sn_n",
+            "wedge_dw_n",
+            "dem_area_ratio",
+            "dem_draft_ratio",
+            "dem_per_area_ratio",
+            "wedge_area_ratio",
+            "wedge_draft_ratio",
+            "n_gates_ok",
+        )
+        return {k: s[k] for k in keys}  # type: ignore[misc]
+
     def summary(self) -> dict[str, float | int | str]:
         """Every number chapter 16 quotes about the 3-D sweep, units in the keys.
 
@@ -183,7 +208,8 @@ class Artefact:
         ``area_over_section_*_ratio``,
         ``{dem,wedge}_{area,draft,per_area}_ratio``, geometric ``scale_*ratio``); the gates
         (``n_gates_ok`` of ``n_gates``) and the sweep's speed (``particle_steps_per_s``:
-        particle-steps of all passes over their wall time).
+        particle-steps of all passes over their wall time, also in millions
+        ``particle_steps_mega_per_s``).
 
         Raises
         ------
@@ -297,6 +323,10 @@ class Artefact:
             "particle_steps_per_s": float(
                 (r["n_particles"] * r["n_steps"]).sum() / r["wall_time_s"].sum()
             ),
+            "particle_steps_mega_per_s": float(
+                (r["n_particles"] * r["n_steps"]).sum() / r["wall_time_s"].sum() / 1e6
+            ),
+            "n_friction_runs": len(r) - len(base),
         }
 
 
@@ -442,12 +472,33 @@ def engine_comparison() -> pd.DataFrame:
     )
 
 
+def engine_summary() -> dict[str, float]:
+    """Speed ratios of the engine decision: our kernel over Kratos in the rain of the bed.
+
+    ``kernel_over_kratos_wall_ratio`` (particle-steps per wall-clock second) and
+    ``kernel_over_kratos_cpu_ratio`` (per CPU second).
+    """
+    t = read_table(PROTOTYPES_FILE).set_index("engine")
+    kratos = t.loc[t.index.str.startswith("Kratos")].iloc[0]
+    kernel = t.loc[t.index.str.startswith("numba")].iloc[0]
+    return {
+        "kernel_over_kratos_wall_ratio": float(
+            kernel["rain_particle_steps_per_wall_s"] / kratos["rain_particle_steps_per_wall_s"]
+        ),
+        "kernel_over_kratos_cpu_ratio": float(
+            kernel["rain_particle_steps_per_cpu_s"] / kratos["rain_particle_steps_per_cpu_s"]
+        ),
+    }
+
+
+#: Radius of the sphere of the wall-impact cases [m].
+IMPACT_RADIUS_M = 4e-3
 #: Impact cases of the validation table: (asked restitution, speed [m/s], fine time step).
 IMPACT_CASES = ((1.0, 0.5, True), (0.3, 0.5, True), (0.3, 0.1, False), (0.3, 0.5, False))
 
 
 def validation_frame(config: study.Config | None = None) -> pd.DataFrame:
-    """The Hertz wall impact of one sphere (radius 4 mm) against the analytic answers.
+    """The Hertz wall impact of one sphere (:data:`IMPACT_RADIUS_M`) against the analytic answers.
 
     Cases :data:`IMPACT_CASES`: elastic and at the configuration's restitution, at a fine
     step (t_c / 200) and at the configuration's step.
@@ -463,9 +514,9 @@ def validation_frame(config: study.Config | None = None) -> pd.DataFrame:
     rows = []
     for e, v, fine in IMPACT_CASES:
         e_cfg = cfg.restitution if e != 1.0 else 1.0
-        t_c = study.hertz_contact_time_s(cfg, 4e-3, v)
+        t_c = study.hertz_contact_time_s(cfg, IMPACT_RADIUS_M, v)
         dt = t_c / 200 if fine else cfg.time_step_s()
-        res = study.wall_impact(cfg, 4e-3, v, restitution=e_cfg, dt_s=dt)
+        res = study.wall_impact(cfg, IMPACT_RADIUS_M, v, restitution=e_cfg, dt_s=dt)
         analytic = res["hertz_contact_time_s"] if e_cfg == 1.0 else res["damped_contact_time_s"]
         rows.append(
             {
@@ -482,9 +533,26 @@ def validation_frame(config: study.Config | None = None) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def validation_table(config: study.Config | None = None) -> pd.DataFrame:
+    """:func:`validation_frame` as chapter 16 shows it (units in the column names)."""
+    f = validation_frame(config)
+    return pd.DataFrame(
+        {
+            "Asked e": [f"{v:.1f}" for v in f["restitution_asked"]],
+            "Impact speed [m/s]": [f"{v:.1f}" for v in f["speed_m_per_s"]],
+            "Time step [µs]": [f"{v:.2f}" for v in f["dt_us"]],
+            "Contact time [ms]": [f"{v:.4f}" for v in f["contact_time_ms"]],
+            "Analytic [ms]": [f"{v:.4f}" for v in f["analytic_contact_time_ms"]],
+            "Error [%]": [f"{v:+.2f}" for v in f["contact_time_error_pct"]],
+            "Restitution": [f"{v:.4f}" for v in f["restitution"]],
+        }
+    )
+
+
 def validation_summary(config: study.Config | None = None) -> dict[str, float]:
     """The validation numbers chapter 16 quotes (units in the keys).
 
+    ``impact_radius_mm``: the sphere's radius;
     ``impact_*``: the fine-step elastic contact-time error [%], the damped one [%] and its
     restitution; ``impact_spec_*``: at the configuration's step, the largest contact-time
     error [%] and the largest restitution error [-]; ``impact_steps_per_contact``.
@@ -495,6 +563,7 @@ def validation_summary(config: study.Config | None = None) -> dict[str, float]:
     elastic = fine & np.isclose(f["restitution_asked"], 1.0)
     damped = fine & ~np.isclose(f["restitution_asked"], 1.0)
     return {
+        "impact_radius_mm": 1e3 * IMPACT_RADIUS_M,
         "impact_elastic_error_pct": float(f.loc[elastic, "contact_time_error_pct"].iloc[0]),
         "impact_damped_error_pct": float(f.loc[damped, "contact_time_error_pct"].iloc[0]),
         "impact_damped_restitution_ratio": float(f.loc[damped, "restitution"].iloc[0]),
@@ -521,51 +590,3 @@ def chapter_summary(art: Artefact, slice2d: lab2d.Result) -> dict[str, float | i
     out.update({f"slice2d_{k}": v for k, v in s2.items()})
     out.update({k: s2[k] for k in field})
     return out
-
-
-def comparison_frame(art: Artefact, slice2d: lab2d.Result) -> pd.DataFrame:
-    """The S3 quantities side by side: 3-D DEM, 2-D slice and wedge.
-
-    The chapter adds the paper's column from the ledger.
-
-    Rows: particles, bed bulk density [kg/m³], disturbed-section ratio deep-wide /
-    shallow-narrow, draft ratio shallow-narrow / deep-wide, draft per disturbed section narrow
-    / wide, trend gates holding.
-    """
-    s3, s2 = art.summary(), slice2d.summary()
-    return pd.DataFrame(
-        {
-            "Quantity": [
-                "Particles",
-                "Bed bulk density [kg/m³]",
-                "Disturbed section, deep-wide / shallow-narrow",
-                "Draft, shallow-narrow / deep-wide",
-                "Draft per disturbed section, narrow / wide",
-                "D-39 trend gates holding",
-            ],
-            "3-D DEM": [
-                f"{s3['n_particles']:,} spheres",
-                f"{s3['bulk_density_kg_per_m3']:,.0f}",
-                f"{s3['dem_area_ratio']:.1f}",
-                f"{s3['dem_draft_ratio']:.3f}",
-                f"{s3['dem_per_area_ratio']:.2f}",
-                f"{s3['n_gates_ok']} of {s3['n_gates']}",
-            ],
-            "2-D slice": [
-                f"{s2['n_particles']:,} disks",
-                f"{s2['bulk_density_kg_per_m3']:,.0f}",
-                f"{s2['dem_area_ratio']:.1f}",
-                f"{s2['dem_draft_ratio']:.3f}",
-                f"{s2['dem_per_area_ratio']:.2f}",
-                f"{s2['n_gates_ok']} of {s2['n_gates']}",
-            ],
-            "Wedge": [
-                "–",
-                "input",
-                f"{s3['wedge_area_ratio']:.1f}",
-                f"{s3['wedge_draft_ratio']:.3f}",
-                f"{s3['wedge_per_area_ratio']:.2f}",
-                "–",
-            ],
-        }
-    )
