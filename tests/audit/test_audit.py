@@ -369,3 +369,14 @@ def test_ledger_numbers_are_the_papers_text():
             if cid not in DERIVED_LEDGER_NUMBERS:
                 unexplained.append((cid, col, v))
     assert not unexplained, f"ledger numbers not in the paper's text: {unexplained}"
+
+
+def test_s3_claims_frame_lists_every_s3_claim_with_its_status():
+    from ctlib.audit import dem
+
+    frame = dem.claims_frame()
+    status = {c.claim_id: c.status for c in dem.claim_checks()}
+    assert sorted(frame.index) == sorted(audit.owned_ids(dem))
+    for cid, row in frame.iterrows():
+        assert row["Status"].startswith(status[cid])
+        assert row["Paper"] == LEDGER.loc[cid, "value"]

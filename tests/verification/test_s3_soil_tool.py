@@ -217,3 +217,204 @@ def test_the_engine_runs_at_the_configured_gravity():
     st.run(100, 100)
     # free fall for 1 ms at 5 m/s²: v = g t
     assert st.vel[0, 2] == pytest.approx(-5.0 * 100 * 1e-5, rel=1e-6)
+
+
+# The second core: the sweep's passes in a process pool (--jobs).
+
+
+def test_sweep_jobs_2_gives_the_serial_artefact(reduced, tmp_path):
+    # --jobs 1 takes the passes of the reduced fixture from the in-process cache (computed
+    # serially); --jobs 2 recomputes them in two spawned worker processes from the same bed.
+    one, two = tmp_path / "one", tmp_path / "two"
+    assert sweep.main(["--out", str(one), "--reduced", "--jobs", "1"]) == 0
+    assert sweep.main(["--out", str(two), "--reduced", "--jobs", "2"]) == 0
+    timing = ["wall_time_s"]
+    a = pd.read_csv(one / "runs.csv").drop(columns=timing)
+    b = pd.read_csv(two / "runs.csv").drop(columns=timing)
+    pd.testing.assert_frame_equal(a, b, check_exact=True)
+    cases = s3.cases(reduced.config)
+    assert list(zip(b["width_m"], b["depth_m"], b["friction"], strict=True)) == pytest.approx(cases)
+    meta = [json.loads((d / "manifest.json").read_text()) for d in (one, two)]
+    assert [m["jobs"] for m in meta] == [1, 2]
+    assert all(m["complete"] for m in meta)
+    for m in meta:
+        m["summary"].pop("wall_time_s")
+    assert meta[0]["summary"] == meta[1]["summary"]
+    assert meta[0]["config_sha256_16"] == meta[1]["config_sha256_16"]
+    bed = [pd.read_csv(d / "bed.csv").drop(columns="pack_wall_time_s") for d in (one, two)]
+    pd.testing.assert_frame_equal(*bed)
+
+
+@pytest.mark.parametrize("jobs", ["0", "-1", "999"])
+def test_sweep_rejects_a_bad_jobs_count(tmp_path, capsys, jobs):
+    assert sweep.main(["--out", str(tmp_path / "x"), "--reduced", "--jobs", jobs]) == 2
+    assert "--jobs" in capsys.readouterr().err
+    assert not (tmp_path / "x").exists()
+
+
+def test_cut_bed_is_what_cut_computes(reduced):
+    first = reduced.runs[0]
+    again = study.cut_bed(reduced.bed, first.width_m, first.depth_m, first.friction)
+    assert again.draft_n == first.draft_n
+    assert again.disturbed_area_m2 == first.disturbed_area_m2
+    np.testing.assert_array_equal(again.force_n, first.force_n)
+
+
+# The artefact reader (ctlib.verification.s3_soil_tool.artefact).
+
+
+def test_artefact_round_trips_a_written_sweep(reduced, tmp_path):
+    from ctlib.verification.s3_soil_tool import artefact
+
+    runs = list(reduced.runs)
+    sweep._write(tmp_path, reduced.config, reduced.seed, reduced.bed, runs, len(runs), 12.0)
+    art = artefact.load(tmp_path)
+    assert art.config == reduced.config and art.seed == reduced.seed and art.complete
+    s, direct = art.summary(), reduced.summary()
+    for key in ("dem_area_ratio", "dem_draft_ratio", "dem_per_area_ratio", "wedge_area_ratio"):
+        assert s[key] == pytest.approx(direct[key], rel=1e-5), key
+    assert s["n_particles"] == reduced.bed.n_particles
+    assert s["bulk_density_kg_per_m3"] == pytest.approx(reduced.bed.bulk_density_kg_per_m3, 1e-5)
+    assert s["n_gates_ok"] == sum(study.trends(reduced.frame(), reduced.config).values())
+    assert s["wall_time_min"] == pytest.approx(12.0 / 60)
+    assert s["config_hash_status"] == "differs from"  # the reduced bed is not Config()
+    sn = next(r for r in runs if r.width_m == 0.015 and r.depth_m == 0.02 and r.friction == 0.5)
+    assert s["draft_sn_n"] == pytest.approx(sn.draft_n, rel=1e-5)
+    assert s["area_sn_cm2"] == pytest.approx(1e4 * sn.disturbed_area_m2, rel=1e-5)
+    assert s["n_runs"] == len(runs) and s["n_friction_runs"] == 2
+    assert len(art.shown_table()) == len(runs)
+    assert set(art.headline()) <= set(s)
+
+
+def test_artefact_refuses_an_incomplete_or_broken_sweep(reduced, tmp_path):
+    from ctlib.errors import DataFileError
+    from ctlib.verification.s3_soil_tool import artefact
+
+    runs = list(reduced.runs)
+    sweep._write(tmp_path, reduced.config, reduced.seed, reduced.bed, runs[:2], len(runs), 1.0)
+    with pytest.raises(DataFileError, match="2 of 6 passes"):
+        artefact.load(tmp_path)
+    partial = artefact.load(tmp_path, require_complete=False)
+    assert not partial.complete and len(partial.frame()) == 2
+    with pytest.raises(DataFileError, match="make dem"):
+        partial.summary()
+    manifest = tmp_path / "manifest.json"
+    meta = json.loads(manifest.read_text())
+    meta["config"]["no_such_field_m"] = 1.0
+    manifest.write_text(json.dumps(meta))
+    with pytest.raises(DataFileError, match="no_such_field_m"):
+        artefact.load(tmp_path, require_complete=False)
+    del meta["config"]["no_such_field_m"]
+    meta["config"]["bin_length_m"] = -1.0
+    manifest.write_text(json.dumps(meta))
+    with pytest.raises(DataFileError, match="bin_length_m"):
+        artefact.load(tmp_path, require_complete=False)
+    manifest.write_text("{not json")
+    with pytest.raises(DataFileError, match="JSON"):
+        artefact.load(tmp_path)
+    manifest.write_text(json.dumps({"complete": True}))
+    with pytest.raises(DataFileError, match="lacks"):
+        artefact.load(tmp_path)
+    (tmp_path / "bed.csv").unlink()
+    with pytest.raises(DataFileError, match=r"bed\.csv"):
+        artefact.load(tmp_path)
+
+
+def test_artefact_runs_table_needs_its_columns(reduced, tmp_path):
+    from ctlib.errors import DataFileError
+    from ctlib.verification.s3_soil_tool import artefact
+
+    runs = list(reduced.runs)
+    sweep._write(tmp_path, reduced.config, reduced.seed, reduced.bed, runs, len(runs), 1.0)
+    table = pd.read_csv(tmp_path / "runs.csv").drop(columns="dem_draft_n")
+    table.to_csv(tmp_path / "runs.csv", index=False)
+    with pytest.raises(DataFileError, match="dem_draft_n"):
+        artefact.load(tmp_path)
+
+
+def test_the_bundled_artefact_reads_back_consistently():
+    """The stored sweep: its summary is its own tables, whatever numbers it holds."""
+    from ctlib.verification.s3_soil_tool import artefact
+
+    if not (ARTEFACT / "manifest.json").exists():
+        pytest.skip("no artefact in data/dem3d")
+    meta = json.loads((ARTEFACT / "manifest.json").read_text())
+    if not meta["complete"]:
+        pytest.skip(f"artefact holds {meta['runs_done']} of {meta['runs_planned']} passes")
+    art = artefact.load()
+    s = art.summary()
+    bed = pd.read_csv(ARTEFACT / "bed.csv").iloc[0]
+    runs = pd.read_csv(ARTEFACT / "runs.csv")
+    assert s["n_particles"] == bed["n_particles"]
+    assert s["bulk_density_kg_per_m3"] == bed["bulk_density_kg_per_m3"]
+    assert s["n_runs"] == len(runs) == len(s3.cases(art.config))
+    assert s["seed"] == meta["seed"] == s3.DEFAULT_SEED
+    assert s["wall_time_min"] == pytest.approx(meta["wall_time_s"] / 60)
+    default = s3.Config().digest()
+    assert s["config_hash_status"] == (
+        "equals" if meta["config_sha256_16"] == default else "differs from"
+    )
+    assert s["n_gates_ok"] == sum(study.trends(runs, art.config).values())
+    assert s["draft_dw_n"] == runs["dem_draft_n"].max()
+    # the reconstructed configuration is the one the manifest hashed (before or after the
+    # gravity field entered the digest)
+    assert (
+        art.config.digest() == meta["config_sha256_16"] or "gravity_m_per_s2" not in meta["config"]
+    )
+
+
+def test_design_count_of_spheres_is_the_mean_sphere_volume_fill():
+    from ctlib.verification.s3_soil_tool import artefact
+
+    cfg = s3.Config()
+    rng = np.random.default_rng(7)
+    r = rng.uniform(cfg.radius_min_m, cfg.radius_max_m, 2_000_000)
+    mean_vol = np.mean(4 / 3 * np.pi * r**3)
+    volume = cfg.bin_length_m * cfg.bin_width_m * cfg.bed_depth_m
+    expected = cfg.solid_fraction_target * volume / mean_vol
+    assert artefact._target_count(cfg) == pytest.approx(expected, rel=1e-3)
+
+
+def test_engine_comparison_reads_the_prototype_table():
+    from ctlib.data import read_table
+    from ctlib.verification.s3_soil_tool import artefact
+
+    table = artefact.engine_comparison()
+    raw = read_table(artefact.PROTOTYPES_FILE)
+    assert len(table) == len(raw) == 2
+    ratios = artefact.engine_summary()
+    assert ratios["kernel_over_kratos_wall_ratio"] == pytest.approx(
+        raw["rain_particle_steps_per_wall_s"].iloc[1]
+        / raw["rain_particle_steps_per_wall_s"].iloc[0]
+    )
+    assert ratios["kernel_over_kratos_cpu_ratio"] > 1
+
+
+def test_validation_summary_is_its_frame():
+    from ctlib.verification.s3_soil_tool import artefact
+
+    cfg = s3.Config()
+    frame = artefact.validation_frame(cfg)
+    summary = artefact.validation_summary(cfg)
+    assert len(frame) == len(artefact.IMPACT_CASES)
+    assert (frame["restitution_error"].abs() < 0.02).all()
+    assert summary["impact_spec_max_restitution_error"] == pytest.approx(
+        frame["restitution_error"].abs().max()
+    )
+    fine = frame[frame["dt_us"] < frame["dt_us"].max()]
+    assert (fine["contact_time_error_pct"].abs() < 1.0).all()
+    assert summary["impact_radius_mm"] == 1e3 * artefact.IMPACT_RADIUS_M
+
+
+def test_chapter_summary_joins_the_3d_artefact_and_the_2d_slice():
+    from ctlib.verification.s3_soil_tool import artefact, lab2d
+
+    if not (ARTEFACT / "manifest.json").exists():
+        pytest.skip("no artefact in data/dem3d")
+    art = artefact.load()
+    slice2d = lab2d.run()
+    out = artefact.chapter_summary(art, slice2d)
+    s2 = slice2d.summary()
+    assert out["slice2d_n_particles"] == s2["n_particles"]
+    assert out["n_particles"] == art.summary()["n_particles"] != s2["n_particles"]
+    assert out["wedge_40_kn"] == s2["wedge_40_kn"] and out["crossing_cm"] == s2["crossing_cm"]
