@@ -35,6 +35,8 @@ artefact_dir = None
 check_reference = True
 
 # %% tags=["hide-input"]
+import pandas as pd
+
 from ctlib import audit, plotting
 from ctlib.audit import dem as audit_dem
 from ctlib.book import report
@@ -42,6 +44,7 @@ from ctlib.figures import soil_tool
 from ctlib.verification.s3_soil_tool import artefact, lab2d
 
 plotting.apply_style()
+pd.set_option("display.max_colwidth", None)
 check_reference = (
     check_reference and not overrides and seed == lab2d.DEFAULT_SEED and artefact_dir is None
 )
@@ -103,8 +106,8 @@ report.glue_many(
 # {glue:text}`wall_friction_ratio:.1f`.
 #
 # The tool is a rigid, blunt vertical blade, {glue:text}`tool_thickness_mm:.0f` mm thick and
-# centred across the bin, reaching the working depth. {glue:text}`n_tools` blades, widths
-# {glue:text}`widths_cm` cm at depths {glue:text}`depths_cm` cm, are each pulled
+# centred across the bin, reaching the working depth. Each of the {glue:text}`n_tools`
+# blades (widths {glue:text}`widths_cm` cm at depths {glue:text}`depths_cm` cm) is pulled
 # {glue:text}`travel_cm:.0f` cm at {glue:text}`speed_m_per_s:.1f` m/s
 # ({glue:text}`n_steps:,` steps) through a fresh copy of the same packed bed; the middle blade
 # is pulled {glue:text}`n_friction_runs` more times to sweep the particle friction over
@@ -117,19 +120,24 @@ report.glue_many(
 # %% [markdown]
 # ## How the stored run was made
 #
-# The {glue:text}`n_runs` passes are far too long for a book build, so they are computed once and stored with the book as a versioned
-# artefact (`data/dem3d/`: one row per pass, the bed's statistics and a manifest). This
-# chapter only reads it. The manifest records that the run was made with
-# {glue:text}`engine`, {glue:text}`engine_version`, on {glue:text}`written_utc` by the
-# command `make dem` (which runs {glue:text}`command`), with bed seed {glue:text}`seed`. The whole
-# sweep took {glue:text}`wall_time_min:.0f` min of wall-clock time on the shared two-core
-# project machine: {glue:text}`pack_wall_time_min:.1f` min to pack the bed and
-# {glue:text}`pass_wall_time_min_min:.1f`–{glue:text}`pass_wall_time_max_min:.1f` min per
-# pass, on average {glue:text}`particle_steps_mega_per_s:.1f` million particle-steps per
-# second. The
-# configuration is stored with its hash, {glue:text}`config_sha256_16`, which
-# {glue:text}`config_hash_status` the hash of the library's current default configuration
-# (`Config().digest()`), so a change of any constant in the library shows up here.
+# The {glue:text}`n_runs` passes are far too long for a book build, so they are computed once
+# and stored with the book as a versioned artefact (`data/dem3d/`: one row per pass, the
+# bed's statistics and a manifest). This chapter only reads it; the table gives the
+# manifest's record of when and how the run was made.
+
+# %% tags=["hide-input"]
+art.provenance_table()
+
+# %% [markdown]
+# The run was made on {glue:text}`written_utc` by `make dem` with
+# {glue:text}`engine_version` and bed seed {glue:text}`seed`. The whole sweep took
+# {glue:text}`wall_time_min:.0f` min of wall-clock time on the shared two-core project
+# machine: {glue:text}`pack_wall_time_min:.1f` min to pack the bed and
+# {glue:text}`pass_wall_time_min_min:.1f`–{glue:text}`pass_wall_time_max_min:.1f` min per pass,
+# on average {glue:text}`particle_steps_mega_per_s:.1f` million particle-steps per second. The
+# stored configuration hash {glue:text}`config_hash_status` the hash of the library's current
+# default configuration (`Config().digest()`), so a change of any constant in the library
+# since the run shows up here.
 #
 # ## Choosing the engine
 #

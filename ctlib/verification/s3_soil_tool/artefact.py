@@ -162,6 +162,27 @@ class Artefact:
             }
         )
 
+    def provenance_table(self) -> pd.DataFrame:
+        """When and how the sweep was made, from its manifest (one column ``Value``)."""
+        m = self.manifest
+        default_hash = study.Config().digest()
+        rows = {
+            "Engine": m["engine"],
+            "Engine version": m["engine_version"],
+            "Python": m.get("python", "–"),
+            "Written (UTC)": m["written_utc"],
+            "Command": m["command"],
+            "Worker processes": str(m.get("jobs", 1)),
+            "Bed seed": str(m["seed"]),
+            "Passes": f"{m['runs_done']} of {m['runs_planned']}",
+            "Wall time [min]": f"{float(m['wall_time_s']) / 60:.1f}",
+            "Configuration hash": m["config_sha256_16"],
+            "Library default Config() hash": default_hash,
+        }
+        return pd.DataFrame(
+            {"Value": [str(v) for v in rows.values()]}, index=pd.Index(list(rows), name="Manifest")
+        )
+
     def gates(self) -> dict[str, bool]:
         """The D-39 trend gates of the stored passes (:func:`study.trends`)."""
         return study.trends(self.runs, self.config)
