@@ -233,7 +233,7 @@ def test_sweep_jobs_2_gives_the_serial_artefact(reduced, tmp_path):
     b = pd.read_csv(two / "runs.csv").drop(columns=timing)
     pd.testing.assert_frame_equal(a, b, check_exact=True)
     cases = s3.cases(reduced.config)
-    assert list(zip(b["width_m"], b["depth_m"], b["friction"], strict=True)) == pytest.approx(cases)
+    np.testing.assert_allclose(b[["width_m", "depth_m", "friction"]].to_numpy(), np.array(cases))
     meta = [json.loads((d / "manifest.json").read_text()) for d in (one, two)]
     assert [m["jobs"] for m in meta] == [1, 2]
     assert all(m["complete"] for m in meta)
