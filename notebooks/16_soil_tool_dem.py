@@ -129,8 +129,8 @@ report.glue_many(
 art.provenance_table()
 
 # %% [markdown]
-# The run was made on {glue:text}`written_utc` by `make dem` with
-# {glue:text}`engine_version` and bed seed {glue:text}`seed`. The whole sweep took
+# The run was made on {glue:text}`written_utc` with the command in the table (the one
+# `make dem` runs), {glue:text}`engine_version` and bed seed {glue:text}`seed`. The whole sweep took
 # {glue:text}`wall_time_min:.0f` min of wall-clock time on the shared two-core project
 # machine: {glue:text}`pack_wall_time_min:.1f` min to pack the bed and
 # {glue:text}`pass_wall_time_min_min:.1f`–{glue:text}`pass_wall_time_max_min:.1f` min per pass,
