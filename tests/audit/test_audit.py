@@ -296,7 +296,10 @@ def test_named_dodges_are_classified_honestly():
     assert status["cf_payback_r0_limit"] == "not_checkable"
     assert status["risk_setup_decomp"] == "input"
     particles = next(c for _, c in CHECKS if c.claim_id == "s3_particles")
-    assert particles.basis == "simpler_model" and "scope cut" in particles.note
+    # The 3-D bed is the spec's (models.md §24): its count is checked against the spec's design
+    # count of spheres, not called a scope cut any more.
+    assert particles.basis == "spec_decision" and particles.expected is not None
+    assert "spec" in particles.note
 
 
 def test_ledger_value_columns_are_numbers():
@@ -366,3 +369,14 @@ def test_ledger_numbers_are_the_papers_text():
             if cid not in DERIVED_LEDGER_NUMBERS:
                 unexplained.append((cid, col, v))
     assert not unexplained, f"ledger numbers not in the paper's text: {unexplained}"
+
+
+def test_s3_claims_frame_lists_every_s3_claim_with_its_status():
+    from ctlib.audit import dem
+
+    frame = dem.claims_frame()
+    status = {c.claim_id: c.status for c in dem.claim_checks()}
+    assert sorted(frame.index) == sorted(audit.owned_ids(dem))
+    for cid, row in frame.iterrows():
+        assert row["Status"].startswith(status[cid])
+        assert row["Paper"] == LEDGER.loc[cid, "value"]
