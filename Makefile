@@ -127,8 +127,9 @@ new-chapter: env ## scaffold a chapter: NAME=topic PART=models|verification [LED
 scaffold-check: env ## scaffold a throw-away chapter in a temporary copy and run the contributor's loop on it
 	bash scripts/scaffold_check.sh $(VENV)
 
-dem: env ## regenerate the S3 3-D DEM artefact data/dem3d (45-70 min; FORCE=1 to replace it)
-	nice -n 10 $(BIN)/python -m ctlib.verification.s3_soil_tool.sweep --out data/dem3d/ $(if $(FORCE),--force)
+JOBS ?= 1
+dem: env ## regenerate the S3 3-D DEM artefact data/dem3d (45-70 min on 2 shared cores; JOBS=2 runs two passes at once; FORCE=1 to replace it)
+	nice -n 10 $(BIN)/python -m ctlib.verification.s3_soil_tool.sweep --out data/dem3d/ --jobs $(JOBS) $(if $(FORCE),--force)
 
 WEATHER ?= data/examples/723170TYA.CSV
 FIELDS ?= data/fields/farm_5field.geojson
