@@ -293,9 +293,17 @@ def tractor_paths(polygon: object, spacing_m: float = 1.8, angle_deg: float = 0.
     spacing_m : float
         Distance between passes (the gauge). [m]
     angle_deg : float
-        Direction of the passes, from the y axis. [deg]
+        Direction of the passes, from the y axis, in [-360, 360]. [deg]
+
+    Raises
+    ------
+    ctlib.errors.ParameterError
+        Non-positive spacing, or an angle that is not one finite number in [-360, 360].
     """
     spacing = as_scalar("spacing_m", check_positive("spacing_m", spacing_m, unit="m"))
+    angle_deg = as_scalar(
+        "angle_deg", check_in_range("angle_deg", angle_deg, -360.0, 360.0, unit="deg")
+    )
     geom = layout._as_geoms([polygon])[0]
     c = shapely.centroid(geom)
     turned = shapely.affinity.rotate(geom, -angle_deg, origin=c)

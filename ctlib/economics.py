@@ -82,6 +82,7 @@ from ctlib.params import (
 )
 from ctlib.validation import (
     as_float_array,
+    as_scalar,
     check_finite,
     check_in_range,
     check_nonnegative,
@@ -94,6 +95,8 @@ __all__ = [
     "FRAMES",
     "HEADLINE_KEYS",
     "OFF_REFERENCE_DESIGNS",
+    "PAYBACK_MAX_CELLS",
+    "PAYBACK_MAX_HORIZON_YR",
     "RATES",
     "RATE_COLORS",
     "CashFlow",
@@ -167,9 +170,9 @@ def _rate(rate: ArrayLike, name: str = "rate") -> Array:
     return check_in_range(name, rate, -1.0, None, lower_inclusive=False, unit="1/yr")
 
 
-def _horizon(horizon_yr: ArrayLike, name: str = "horizon_yr") -> Array:
-    """Horizon: an integer number of years, at least one."""
-    h = check_in_range(name, horizon_yr, 1.0, None, unit="yr")
+def _horizon(horizon_yr: ArrayLike, name: str = "horizon_yr", upper: float | None = None) -> Array:
+    """Horizon: an integer number of years, at least one (at most ``upper`` when given)."""
+    h = check_in_range(name, horizon_yr, 1.0, upper, unit="yr")
     if not np.all(h == np.round(h)):
         bad = float(h[h != np.round(h)].flat[0]) if h.ndim else float(h)
         raise ParameterError(f"{name}: expected a whole number of years (>= 1), got {bad:g}")
@@ -277,6 +280,13 @@ def npv_of_flows_eur(flows_eur: ArrayLike, rate: ArrayLike) -> Array:
     return np.sum(f * discount, axis=-1)
 
 
+#: Longest horizon of :func:`payback_yr` [yr]: the cumulative position is tabulated year by
+#: year, so the horizon is a work limit (project horizons are 1-50 yr, reference_params.csv).
+PAYBACK_MAX_HORIZON_YR = 1000
+#: Work limit of :func:`payback_yr`: cases x years of the tabulated position (400 MB). [-]
+PAYBACK_MAX_CELLS = 50_000_000
+
+
 def payback_yr(
     investment_eur: ArrayLike,
     annual_saving_eur: ArrayLike,
@@ -299,7 +309,7 @@ def payback_yr(
     rate : array_like
         Discount rate, > -1. [1/yr]
     horizon_yr : array_like
-        Horizon, whole years >= 1. [yr]
+        Horizon, whole years in [1, :data:`PAYBACK_MAX_HORIZON_YR`]. [yr]
 
     Returns
     -------
@@ -310,8 +320,14 @@ def payback_yr(
     delta = check_finite("investment_eur", investment_eur)
     saving = check_finite("annual_saving_eur", annual_saving_eur)
     r = _rate(rate)
-    h = _horizon(horizon_yr)
+    h = _horizon(horizon_yr, upper=PAYBACK_MAX_HORIZON_YR)
     delta, saving, r, h = np.broadcast_arrays(delta, saving, r, h)
+    cells = h.size * (int(h.max()) + 1 if h.size else 1)
+    if cells > PAYBACK_MAX_CELLS:  # work limit: the position is tabulated year by year
+        raise ParameterError(
+            f"horizon_yr: {h.size} cases x {int(h.max()) + 1} years = {cells:.3g} cells "
+            f"exceed the limit of {PAYBACK_MAX_CELLS:.0e}; evaluate fewer cases at a time"
+        )
     n_max = int(h.max()) if h.size else 1
     years = np.arange(0, n_max + 1, dtype=float)
     disc = (1.0 + r[..., None]) ** (-years)
@@ -855,7 +871,7 @@ def tornado(
     drivers : DataFrame, optional
         Driver table with the columns of ``data/tornado_drivers.csv`` (default: that file).
     grid_kwh_per_yr : float
-        Residual grid import held fixed. [kWh/yr]
+        Residual grid import held fixed, one number >= 0. [kWh/yr]
 
     Returns
     -------
@@ -870,6 +886,7 @@ def tornado(
         raise ParameterError(
             f"tornado: the baseline parameter set must be scalar, got arrays of shape {p.shape}"
         )
+    grid = as_scalar("grid_kwh_per_yr", _grid(grid_kwh_per_yr))
     table = tornado_drivers() if drivers is None else _validate_drivers(drivers.copy(), "drivers")
     n = len(table)
     base = p.to_dict()
@@ -882,7 +899,7 @@ def tornado(
         moved = moved.replace(
             capex_eur=p.capex_eur + capex_from_items_eur(moved) - capex_from_items_eur(p)
         )
-    npv = np.broadcast_to(npv_replacement_eur(moved, grid_kwh_per_yr=grid_kwh_per_yr), (2 * n,))
+    npv = np.broadcast_to(npv_replacement_eur(moved, grid_kwh_per_yr=grid), (2 * n,))
     out = table.set_index("driver")[["label", "parameter", "lower", "upper", "unit", "tag"]].copy()
     out["npv_lower_eur"] = npv[0::2]
     out["npv_upper_eur"] = npv[1::2]
@@ -891,7 +908,7 @@ def tornado(
     out["swing_eur"] = out["npv_max_eur"] - out["npv_min_eur"]
     out["crosses_zero"] = out["npv_min_eur"] < 0.0
     out = out.sort_values("swing_eur", ascending=False, kind="stable")
-    out.attrs["baseline_npv_eur"] = float(npv_replacement_eur(p, grid_kwh_per_yr=grid_kwh_per_yr))
+    out.attrs["baseline_npv_eur"] = float(npv_replacement_eur(p, grid_kwh_per_yr=grid))
     return out
 
 

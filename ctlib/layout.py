@@ -48,6 +48,7 @@ __all__ = [
     "CLASS_DESCRIPTIONS",
     "CLASS_SHORT_NAMES",
     "EXAMPLE_FIELDS",
+    "EXTENT_TOLERANCE_M",
     "HEADLINE_KEYS",
     "OFF_REFERENCE_SPANS_M",
     "ORIGINAL_STUDY_TOUR_M",
@@ -83,8 +84,14 @@ ANGLES_DEG: NDArray[np.float64] = 15.0 * np.arange(12)
 SHAPE_CLASSES = ("rectangle", "L_shape", "irregular_convex", "irregular_concave", "real_shape")
 #: Smallest intersection part counted as a piece. [m²]
 MIN_PIECE_AREA_M2 = 1e-6
-#: Guard against rounding noise adding an empty band when h is a multiple of L. [-]
-_BAND_GUARD = 1e-9
+#: Absolute tolerance on a field's extent when counting bands (h / L) and rounds
+#: (x-extent / w). [m] A field read in longitude/latitude and projected to metres carries
+#: projection and round-trip noise of ~1e-8 to 1e-7 m in its extent, so an extent that is an
+#: exact multiple of the span or the strip width came out a hair above it and the relative
+#: guard of 1e-9 it replaced counted an extra, empty band (a sliver piece) or round. 1 cm is
+#: far above that noise and far below any span or strip width; the last band or round absorbs
+#: the remainder up to it.
+EXTENT_TOLERANCE_M = 0.01
 
 #: Constants of the paper's time-budget accounting (original study, decision D-12) [orig].
 PAPER_BUDGET: dict[str, float] = {
@@ -163,16 +170,26 @@ class _Pieces:
     band_mid_y_m: NDArray[np.float64]  # mid-line of the band (rotated frame)
 
 
+def _count(extent_m: NDArray[np.float64], step_m: ArrayLike) -> NDArray[np.float64]:
+    """Bands or rounds of width ``step_m`` that cover ``extent_m``: ceil((h - tol) / L), >= 1.
+
+    An extent at most :data:`EXTENT_TOLERANCE_M` above a whole number of steps counts that
+    whole number (projection noise of a lon/lat field is not an extra band or round).
+    """
+    return np.maximum(1, np.ceil((extent_m - EXTENT_TOLERANCE_M) / step_m))
+
+
 def _decompose(rotated: Geoms, span_m: NDArray[np.float64]) -> _Pieces:
     """Tile each rotated geometry with bands of its span and cut it into pieces."""
     bounds = shapely.bounds(rotated)
     minx, miny, maxx, maxy = bounds.T
-    n_bands = np.maximum(1, np.ceil((maxy - miny) / span_m - _BAND_GUARD)).astype(np.intp)
+    n_bands = _count(maxy - miny, span_m).astype(np.intp)
     owner = np.repeat(np.arange(len(rotated)), n_bands)
     # band number within each decomposition: 0..n-1
     band = np.arange(owner.size) - np.repeat(np.cumsum(n_bands) - n_bands, n_bands)
     lo = miny[owner] + band * span_m[owner]
-    hi = np.minimum(lo + span_m[owner], maxy[owner])
+    # the last band reaches the field's top: it absorbs a remainder within the tolerance
+    hi = np.where(band == n_bands[owner] - 1, maxy[owner], lo + span_m[owner])
     bands = shapely.box(minx[owner], lo, maxx[owner], hi)
     cut = shapely.intersection(bands, rotated[owner])
     parts, part_of = shapely.get_parts(cut, return_index=True)
@@ -252,9 +269,10 @@ def eta_grid(
     polygons : sequence of shapely polygons, or a fields DataFrame with a ``geometry`` column
         Valid fields in metres (see :func:`ctlib.fields_io.read_fields`).
     angles_deg : array_like
-        Sweep orientations θ. [deg]
+        Sweep orientations θ, at least one, in [-360, 360]. [deg]
     spans_m : array_like
-        Cable spans L. [m]
+        Cable spans L, at least one, > 0 (and not so small that a field needs more than
+        :data:`MAX_STRIPS_PER_FIELD` strips). [m]
 
     Returns
     -------
@@ -273,6 +291,9 @@ def eta_grid(
     spans = np.atleast_1d(check_positive("spans_m", spans_m, unit="m"))
     if angles.ndim != 1 or spans.ndim != 1:
         raise ParameterError("angles_deg and spans_m must be scalars or 1-d arrays")
+    for name, values in (("angles_deg", angles), ("spans_m", spans)):
+        if values.size == 0:
+            raise ParameterError(f"{name}: got an empty array; at least one value is required")
     nf, na, ns = len(geoms), len(angles), len(spans)
     _check_work(geoms, float(spans.min()), "spans_m")
     # One rotated copy per (field, angle); the spans share it.
@@ -389,7 +410,7 @@ def plan(
         pieces=pieces,
         band=pcs.band,
         x_extent_m=pcs.x_extent_m,
-        rounds=np.ceil(pcs.x_extent_m / width - _BAND_GUARD).astype(np.int64),
+        rounds=_count(pcs.x_extent_m, width).astype(np.int64),
         cable_lay=lay,
     )
 

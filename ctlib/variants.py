@@ -410,9 +410,12 @@ def replacement_capex_delta_eur(
 
 
 def tension_relief_pct(load_split: float = PLUS_LOAD_SPLIT) -> float:
-    """Per-cable tension relief of two cables sharing the draft, 100 (1 − split) [%]."""
-    check_in_range("load_split", load_split, 0.0, 1.0)
-    return float(100.0 * (1.0 - load_split))
+    """Per-cable tension relief of two cables sharing the draft, 100 (1 − split) [%].
+
+    ``load_split`` is the share of the draft one cable carries, one number in [0, 1].
+    """
+    split = as_scalar("load_split", check_in_range("load_split", load_split, 0.0, 1.0))
+    return float(100.0 * (1.0 - split))
 
 
 def summary(p: ReferenceParams | None = None) -> dict[str, float | int | str]:

@@ -261,8 +261,23 @@ def harvest_alpha(
     divided by the *synthesised* annual GHI of the same weather; α = median over the sites
     (six bundled sites by default). The envelope chapter uses α. ``pv_model="pvlib"`` fits
     the same coefficient to the physical chain of ``ctlib.energy.pvchain``.
+
+    Parameters
+    ----------
+    sites : sequence of str, optional
+        Site ids (default: the six bundled sites).
+    pv_area_m2 : float
+        PV area of the fit, one number > 0 (α does not depend on it). [m2]
+    pv_model : str
+        ``"paper"`` or ``"pvlib"``.
+
+    Raises
+    ------
+    ctlib.errors.ParameterError
+        No site, an unknown model, or a ``pv_area_m2`` that is not one positive number.
     """
     check_pv_model(pv_model)
+    pv_area_m2 = as_scalar("pv_area_m2", check_positive("pv_area_m2", pv_area_m2, unit="m2"))
     ids = tuple(site_ids() if sites is None else sites)
     if not ids:
         raise ParameterError("sites: need at least one site id")

@@ -134,8 +134,13 @@ def haurwitz_ghi_w_m2(cos_z: ArrayLike) -> NDArray[np.float64]:
     ``G_cs = 1098 cos z exp(−0.057 / cos z)``, the constant of the original study (spec
     models §8); ``pvlib.clearsky.haurwitz`` uses 0.059, which is 0.2 % lower with the
     sun overhead (a test checks the two agree up to that factor).
+
+    Raises
+    ------
+    ctlib.errors.ParameterError
+        ``cos_z`` not numeric, NaN or outside [-1, 1].
     """
-    cz = np.asarray(cos_z, dtype=float)
+    cz = check_in_range("cos_z", cos_z, -1.0, 1.0)
     safe = np.where(cz > 0, cz, 1.0)  # avoid dividing by zero where the result is masked
     return np.where(cz > 0, 1098.0 * safe * np.exp(-0.057 / safe), 0.0)
 

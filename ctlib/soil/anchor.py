@@ -16,6 +16,7 @@ import pandas as pd
 from ctlib.errors import ParameterError
 from ctlib.physics import anchor as _anchor
 from ctlib.physics.anchor import AUGER_SAFETY_FACTOR, augers_required
+from ctlib.validation import as_scalar, check_positive
 
 __all__ = [
     "ANCHOR_AUGERS",
@@ -45,7 +46,22 @@ def envelope_n(
 
     The nominal 9-auger lines of fig:f4 are 3.6 kN (Khand) and 18 kN (Magnum); with the
     1.15 working factor the allowable loads are 3.13 kN and 15.65 kN. [N]
+
+    Parameters
+    ----------
+    capacity_n : float
+        Lateral capacity of one auger, one number > 0. [N]
+    augers : int
+        Augers on the Anchor, >= 1. [-]
+    safety_factor : float, optional
+        Working factor on the load, >= 1; ``None`` gives the nominal envelope. [-]
+
+    Raises
+    ------
+    ctlib.errors.ParameterError
+        A ``capacity_n`` that is not one positive number, a bad auger count or factor.
     """
+    capacity_n = as_scalar("capacity_n", check_positive("capacity_n", capacity_n, unit="N"))
     if isinstance(augers, bool) or not isinstance(augers, int | np.integer) or augers < 1:
         raise ParameterError(f"augers: expected a positive integer, got {augers!r}")
     if safety_factor is None:

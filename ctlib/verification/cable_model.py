@@ -65,6 +65,10 @@ CABLE_SEGMENTS = 50
 CABLE_EA_N = _DESIGN.axial_stiffness_n
 CABLE_MASS_KG_PER_M = _DESIGN.mass_kg_per_m
 CABLE_TENSION_N = 1800.0
+#: Largest segment strain of the lumped-mass model: it is for taut, slightly elastic ropes. [-]
+_MAX_STRAIN = 0.5
+#: Largest midspan point load of the cable model (a work and physical-range limit). [N]
+_MAX_POINT_LOAD_N = 1e7
 
 
 def _out(x: NDArray[np.float64]) -> NDArray[np.float64] | float:
@@ -267,13 +271,13 @@ def cable_equilibrium(
     span = lim("span_m", span_m, 1e4, "m")
     ea = lim("ea_n", ea_n, 1e12, "N")
     mu = lim("mass_kg_per_m", mass_kg_per_m, 1e3, "kg/m")
-    load = lim("midspan_load_n", midspan_load_n, 1e7, "N", lower_inclusive=True)
+    load = lim("midspan_load_n", midspan_load_n, _MAX_POINT_LOAD_N, "N", lower_inclusive=True)
     if gravity and mu * GRAVITY_M_S2 * span / (2.0 * t_h) > 20.0:
         raise ParameterError(
             f"tension_h_n: {t_h:g} N is too low for a {span:g} m rope of {mu:g} kg/m (the "
             "catenary parameter is below a fortieth of the span: the rope lies on the ground)"
         )
-    if t_h / ea > 0.5:
+    if t_h / ea > _MAX_STRAIN:
         raise ParameterError(
             f"tension_h_n: {t_h:g} N stretches the rope by more than 50 % (ea_n = {ea:g} N); "
             "the lumped-mass model is for taut, slightly elastic ropes"
@@ -462,15 +466,38 @@ def cable_point_stiffness(load_n: float = 1.0, **kwargs: float) -> dict[str, flo
     the elastic cable stretches. Compared with the taut-string value ``4 T / L``.
 
     Returns ``stiffness_n_per_m``, ``string_n_per_m`` [N/m] and ``error_pct`` [%].
+
+    Parameters
+    ----------
+    load_n : float
+        Extra midspan point load, in (0, 1e7] N (the range of ``midspan_load_n`` of
+        :func:`cable_equilibrium`). [N]
+    **kwargs
+        Passed to :func:`cable_equilibrium` (the unloaded cable).
+
+    Raises
+    ------
+    ctlib.errors.ParameterError
+        ``load_n`` outside its range, or so large that the loaded rope stretches by more than
+        50 % (the lumped-mass model is for taut, slightly elastic ropes).
     """
-    p = as_scalar("load_n", check_positive("load_n", load_n, unit="N"))
+    p = as_scalar(
+        "load_n",
+        check_in_range("load_n", load_n, 0.0, _MAX_POINT_LOAD_N, lower_inclusive=False, unit="N"),
+    )
     base = cable_equilibrium(**kwargs)
     n = len(base.x_m) - 1
     # same rest length, i.e. the same cable, now with the point load
     node_load = np.zeros((n + 1, 2))
     node_load[1:-1, 1] = -base.node_mass_kg * base.gravity_m_per_s2
     node_load[n // 2, 1] -= p
-    _, y = _solve_nodes(base.rest_length_m, n, base.x_m[-1], base.ea_n, node_load, base.y_m)
+    x, y = _solve_nodes(base.rest_length_m, n, base.x_m[-1], base.ea_n, node_load, base.y_m)
+    strain = float(np.max(_segment_forces(x, y, base.rest_length_m, base.ea_n)[3])) / base.ea_n
+    if strain > _MAX_STRAIN:
+        raise ParameterError(
+            f"load_n: value {p:g} N stretches the rope by {100 * strain:.0f} % (ea_n = "
+            f"{base.ea_n:g} N; the lumped-mass model allows at most {100 * _MAX_STRAIN:.0f} %)"
+        )
     k = p / (base.y_m[n // 2] - y[n // 2])
     k_string = 4 * base.tension_h_n / base.x_m[-1]
     return {
@@ -543,6 +570,11 @@ def _wave_check(
     n_cells = round(length / dx_m)
     x = np.arange(n_cells + 1) * dx_m
     ia, ib = round(x_probe_a / dx_m), round(x_probe_b / dx_m)
+    if ib <= ia:  # wave_check keeps distance_m >= dx_m; this guards the rounding
+        raise ParameterError(
+            f"distance_m: value {distance_m:g} m puts both probes on one grid node "
+            f"(dx_m = {dx_m:g} m)"
+        )
 
     def pulse(t_s: float) -> NDArray[np.float64]:
         return np.exp(-0.5 * ((x - x_start - c * t_s) / pulse_width_m) ** 2)
@@ -603,7 +635,7 @@ def wave_check(
     courant : float
         Courant number c dt / dx in (0, 1] (stability of the explicit scheme). [-]
     distance_m : float
-        Probe separation, > 0. [m]
+        Probe separation, at least one grid cell ``dx_m``. [m]
     pulse_width_m : float
         Standard deviation of the Gaussian pulse, at least 4 dx; default 1 m [chosen: 20 cells
         per width keep the scheme's dispersion, which falls as (dx / width)^2, near 0.02 %]. [m]
@@ -611,13 +643,20 @@ def wave_check(
     Returns
     -------
     WaveCheck
+
+    Raises
+    ------
+    ctlib.errors.ParameterError
+        An argument outside its range (``distance_m`` below one grid cell included), or a
+        grid whose cells or time steps exceed the work limits.
     """
     mass = CABLE_MASS_KG_PER_M if mass_kg_per_m is None else mass_kg_per_m
     t = as_scalar("tension_n", check_positive("tension_n", tension_n, unit="N"))
     m = as_scalar("mass_kg_per_m", check_positive("mass_kg_per_m", mass, unit="kg/m"))
     dx = as_scalar("dx_m", check_positive("dx_m", dx_m, unit="m"))
     cfl = as_scalar("courant", check_in_range("courant", courant, 0.0, 1.0, lower_inclusive=False))
-    dist = as_scalar("distance_m", check_positive("distance_m", distance_m, unit="m"))
+    # the probes must sit on different grid nodes, or the pulse has no distance to travel
+    dist = as_scalar("distance_m", check_in_range("distance_m", distance_m, dx, None, unit="m"))
     width = as_scalar(
         "pulse_width_m", check_in_range("pulse_width_m", pulse_width_m, 4 * dx, None, unit="m")
     )

@@ -457,8 +457,9 @@ def simulate(
     """
     if controller not in ("pid", "mpc", "none"):
         raise ParameterError(f"controller: got {controller!r}; allowed are ['pid', 'mpc', 'none']")
-    dur = float(
-        check_in_range("duration_s", duration_s, 0.0, 60.0, lower_inclusive=False, unit="s")
+    dur = as_scalar(
+        "duration_s",
+        check_in_range("duration_s", duration_s, 0.0, 60.0, lower_inclusive=False, unit="s"),
     )
     dt = as_scalar("dt_s", check_in_range("dt_s", dt_s, 0.0, 1e-3, lower_inclusive=False, unit="s"))
     if not isinstance(record_every, int | np.integer) or record_every < 1:

@@ -36,7 +36,7 @@ from ctlib.energy.wind import AIR_DENSITY_KG_M3
 from ctlib.errors import DataFileError, ParameterError
 from ctlib.physics.cables import DESIGN_CABLE, GRAVITY_M_S2, cable, cable_table
 from ctlib.physics.catenary import taut_string_frequency_hz
-from ctlib.validation import check_in_range, check_nonnegative, check_positive
+from ctlib.validation import as_scalar, check_in_range, check_nonnegative, check_positive
 from ctlib.verification.cable_model import axial_wave_speed_m_s
 
 __all__ = [
@@ -235,7 +235,10 @@ def exclusion_radius_m(velocity_m_s: ArrayLike, span_m: ArrayLike) -> NDArray[np
 
 
 def _span(span_m: float | None) -> float:
-    return float(params.reference().span_m) if span_m is None else float(span_m)
+    """The span argument as one positive number (``None``: the reference span) [m]."""
+    if span_m is None:
+        return float(params.reference().span_m)
+    return as_scalar("span_m", check_positive("span_m", span_m, unit="m"))
 
 
 def snap_back_curves(tension_n: ArrayLike, span_m: float | None = None) -> pd.DataFrame:
@@ -253,7 +256,7 @@ def snap_back_curves(tension_n: ArrayLike, span_m: float | None = None) -> pd.Da
     pandas.DataFrame
         Long form: ``cable_id, tension_n, velocity_m_s, radius_m, energy_j``.
     """
-    t = check_nonnegative("tension_n", np.atleast_1d(np.asarray(tension_n, dtype=float)), unit="N")
+    t = np.atleast_1d(check_nonnegative("tension_n", tension_n, unit="N"))
     if t.ndim != 1:
         raise ParameterError(f"tension_n: expected a 1-D grid, got shape {t.shape}")
     span = _span(span_m)
@@ -437,7 +440,14 @@ def replacement_table(
         Indexed by rope id: ``line, eur_per_yr, uv_interval_yr, fatigue_life_yr,
         interval_yr, governing, eur_per_replacement, eur_per_m, rope_mass_kg,
         kg_co2e_per_yr``.
+
+    Raises
+    ------
+    ctlib.errors.ParameterError
+        ``sheave_ratio`` or ``load_n`` not one positive finite number.
     """
+    sheave_ratio = as_scalar("sheave_ratio", check_positive("sheave_ratio", sheave_ratio))
+    load_n = as_scalar("load_n", check_positive("load_n", load_n, unit="N"))
     lines = economics.cable_replacement_lines()
     intervals = _intervals()
     ropes = cable_table()

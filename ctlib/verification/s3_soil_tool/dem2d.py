@@ -69,6 +69,13 @@ DEFAULT_SEED = 20260413
 G_M_PER_S2 = GRAVITY_M_S2  # one constant for the book (ctlib.constants)
 #: Nominal solid fraction of a random 2-D disk packing, used to set the grain density [-].
 SOLID_FRACTION_2D = 0.80
+#: Fastest approach of :func:`collide_pair` [m/s]. The largest overlap of the linear contact,
+#: over the radius, is ``v sqrt(pi rho_p / (2 k))`` = 0.13 s/m x v at the default constants:
+#: a quarter of a radius at 2 m/s (grains hit by the 0.4 m/s blade move slower than that).
+MAX_IMPACT_SPEED_M_PER_S = 2.0
+#: Work limit of :func:`collide_pair`: time steps of one collision [-]. 0.5 m/s needs about 70;
+#: the limit keeps a call well under a second and refuses approaches slower than ~1 cm/s.
+MAX_COLLISION_STEPS = 2_000
 
 
 @dataclass(frozen=True)
@@ -470,21 +477,72 @@ def collide_pair(
     For the tests: grain 0 moves at ``speed_m_per_s`` towards grain 1 at rest; ``offset``
     is the impact parameter in radii (0 = head-on).
 
+    Parameters
+    ----------
+    speed_m_per_s : float
+        Approach speed, in (0, :data:`MAX_IMPACT_SPEED_M_PER_S`]. [m/s]
+    restitution : float
+        Normal coefficient of restitution, in (0, 1]. [-]
+    friction : float
+        Grain-grain friction coefficient, in [0, 2]. [-]
+    offset : float
+        Impact parameter in radii, in [0, 1.9]. [-]
+    radius_m : float
+        Radius of both grains, inside the configuration's grain-radius range
+        ``[radius_min_m, radius_max_m]`` (the time step is set for it). [m]
+    config : DemConfig, optional
+        DEM constants (default :class:`DemConfig`).
+
     Returns
     -------
     (masses [kg/m], velocities before [m/s], velocities after [m/s]), shapes (2,), (2, 2), (2, 2).
+
+    Raises
+    ------
+    ctlib.errors.ParameterError
+        An argument that is not one finite number in its range, a ``config`` that is not a
+        :class:`DemConfig`, or an approach so slow that the run would exceed
+        :data:`MAX_COLLISION_STEPS` time steps.
     """
-    validation.check_positive("speed_m_per_s", speed_m_per_s, unit="m/s")
-    validation.check_in_range("offset", offset, 0.0, 1.9)
-    cfg = replace(config or DemConfig(), restitution=restitution, friction=friction)
+
+    def scalar(
+        name: str, value: float, lo: float, hi: float, open_lo: bool = False, unit: str = ""
+    ) -> float:
+        checked = validation.check_in_range(
+            name, value, lo, hi, lower_inclusive=not open_lo, unit=unit
+        )
+        return validation.as_scalar(name, checked)
+
+    if config is not None and not isinstance(config, DemConfig):
+        raise ParameterError(f"config: expected a DemConfig or None, got {type(config).__name__}")
+    base = config or DemConfig()
+    speed_m_per_s = scalar(
+        "speed_m_per_s", speed_m_per_s, 0.0, MAX_IMPACT_SPEED_M_PER_S, open_lo=True, unit="m/s"
+    )
+    restitution = scalar("restitution", restitution, 0.0, 1.0, open_lo=True)
+    friction = scalar("friction", friction, 0.0, 2.0)
+    offset = scalar("offset", offset, 0.0, 1.9)
+    radius_m = scalar("radius_m", radius_m, base.radius_min_m, base.radius_max_m, unit="m")
+    cfg = replace(base, restitution=restitution, friction=friction)
     gap = 0.5 * radius_m
     x = np.array([0.1, 0.1 + 2 * radius_m + gap])
     z = np.array([0.5, 0.5 + offset * radius_m])
     sim = _Sim(x, z, np.array([radius_m, radius_m]), cfg, friction)
+    # Two grains, one pair: the pair is always in the contact list (the neighbour search's
+    # cutoff, built for a bed, misses a wide offset or a grain near radius_max_m).
+    sim.pi, sim.pj = np.array([0], dtype=np.int64), np.array([1], dtype=np.int64)
     sim.vel[0, 0] = speed_m_per_s
     before = sim.vel.copy()
     contact_time = np.pi * np.sqrt(0.5 * sim.m[0] / sim.k)
-    n_steps = int((gap / speed_m_per_s + 3 * contact_time) / sim.dt) + 1
+    # travel to first contact: the gap, plus what the offset takes off the centre distance
+    travel_m = gap + (2.0 - np.sqrt(4.0 - offset**2)) * radius_m
+    n_steps = int((travel_m / speed_m_per_s + 3 * contact_time) / sim.dt) + 1
+    if n_steps > MAX_COLLISION_STEPS:
+        slowest = travel_m / (MAX_COLLISION_STEPS * sim.dt - 3 * contact_time)
+        raise ParameterError(
+            f"speed_m_per_s: value {speed_m_per_s:g} m/s needs {n_steps} time steps to close "
+            f"the gap (limit {MAX_COLLISION_STEPS}); use at least {slowest:.3g} m/s"
+        )
     for _ in range(n_steps):
         f, _ = sim.forces()
         f[:, 1] += sim.m * G_M_PER_S2  # no gravity in this test
