@@ -214,3 +214,21 @@ def test_chapter_tables():
 
 def test_headline_keys_are_summary_keys():
     assert set(compaction.HEADLINE_KEYS.values()) <= set(compaction.summary())
+
+
+# --- boundary validation (issue 13: the fuzz gaps of tractor_paths) -----------------------
+
+
+@pytest.mark.parametrize(
+    "bad", [float("nan"), float("inf"), -float("inf"), "abc", None, np.array([]), np.ones((2, 3))]
+)
+def test_tractor_paths_angle_must_be_one_finite_number(bad) -> None:
+    with pytest.raises(ParameterError, match="angle_deg"):
+        compaction.tractor_paths(box(0.0, 0.0, 100.0, 60.0), angle_deg=bad)
+
+
+def test_tractor_paths_angle_range_and_valid_angle() -> None:
+    with pytest.raises(ParameterError, match=r"angle_deg: value 400 deg .*\[-360, 360\]"):
+        compaction.tractor_paths(box(0.0, 0.0, 100.0, 60.0), angle_deg=400.0)
+    route = compaction.tractor_paths(box(0.0, 0.0, 100.0, 60.0), angle_deg=np.float64(90.0))
+    assert route.length > 0

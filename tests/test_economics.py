@@ -527,3 +527,23 @@ def test_driver_bound_text_units():
 
 def test_headline_keys_are_summary_keys():
     assert set(eco.HEADLINE_KEYS.values()) <= set(eco.summary())
+
+
+# --- boundary validation (issue 13: the fuzz gaps of payback_yr and tornado) --------------
+
+
+def test_payback_horizon_work_limit() -> None:
+    with pytest.raises(ParameterError, match=r"horizon_yr: value 1e\+300 yr .*\[1, 1000\]"):
+        eco.payback_yr(10000.0, 2000.0, 0.08, 1e300)
+    with pytest.raises(ParameterError, match="horizon_yr: .* cells exceed the limit"):
+        eco.payback_yr(np.full(100_000, 10000.0), 2000.0, 0.08, 1000)
+    # the longest horizon still works and agrees with a short one where both pay back
+    assert eco.payback_yr(10000.0, 2000.0, 0.08, eco.PAYBACK_MAX_HORIZON_YR) == pytest.approx(
+        eco.payback_yr(10000.0, 2000.0, 0.08, 15)
+    )
+
+
+@pytest.mark.parametrize("bad", [np.array([]), np.ones((2, 3, 4))])
+def test_tornado_grid_import_is_one_number(bad) -> None:
+    with pytest.raises(ParameterError, match="grid_kwh_per_yr: expected a single number"):
+        eco.tornado(grid_kwh_per_yr=bad)

@@ -384,3 +384,70 @@ def test_chapter_tables():
 
 def test_headline_keys_are_summary_keys():
     assert set(layout.HEADLINE_KEYS.values()) <= set(layout.summary())
+
+
+# --- extent tolerance of the band and round counts (lon/lat fields) -----------------------
+
+
+def _lonlat_rectangle(w_m: float, h_m: float, lon0: float = 32.5, lat0: float = 37.9) -> dict:
+    """A w x h m rectangle, axis-aligned in the local equal-area frame, written in lon/lat."""
+    from pyproj import CRS, Transformer
+
+    to_lonlat = Transformer.from_crs(
+        fields_io.local_frame(lon0, lat0), CRS.from_epsg(4326), always_xy=True
+    )
+    xs = np.array([-w_m, w_m, w_m, -w_m, -w_m]) / 2
+    ys = np.array([-h_m, -h_m, h_m, h_m, -h_m]) / 2
+    lon, lat = to_lonlat.transform(xs, ys)
+    ring = [[float(a), float(b)] for a, b in zip(lon, lat, strict=True)]
+    feature = {"type": "Feature", "properties": {"id": "k_strips"}}
+    feature["geometry"] = {"type": "Polygon", "coordinates": [ring]}
+    return {"type": "FeatureCollection", "features": [feature]}
+
+
+@pytest.mark.parametrize(("k_strips", "k_bands"), [(40, 1), (100, 2), (30, 4)])
+def test_lonlat_field_of_whole_strips_and_bands_counts_no_extra(k_strips, k_bands):
+    """A field read in lon/lat that is exactly k strips wide and k spans deep: the projection
+    leaves ~1e-8 m of noise in its extent, which the old relative guard (1e-9) counted as an
+    extra round per band and an extra band (an empty sliver piece)."""
+    span, width = 50.0, 1.5
+    fields = fields_io.fields_from_geojson(_lonlat_rectangle(k_strips * width, k_bands * span))
+    field = fields["geometry"].iloc[0]
+    minx, miny, maxx, maxy = field.bounds
+    assert maxx - minx == pytest.approx(k_strips * width, abs=1e-6)  # metres came back
+    assert maxx - minx != k_strips * width or maxy - miny != k_bands * span  # with noise
+    p = layout.plan(field, 0.0, span, width)
+    assert p.n_pieces == k_bands
+    assert p.n_rounds == k_strips * k_bands
+    grid = layout.eta_grid([field], [0.0], [span])
+    assert grid.pieces[0, 0, 0] == k_bands
+    assert grid.eta[0, 0, 0] == pytest.approx(1.0)
+
+
+def test_extent_tolerance_is_absolute_and_the_last_band_absorbs_it():
+    tol = layout.EXTENT_TOLERANCE_M
+    within = box(0, 0, 30.0, 100.0 + 0.5 * tol)
+    p = layout.plan(within, 0.0, 50.0, 1.5)
+    assert p.n_pieces == 2
+    # the last band reaches the field's top: no part of the field is left out of the pieces
+    assert sum(g.area for g in p.pieces) == pytest.approx(within.area, rel=1e-12)
+    beyond = box(0, 0, 30.0, 100.0 + 2 * tol)
+    assert layout.eta_grid([beyond], [0.0], [50.0]).pieces[0, 0, 0] == 3
+    # rounds: 60 m + half the tolerance is 40 rounds of 1.5 m; + twice the tolerance is 41
+    assert layout.plan(box(0, 0, 60.0 + 0.5 * tol, 50), 0.0, 50.0, 1.5).n_rounds == 40
+    assert layout.plan(box(0, 0, 60.0 + 2 * tol, 50), 0.0, 50.0, 1.5).n_rounds == 41
+    # a piece narrower than the tolerance still takes one round
+    assert layout.plan(box(0, 0, 0.5 * tol, 50), 0.0, 50.0, 1.5).n_rounds == 1
+
+
+# --- boundary validation (issue 13: the fuzz gaps of eta_grid and best_orientation) -------
+
+
+def test_empty_angles_or_spans_refused():
+    field = [box(0, 0, 100, 60)]
+    with pytest.raises(ParameterError, match="angles_deg: got an empty array"):
+        layout.best_orientation(field, angles_deg=np.array([]))
+    with pytest.raises(ParameterError, match="spans_m: got an empty array"):
+        layout.eta_grid(field, spans_m=np.array([]))
+    with pytest.raises(ParameterError, match="angles_deg: got an empty array"):
+        layout.eta_grid(field, angles_deg=[])

@@ -257,3 +257,12 @@ def test_book_tables():
     assert list(inputs["variant"]) == list(variants.COMPARED)
     assert len(outputs) == 3
     assert set(variants.HEADLINE.values()) <= set(variants.summary())
+
+
+# --- boundary validation (issue 13: the fuzz gaps of tension_relief_pct) ------------------
+
+
+@pytest.mark.parametrize("bad", [np.array([]), np.ones((2, 3, 4)), 1.5, "abc"])
+def test_tension_relief_split_is_one_number_in_unit_interval(bad):
+    with pytest.raises(ParameterError, match="load_split"):
+        variants.tension_relief_pct(bad)

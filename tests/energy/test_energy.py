@@ -409,3 +409,18 @@ def test_ludhiana_shortfall_explained():
     # the cloud factor has mean 1, so synthesised ≈ implied × (1 − clipped share)
     assert synth == pytest.approx(implied * (1 - share), rel=0.01)
     assert share > weather.clear_sky_clipping_share(sites.load_site("Beauce_FR"))
+
+
+# --- boundary validation (issue 13: the fuzz gaps of harvest_alpha and Haurwitz) ----------
+
+
+@pytest.mark.parametrize("bad", [0.0, np.array([]), np.ones((2, 3, 4)), -1.0, "abc"])
+def test_harvest_alpha_area_is_one_positive_number(bad):
+    with pytest.raises(ParameterError, match="pv_area_m2"):
+        analysis.harvest_alpha(sites=["Konya_TR"], pv_area_m2=bad)
+
+
+@pytest.mark.parametrize("bad", ["abc", float("nan"), 1.5, None])
+def test_haurwitz_refuses_a_bad_cosine(bad):
+    with pytest.raises(ParameterError, match="cos_z"):
+        weather.haurwitz_ghi_w_m2(bad)

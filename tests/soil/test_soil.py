@@ -367,3 +367,12 @@ def test_alternatives_move_drafts_the_right_way():
     assert (coarse["p50_n"] <= ref["p50_n"]).all()
     # D497's per-implement medium factor of the ripper (0.70) is below the category's 0.85
     assert d497.loc[RIPPER, "p50_n"] == pytest.approx(ref.loc[RIPPER, "p50_n"] * 0.70 / 0.85)
+
+
+# --- boundary validation (issue 13: the fuzz gaps of envelope_n) --------------------------
+
+
+@pytest.mark.parametrize("bad", [np.array([]), np.ones((2, 3, 4)), 0.0, "abc"])
+def test_envelope_capacity_is_one_positive_number(bad):
+    with pytest.raises(ParameterError, match="capacity_n"):
+        soil.envelope_n(bad)

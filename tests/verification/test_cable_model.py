@@ -129,3 +129,26 @@ def test_frequency_is_transverse_speed_over_twice_span():
     c = cm.transverse_wave_speed_m_s(cm.CABLE_TENSION_N, cm.CABLE_MASS_KG_PER_M)
     assert f == pytest.approx(c / (2 * cm.CABLE_SPAN_M), rel=1e-12)
     assert cm.wave_check().analytic_m_s == pytest.approx(c, rel=1e-15)
+
+
+# --- boundary validation (issue 13: the silent NaNs of the fuzz) --------------------------
+
+
+def test_wave_check_probes_at_least_one_cell_apart() -> None:
+    """Probes closer than one cell sat on the same node and timed a NaN speed."""
+    with pytest.raises(ParameterError, match=r"distance_m: value 0\.001 m .*\[0\.05, inf\]"):
+        cm.wave_check(distance_m=1e-3)
+    one_cell = cm.wave_check(distance_m=0.05)
+    assert np.isfinite(one_cell.measured_m_s)
+    assert one_cell.error_pct < 0.1
+
+
+def test_point_stiffness_load_within_the_model_range() -> None:
+    """1e300 N gave a NaN stiffness; a load that stretches the rope by more than 50 % is outside
+    the lumped-mass model (the limit cable_equilibrium puts on the tension)."""
+    with pytest.raises(ParameterError, match=r"load_n: value 1e\+300 N .*\(0, 1e\+07\] N"):
+        cm.cable_point_stiffness(1e300)
+    with pytest.raises(ParameterError, match=r"load_n: value 5e\+06 N stretches the rope by 63 %"):
+        cm.cable_point_stiffness(5e6)
+    big = cm.cable_point_stiffness(3e6)["stiffness_n_per_m"]
+    assert np.isfinite(big) and big > cm.cable_point_stiffness(1e3)["stiffness_n_per_m"]

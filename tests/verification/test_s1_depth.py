@@ -241,3 +241,12 @@ def test_study_run_bad_input():
 def test_study_seed_validated():
     with pytest.raises(ParameterError, match="seed"):
         s1_depth.run(SMALL, seed=-1)
+
+
+# --- boundary validation (issue 13: the fuzz gaps of envelope) ----------------------------
+
+
+@pytest.mark.parametrize("bad", [np.array([]), np.ones((2, 3, 4))])
+def test_envelope_duration_must_be_one_number(bad) -> None:
+    with pytest.raises(ParameterError, match="duration_s: expected a single number"):
+        dc.envelope([2000.0], [2.0], duration_s=bad)

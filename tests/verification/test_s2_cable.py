@@ -298,3 +298,37 @@ def test_study_run_bad_input():
 def test_study_seed_validated():
     with pytest.raises(ParameterError, match="seed"):
         s2_cable.run(seed=1.5)  # type: ignore[arg-type]
+
+
+# --- boundary validation (issue 13: the fuzz gaps of these functions) ---------------------
+
+
+@pytest.mark.parametrize("bad", ["abc", np.array([]), np.ones((2, 3, 4)), -50.0, float("nan")])
+@pytest.mark.parametrize(
+    "call",
+    [
+        lambda s: cs.galloping_onset_m_s(1800.0, span_m=s),
+        lambda s: cs.snap_back_curves([1000.0, 2000.0], span_m=s),
+        lambda s: cs.snap_back_table(span_m=s),
+        lambda s: cs.viv_modes(5.0, span_m=s),
+    ],
+)
+def test_span_must_be_one_positive_number(call, bad) -> None:
+    with pytest.raises(ParameterError, match="span_m"):
+        call(bad)
+
+
+def test_span_as_one_element_array_gives_the_scalar_result() -> None:
+    assert cs.viv_modes(5.0, span_m=np.array([40.0])) == cs.viv_modes(5.0, span_m=40.0)
+
+
+def test_snap_back_curves_refuses_a_text_tension() -> None:
+    with pytest.raises(ParameterError, match="tension_n: expected a number"):
+        cs.snap_back_curves("abc")
+
+
+@pytest.mark.parametrize("arg", ["sheave_ratio", "load_n"])
+@pytest.mark.parametrize("bad", [np.array([]), np.ones((2, 3, 4)), 0.0])
+def test_replacement_table_takes_one_positive_number(arg, bad) -> None:
+    with pytest.raises(ParameterError, match=arg):
+        cs.replacement_table(**{arg: bad})

@@ -125,3 +125,45 @@ def test_sweep_trends_and_ratios_on_tiny_bed() -> None:
 def test_bad_input(call, field: str) -> None:
     with pytest.raises(ParameterError, match=field):
         call()
+
+
+# --- boundary validation (issue 13: the fuzz gaps of collide_pair) ------------------------
+
+
+@pytest.mark.parametrize(
+    "arg", ["speed_m_per_s", "restitution", "friction", "offset", "radius_m"]
+)
+@pytest.mark.parametrize("bad", [np.array([]), np.ones((2, 3, 4)), "abc", None, float("nan")])
+def test_collide_pair_takes_one_number_per_argument(arg, bad) -> None:
+    kwargs = {"speed_m_per_s": 0.5, arg: bad}
+    with pytest.raises(ParameterError, match=arg):
+        dem.collide_pair(**kwargs)
+
+
+@pytest.mark.parametrize("radius_m", [0.0, 1e-3, 6e-3, -1.0, 1e300])
+def test_collide_pair_radius_inside_the_grain_range(radius_m) -> None:
+    """A zero radius gave a NaN (zero mass); the DEM's time step is set for its grain range."""
+    with pytest.raises(ParameterError, match=r"radius_m: .*\[0\.0035, 0\.005\] m"):
+        dem.collide_pair(0.5, radius_m=radius_m)
+    with pytest.raises(ParameterError, match="radius_m: got inf"):
+        dem.collide_pair(0.5, radius_m=float("inf"))
+
+
+def test_collide_pair_work_and_speed_limits() -> None:
+    with pytest.raises(ParameterError, match=r"speed_m_per_s: value 0\.001 m/s needs \d+ time"):
+        dem.collide_pair(1e-3)
+    with pytest.raises(ParameterError, match=r"speed_m_per_s: value 3 m/s .*\(0, 2\]"):
+        dem.collide_pair(3.0)
+    with pytest.raises(ParameterError, match="config: expected a DemConfig"):
+        dem.collide_pair(0.5, config={"restitution": 0.3})
+
+
+def test_collide_pair_wide_offset_and_large_grain_still_collide() -> None:
+    """The pair is always in the contact list and the run lasts until the grains touch: before,
+    a grain of radius 5 mm, or an offset above ~1.4 radii, passed its neighbour untouched."""
+    for kwargs in ({"offset": 1.8}, {"radius_m": 5e-3}):
+        m, before, after = dem.collide_pair(0.5, restitution=0.9, **kwargs)
+        assert after[1, 0] > 0.05  # the struck grain moves
+        np.testing.assert_allclose(
+            (m[:, None] * after).sum(0), (m[:, None] * before).sum(0), atol=1e-12
+        )
