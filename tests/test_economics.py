@@ -535,7 +535,7 @@ def test_headline_keys_are_summary_keys():
 def test_payback_horizon_work_limit() -> None:
     with pytest.raises(ParameterError, match=r"horizon_yr: value 1e\+300 yr .*\[1, 1000\]"):
         eco.payback_yr(10000.0, 2000.0, 0.08, 1e300)
-    with pytest.raises(ParameterError, match="horizon_yr: .* cells exceed the limit"):
+    with pytest.raises(ParameterError, match=r"horizon_yr: .* cells exceed the limit"):
         eco.payback_yr(np.full(100_000, 10000.0), 2000.0, 0.08, 1000)
     # the longest horizon still works and agrees with a short one where both pay back
     assert eco.payback_yr(10000.0, 2000.0, 0.08, eco.PAYBACK_MAX_HORIZON_YR) == pytest.approx(

@@ -130,9 +130,7 @@ def test_bad_input(call, field: str) -> None:
 # --- boundary validation (issue 13: the fuzz gaps of collide_pair) ------------------------
 
 
-@pytest.mark.parametrize(
-    "arg", ["speed_m_per_s", "restitution", "friction", "offset", "radius_m"]
-)
+@pytest.mark.parametrize("arg", ["speed_m_per_s", "restitution", "friction", "offset", "radius_m"])
 @pytest.mark.parametrize("bad", [np.array([]), np.ones((2, 3, 4)), "abc", None, float("nan")])
 def test_collide_pair_takes_one_number_per_argument(arg, bad) -> None:
     kwargs = {"speed_m_per_s": 0.5, arg: bad}
