@@ -432,8 +432,14 @@ class BestPlan:
 def best_orientation(
     polygons: object, span_m: float = 50.0, angles_deg: ArrayLike = ANGLES_DEG
 ) -> BestPlan:
-    """Best of the candidate orientations per field (first maximum of η), at one span."""
-    grid = eta_grid(polygons, angles_deg, [span_m])
+    """Best of the candidate orientations per field (first maximum of η), at one span.
+
+    ``span_m`` is one positive number [m]; ``angles_deg`` at least one orientation [deg].
+    """
+    geoms = _as_geoms(polygons)
+    span = as_scalar("span_m", check_positive("span_m", span_m, unit="m"))
+    _check_work(geoms, span, "span_m")
+    grid = eta_grid(geoms, angles_deg, [span])
     idx = grid.best_index()[:, 0]
     rows = np.arange(len(idx))
     zero = int(np.argmin(np.abs(grid.angles_deg)))

@@ -451,3 +451,12 @@ def test_empty_angles_or_spans_refused():
         layout.eta_grid(field, spans_m=np.array([]))
     with pytest.raises(ParameterError, match="angles_deg: got an empty array"):
         layout.eta_grid(field, angles_deg=[])
+
+
+def test_best_orientation_names_its_own_span_argument():
+    field = [box(0, 0, 100, 60)]
+    for bad in (float("nan"), 0.0, np.array([]), np.ones((2, 3)), "abc"):
+        with pytest.raises(ParameterError, match=r"span_m\b"):
+            layout.best_orientation(field, span_m=bad)
+    with pytest.raises(ParameterError, match=r"span_m: value 0\.001 m would cut"):
+        layout.best_orientation(field, span_m=1e-3)

@@ -655,15 +655,19 @@ def wave_check(
     m = as_scalar("mass_kg_per_m", check_positive("mass_kg_per_m", mass, unit="kg/m"))
     dx = as_scalar("dx_m", check_positive("dx_m", dx_m, unit="m"))
     cfl = as_scalar("courant", check_in_range("courant", courant, 0.0, 1.0, lower_inclusive=False))
+    width = as_scalar("pulse_width_m", check_positive("pulse_width_m", pulse_width_m, unit="m"))
+    if width < 4 * dx:
+        raise ParameterError(
+            f"pulse_width_m: value {width:g} m is below 4 dx_m = {4 * dx:g} m (the pulse needs "
+            "at least 4 grid cells per width); widen the pulse or refine dx_m"
+        )
     # the probes must sit on different grid nodes, or the pulse has no distance to travel
     dist = as_scalar("distance_m", check_in_range("distance_m", distance_m, dx, None, unit="m"))
-    width = as_scalar(
-        "pulse_width_m", check_in_range("pulse_width_m", pulse_width_m, 4 * dx, None, unit="m")
-    )
     if (dist + 22 * width) / dx > 2e5:
         raise ParameterError(
-            f"dx_m: {dx} m gives more than 200 000 cells over {dist + 22 * width:.1f} m; "
-            "use a coarser grid"
+            f"dx_m: {dx:g} m gives more than 200 000 cells over distance_m + 22 pulse_width_m "
+            f"= {dist + 22 * width:.3g} m; use a coarser grid, a shorter distance_m or a "
+            "narrower pulse_width_m"
         )
     cells = (dist + 22 * width) / dx
     if cells / cfl > 2e5 or cells * cells / cfl > 2e9:  # work limit: time steps, cell updates

@@ -152,3 +152,10 @@ def test_point_stiffness_load_within_the_model_range() -> None:
         cm.cable_point_stiffness(5e6)
     big = cm.cable_point_stiffness(3e6)["stiffness_n_per_m"]
     assert np.isfinite(big) and big > cm.cable_point_stiffness(1e3)["stiffness_n_per_m"]
+
+
+def test_wave_check_messages_name_the_argument_at_fault():
+    with pytest.raises(ParameterError, match=r"pulse_width_m: value 1 m is below 4 dx_m"):
+        cm.wave_check(dx_m=1e300)
+    with pytest.raises(ParameterError, match="shorter distance_m"):
+        cm.wave_check(distance_m=1e300)

@@ -332,3 +332,8 @@ def test_snap_back_curves_refuses_a_text_tension() -> None:
 def test_replacement_table_takes_one_positive_number(arg, bad) -> None:
     with pytest.raises(ParameterError, match=arg):
         cs.replacement_table(**{arg: bad})
+
+
+def test_galloping_ice_thickness_physical_range() -> None:
+    with pytest.raises(ParameterError, match=r"ice_thickness_m: value 1e\+300 m .*\(0, 0\.1\] m"):
+        cs.galloping_onset_m_s(1800.0, ice_thickness_m=1e300)

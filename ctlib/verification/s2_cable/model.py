@@ -52,6 +52,7 @@ __all__ = [
     "ICE_DENSITY_KG_M3",
     "ICE_THICKNESS_M",
     "INJURY_THRESHOLD_J",
+    "MAX_ICE_THICKNESS_M",
     "REPLACEMENT_SET_LENGTH_M",
     "STROUHAL",
     "STRUCTURAL_DAMPING",
@@ -106,6 +107,9 @@ _LCA_CABLE_ITEM = "cable (HMPE/steel)"
 STROUHAL = 0.2
 #: Radial ice thickness of the galloping check [chosen, D-41]. [m]
 ICE_THICKNESS_M = 0.010
+#: Largest radial ice of the galloping check [m]: 0.1 m is beyond the heaviest design glaze
+#: (tens of mm radial); the iced-section model of a thin rope means nothing past it.
+MAX_ICE_THICKNESS_M = 0.1
 #: Density of accreted glaze ice [chosen; gives the 0.555 kg/m iced mass of D-41]. [kg/m3]
 ICE_DENSITY_KG_M3 = 900.0
 #: Structural damping ratio of the rope [chosen, D-41]. [-]
@@ -581,7 +585,7 @@ def galloping_onset_m_s(
     span_m : float, optional
         Span; default the reference 50 m. [m]
     ice_thickness_m : float
-        Radial ice, > 0. [m]
+        Radial ice, in (0, :data:`MAX_ICE_THICKNESS_M`]. [m]
     damping_ratio : float
         Structural damping ratio zeta, > 0. [-]
     den_hartog_coeff : float
@@ -601,7 +605,14 @@ def galloping_onset_m_s(
     """
     zeta = check_positive("damping_ratio", damping_ratio)
     rho = check_positive("air_density_kg_m3", air_density_kg_m3, unit="kg/m3")
-    ice = check_positive("ice_thickness_m", ice_thickness_m, unit="m")
+    ice = check_in_range(
+        "ice_thickness_m",
+        ice_thickness_m,
+        0.0,
+        MAX_ICE_THICKNESS_M,
+        lower_inclusive=False,
+        unit="m",
+    )
     h = check_in_range(
         "den_hartog_coeff", den_hartog_coeff, None, 0.0, upper_inclusive=False
     )  # H >= 0 is stable: no onset speed exists
