@@ -50,6 +50,8 @@ __all__ = [
     "FRICTIONS",
     "LAB_DEPTHS_M",
     "LAB_WIDTHS_M",
+    "MAX_COLLISION_STEPS",
+    "MAX_IMPACT_SPEED_M_PER_S",
     "SHALLOW_NARROW",
     "SOLID_FRACTION_2D",
     "Bed",
