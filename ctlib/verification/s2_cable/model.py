@@ -36,7 +36,7 @@ from ctlib.energy.wind import AIR_DENSITY_KG_M3
 from ctlib.errors import DataFileError, ParameterError
 from ctlib.physics.cables import DESIGN_CABLE, GRAVITY_M_S2, cable, cable_table
 from ctlib.physics.catenary import taut_string_frequency_hz
-from ctlib.validation import check_in_range, check_nonnegative, check_positive
+from ctlib.validation import as_scalar, check_in_range, check_nonnegative, check_positive
 from ctlib.verification.cable_model import axial_wave_speed_m_s
 
 __all__ = [
@@ -52,6 +52,7 @@ __all__ = [
     "ICE_DENSITY_KG_M3",
     "ICE_THICKNESS_M",
     "INJURY_THRESHOLD_J",
+    "MAX_ICE_THICKNESS_M",
     "REPLACEMENT_SET_LENGTH_M",
     "STROUHAL",
     "STRUCTURAL_DAMPING",
@@ -106,6 +107,9 @@ _LCA_CABLE_ITEM = "cable (HMPE/steel)"
 STROUHAL = 0.2
 #: Radial ice thickness of the galloping check [chosen, D-41]. [m]
 ICE_THICKNESS_M = 0.010
+#: Largest radial ice of the galloping check [m]: 0.1 m is beyond the heaviest design glaze
+#: (tens of mm radial); the iced-section model of a thin rope means nothing past it.
+MAX_ICE_THICKNESS_M = 0.1
 #: Density of accreted glaze ice [chosen; gives the 0.555 kg/m iced mass of D-41]. [kg/m3]
 ICE_DENSITY_KG_M3 = 900.0
 #: Structural damping ratio of the rope [chosen, D-41]. [-]
@@ -235,7 +239,10 @@ def exclusion_radius_m(velocity_m_s: ArrayLike, span_m: ArrayLike) -> NDArray[np
 
 
 def _span(span_m: float | None) -> float:
-    return float(params.reference().span_m) if span_m is None else float(span_m)
+    """The span argument as one positive number (``None``: the reference span) [m]."""
+    if span_m is None:
+        return float(params.reference().span_m)
+    return as_scalar("span_m", check_positive("span_m", span_m, unit="m"))
 
 
 def snap_back_curves(tension_n: ArrayLike, span_m: float | None = None) -> pd.DataFrame:
@@ -253,7 +260,7 @@ def snap_back_curves(tension_n: ArrayLike, span_m: float | None = None) -> pd.Da
     pandas.DataFrame
         Long form: ``cable_id, tension_n, velocity_m_s, radius_m, energy_j``.
     """
-    t = check_nonnegative("tension_n", np.atleast_1d(np.asarray(tension_n, dtype=float)), unit="N")
+    t = np.atleast_1d(check_nonnegative("tension_n", tension_n, unit="N"))
     if t.ndim != 1:
         raise ParameterError(f"tension_n: expected a 1-D grid, got shape {t.shape}")
     span = _span(span_m)
@@ -437,7 +444,14 @@ def replacement_table(
         Indexed by rope id: ``line, eur_per_yr, uv_interval_yr, fatigue_life_yr,
         interval_yr, governing, eur_per_replacement, eur_per_m, rope_mass_kg,
         kg_co2e_per_yr``.
+
+    Raises
+    ------
+    ctlib.errors.ParameterError
+        ``sheave_ratio`` or ``load_n`` not one positive finite number.
     """
+    sheave_ratio = as_scalar("sheave_ratio", check_positive("sheave_ratio", sheave_ratio))
+    load_n = as_scalar("load_n", check_positive("load_n", load_n, unit="N"))
     lines = economics.cable_replacement_lines()
     intervals = _intervals()
     ropes = cable_table()
@@ -571,7 +585,7 @@ def galloping_onset_m_s(
     span_m : float, optional
         Span; default the reference 50 m. [m]
     ice_thickness_m : float
-        Radial ice, > 0. [m]
+        Radial ice, in (0, :data:`MAX_ICE_THICKNESS_M`]. [m]
     damping_ratio : float
         Structural damping ratio zeta, > 0. [-]
     den_hartog_coeff : float
@@ -591,7 +605,14 @@ def galloping_onset_m_s(
     """
     zeta = check_positive("damping_ratio", damping_ratio)
     rho = check_positive("air_density_kg_m3", air_density_kg_m3, unit="kg/m3")
-    ice = check_positive("ice_thickness_m", ice_thickness_m, unit="m")
+    ice = check_in_range(
+        "ice_thickness_m",
+        ice_thickness_m,
+        0.0,
+        MAX_ICE_THICKNESS_M,
+        lower_inclusive=False,
+        unit="m",
+    )
     h = check_in_range(
         "den_hartog_coeff", den_hartog_coeff, None, 0.0, upper_inclusive=False
     )  # H >= 0 is stable: no onset speed exists
