@@ -34,11 +34,11 @@ from ctlib.constants import HA_PER_DECARE, WH_PER_KWH
 from ctlib.errors import ParameterError
 from ctlib.params import ReferenceParams
 from ctlib.validation import (
-    as_scalar,
     check_in_range,
     check_integer,
     check_nonnegative,
     check_positive,
+    check_scalar,
     guard_params,
 )
 
@@ -137,31 +137,13 @@ def _check_axis(axis: str, n: Any, lower: Any, upper: Any, unit: str) -> tuple[i
     name the argument (``n``, ``lower``, ``upper``).
     """
     count = check_integer("n", n, 2, MAX_AXIS_POINTS)
-    lo = _scalar("lower", lower, 0.0, lower_inclusive=False, unit=unit)
-    hi = _scalar("upper", upper, 0.0, lower_inclusive=False, unit=unit)
+    lo = check_scalar("lower", lower, 0.0, lower_inclusive=False, unit=unit)
+    hi = check_scalar("upper", upper, 0.0, lower_inclusive=False, unit=unit)
     if not hi > lo:
         raise ParameterError(
             f"upper: the {axis} axis' upper bound {hi:g} must exceed its lower bound {lo:g}"
         )
     return count, lo, hi
-
-
-def _scalar(
-    name: str,
-    value: Any,
-    lower: float,
-    upper: float | None = None,
-    *,
-    lower_inclusive: bool = True,
-    unit: str = "",
-) -> float:
-    """``value`` as one finite float in ``[lower, upper]`` (``(lower, ...`` if not inclusive).
-
-    A :class:`ParameterError` naming ``name`` for a value out of range (with the range), or for
-    an array (empty included) where one number is expected.
-    """
-    checked = check_in_range(name, value, lower, upper, lower_inclusive=lower_inclusive, unit=unit)
-    return as_scalar(name, checked)
 
 
 def annual_harvest_kwh(
@@ -324,9 +306,9 @@ def sweep(
     throughput_mode : {"energy", "min"}
         Passed to the screening call (energy per decare does not depend on it).
     """
-    a = _scalar("alpha", alpha, 0.0, 1.0, lower_inclusive=False)
-    idle = _scalar("idle_kwh_per_yr", idle_kwh_per_yr, 0.0, unit="kWh/yr")
-    wind = _scalar("wind_kwh_per_yr", wind_kwh_per_yr, 0.0, unit="kWh/yr")
+    a = check_scalar("alpha", alpha, 0.0, 1.0, lower_inclusive=False)
+    idle = check_scalar("idle_kwh_per_yr", idle_kwh_per_yr, 0.0, unit="kWh/yr")
+    wind = check_scalar("wind_kwh_per_yr", wind_kwh_per_yr, 0.0, unit="kWh/yr")
     p = params.reference() if p is None else p
     e_ha = energy_kwh_per_ha(p, throughput_mode)
     ghi = ghi_axis() if ghi_kwh_m2 is None else check_positive("ghi_kwh_m2", ghi_kwh_m2)
@@ -395,9 +377,9 @@ def site_points(
     """
     from ctlib.energy import site_table
 
-    area = _scalar("area_ha_per_yr", area_ha_per_yr, 0.0, unit="ha/yr")
-    a = _scalar("alpha", alpha, 0.0, 1.0, lower_inclusive=False)
-    idle = _scalar("idle_kwh_per_yr", idle_kwh_per_yr, 0.0, unit="kWh/yr")
+    area = check_scalar("area_ha_per_yr", area_ha_per_yr, 0.0, unit="ha/yr")
+    a = check_scalar("alpha", alpha, 0.0, 1.0, lower_inclusive=False)
+    idle = check_scalar("idle_kwh_per_yr", idle_kwh_per_yr, 0.0, unit="kWh/yr")
     p = params.reference() if p is None else p
     sites = site_table().set_index("site_id")
     ghi = sites["published_ghi_kwh_m2"].to_numpy(float)
@@ -438,7 +420,7 @@ def energy_positive_ghi_kwh_m2(
     float
         Break-even annual GHI [kWh/m²/yr].
     """
-    area = _scalar("area_ha_per_yr", area_ha_per_yr, 0.0, lower_inclusive=False, unit="ha/yr")
+    area = check_scalar("area_ha_per_yr", area_ha_per_yr, 0.0, lower_inclusive=False, unit="ha/yr")
     p = params.reference() if p is None else p
     demand = float(annual_demand_kwh(area, energy_kwh_per_ha(p)))
     return demand / (ALPHA * float(p.pv_area_m2))

@@ -7,6 +7,7 @@ the allowed range, instead of propagating a silent NaN or a wrong answer.
 
 from __future__ import annotations
 
+import math
 import numbers
 from typing import Any
 
@@ -23,6 +24,7 @@ __all__ = [
     "check_integer",
     "check_nonnegative",
     "check_positive",
+    "check_scalar",
     "check_unit_interval",
 ]
 
@@ -254,6 +256,36 @@ def as_scalar(name: str, value: ArrayLike) -> float:
     if arr.ndim != 0 and arr.size != 1:
         raise ParameterError(f"{name}: expected a single number, got an array of shape {arr.shape}")
     return float(arr.reshape(()))
+
+
+def check_scalar(
+    name: str,
+    value: object,
+    lower: float,
+    upper: float | None = None,
+    *,
+    lower_inclusive: bool = True,
+    unit: str = "",
+) -> float:
+    """Check ``value`` is one finite number in ``[lower, upper]`` and return it as a float.
+
+    ``(lower, upper]`` when ``lower_inclusive`` is false; no upper bound when ``upper`` is
+    None. A plain Python float inside the interval returns at once (the battery dispatch and
+    the envelope sweeps call this per site-year); anything else takes the full checks of
+    :func:`check_in_range` and :func:`as_scalar`.
+
+    Raises
+    ------
+    ParameterError
+        Naming ``name``, the value and the allowed range, or the shape of an array (empty
+        included) given where one number is expected.
+    """
+    if type(value) is float and math.isfinite(value):
+        above = value >= lower if lower_inclusive else value > lower
+        if above and (upper is None or value <= upper):
+            return value
+    checked = check_in_range(name, value, lower, upper, lower_inclusive=lower_inclusive, unit=unit)
+    return as_scalar(name, checked)
 
 
 def check_integer(

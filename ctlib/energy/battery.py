@@ -10,7 +10,6 @@ broadcasts against them, so a whole PV-area × battery sweep is one pass over th
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -18,12 +17,12 @@ from numpy.typing import ArrayLike, NDArray
 
 from ctlib.errors import ParameterError
 from ctlib.validation import (
-    as_scalar,
     broadcast_shapes_named,
     check_finite,
     check_in_range,
     check_integer,
     check_nonnegative,
+    check_scalar,
 )
 
 __all__ = [
@@ -35,30 +34,6 @@ __all__ = [
 
 #: An hour counts as a grid hour if its import exceeds this [Wh] (decision D-51).
 GRID_HOUR_THRESHOLD_WH = 1e-9
-
-
-def _scalar(
-    name: str,
-    value: object,
-    lower: float,
-    upper: float | None = None,
-    *,
-    lower_inclusive: bool = True,
-    unit: str = "",
-) -> float:
-    """One number in ``[lower, upper]`` (``(lower, ...`` if not ``lower_inclusive``) as a float.
-
-    The dispatch runs once per site-year in the sweeps, so a plain Python float inside the
-    interval returns at once; anything else takes the full checks of :mod:`ctlib.validation`,
-    which raise a :class:`ParameterError` naming ``name``, the value and the allowed range (or
-    the shape, for an array or an empty array where one number is expected).
-    """
-    if type(value) is float and math.isfinite(value):
-        above = value >= lower if lower_inclusive else value > lower
-        if above and (upper is None or value <= upper):
-            return value
-    checked = check_in_range(name, value, lower, upper, lower_inclusive=lower_inclusive, unit=unit)
-    return as_scalar(name, checked)
 
 
 def duty_load_w(
@@ -91,8 +66,8 @@ def duty_load_w(
         pass a seasonal mask for the "operating season" alternative).
     """
     h = check_in_range("hour", hour, 0, 23)
-    active = _scalar("active_w", active_w, 0.0, unit="W")
-    idle = _scalar("idle_w", idle_w, 0.0, unit="W")
+    active = check_scalar("active_w", active_w, 0.0, unit="W")
+    idle = check_scalar("idle_w", idle_w, 0.0, unit="W")
     start = check_integer("start_hour", start_hour, 0, 24)
     end = check_integer("end_hour", end_hour, 0, 24)
     if not start <= end:
@@ -210,14 +185,14 @@ def dispatch(
     cap = check_nonnegative("capacity_wh", capacity_wh, "Wh")
     # the battery's settings are one number each (both kernels take them as floats)
     limits = (
-        _scalar("eta_charge", eta_charge, 0.0, 1.0, lower_inclusive=False),
-        _scalar("eta_discharge", eta_discharge, 0.0, 1.0, lower_inclusive=False),
-        _scalar("max_charge_w", max_charge_w, 0.0, unit="W"),
-        _scalar("max_discharge_w", max_discharge_w, 0.0, unit="W"),
+        check_scalar("eta_charge", eta_charge, 0.0, 1.0, lower_inclusive=False),
+        check_scalar("eta_discharge", eta_discharge, 0.0, 1.0, lower_inclusive=False),
+        check_scalar("max_charge_w", max_charge_w, 0.0, unit="W"),
+        check_scalar("max_discharge_w", max_discharge_w, 0.0, unit="W"),
     )
-    soc_min = _scalar("soc_min_frac", soc_min_frac, 0.0, 1.0)
-    soc_max = _scalar("soc_max_frac", soc_max_frac, soc_min, 1.0)
-    soc_start = _scalar("soc_start_frac", soc_start_frac, soc_min, soc_max)
+    soc_min = check_scalar("soc_min_frac", soc_min_frac, 0.0, 1.0)
+    soc_max = check_scalar("soc_max_frac", soc_max_frac, soc_min, 1.0)
+    soc_start = check_scalar("soc_start_frac", soc_start_frac, soc_min, soc_max)
     cells = broadcast_shapes_named({"net_w[hour]": net[0], "capacity_wh": cap})
     kernel = _dispatch_compiled() or _dispatch_loop_numpy
     return kernel(net, cap, cells, soc_start, soc_min, soc_max, limits, record)

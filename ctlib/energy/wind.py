@@ -6,7 +6,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ctlib.errors import ParameterError
-from ctlib.validation import as_scalar, check_in_range, check_nonnegative
+from ctlib.validation import check_nonnegative, check_scalar
 
 #: Betz limit, the largest power coefficient a rotor can reach [-].
 _BETZ = 16 / 27
@@ -63,12 +63,14 @@ def wind_power_w(
     The turbine's parameters are one number each (one turbine); ``wind_m_s`` may be an array.
     """
     v = check_nonnegative("wind_m_s", wind_m_s, "m/s")
-    rated = _scalar("rated_power_w", rated_power_w, 0.0, unit="W")
-    rho = _scalar("air_density_kg_m3", air_density_kg_m3, 0.0, lower_inclusive=False, unit="kg/m3")
-    area = _scalar("swept_area_m2", swept_area_m2, 0.0, lower_inclusive=False, unit="m2")
-    cp = _scalar("power_coeff", power_coeff, 0.0, _BETZ)
-    cut_out = _scalar("cut_out_m_s", cut_out_m_s, 0.0, lower_inclusive=False, unit="m/s")
-    cut_in = _scalar("cut_in_m_s", cut_in_m_s, 0.0, unit="m/s")
+    rated = check_scalar("rated_power_w", rated_power_w, 0.0, unit="W")
+    rho = check_scalar(
+        "air_density_kg_m3", air_density_kg_m3, 0.0, lower_inclusive=False, unit="kg/m3"
+    )
+    area = check_scalar("swept_area_m2", swept_area_m2, 0.0, lower_inclusive=False, unit="m2")
+    cp = check_scalar("power_coeff", power_coeff, 0.0, _BETZ)
+    cut_out = check_scalar("cut_out_m_s", cut_out_m_s, 0.0, lower_inclusive=False, unit="m/s")
+    cut_in = check_scalar("cut_in_m_s", cut_in_m_s, 0.0, unit="m/s")
     if cut_in > cut_out:
         raise ParameterError(
             f"cut_in_m_s, cut_out_m_s: cut-in {cut_in:g} m/s is above cut-out {cut_out:g} m/s; "
@@ -90,26 +92,10 @@ def rated_speed_m_s(
     ``v_rated = (2 P_rated / (ρ A C_p))^(1/3)``; the arguments are one number each, with the
     ranges of :func:`wind_power_w` (here ``C_p > 0``).
     """
-    rated = _scalar("rated_power_w", rated_power_w, 0.0, unit="W")
-    area = _scalar("swept_area_m2", swept_area_m2, 0.0, lower_inclusive=False, unit="m2")
-    cp = _scalar("power_coeff", power_coeff, 0.0, _BETZ, lower_inclusive=False)
-    rho = _scalar("air_density_kg_m3", air_density_kg_m3, 0.0, lower_inclusive=False, unit="kg/m3")
+    rated = check_scalar("rated_power_w", rated_power_w, 0.0, unit="W")
+    area = check_scalar("swept_area_m2", swept_area_m2, 0.0, lower_inclusive=False, unit="m2")
+    cp = check_scalar("power_coeff", power_coeff, 0.0, _BETZ, lower_inclusive=False)
+    rho = check_scalar(
+        "air_density_kg_m3", air_density_kg_m3, 0.0, lower_inclusive=False, unit="kg/m3"
+    )
     return float((2 * rated / (rho * area * cp)) ** (1 / 3))
-
-
-def _scalar(
-    name: str,
-    value: object,
-    lower: float,
-    upper: float | None = None,
-    *,
-    lower_inclusive: bool = True,
-    unit: str = "",
-) -> float:
-    """``value`` as one finite float in ``[lower, upper]`` (``(lower, ...`` if not inclusive).
-
-    A :class:`ctlib.errors.ParameterError` naming ``name`` for a value out of range (with the
-    range), or an array (empty included) where one number is expected.
-    """
-    checked = check_in_range(name, value, lower, upper, lower_inclusive=lower_inclusive, unit=unit)
-    return as_scalar(name, checked)
