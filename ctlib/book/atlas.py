@@ -9,7 +9,8 @@ notebooks without executing them again.
 
 Command line::
 
-    python -m ctlib atlas studies/site_atlas.yaml --out book/atlas/generated
+    python -m ctlib atlas studies/site_atlas.yaml --out book/atlas/generated [--workers N]
+    python -m ctlib atlas studies/site_atlas.yaml --scheduler tcp://host:8786
 """
 
 from __future__ import annotations
@@ -105,8 +106,14 @@ def build_atlas(
     work_dir: str | Path = "_build/atlas",
     *,
     force: bool = False,
+    scheduler: str | None = None,
+    workers: int | None = None,
 ) -> list[Path]:
     """Execute the atlas study matrix and write one titled page per site into ``out_dir``.
+
+    The site reports run on Dask like any study (:func:`ctlib.book.studies.run_studies`): an
+    embedded cluster of ``workers`` processes, or the existing cluster at ``scheduler``
+    (default ``$CTLIB_DASK_SCHEDULER``); the pages do not depend on which.
 
     Nothing in ``out_dir`` changes until every page has executed and been titled: the pages
     are built in a staging folder beside it and then renamed into place. ``out_dir`` holds a
@@ -148,7 +155,7 @@ def build_atlas(
             "choose another --out"
         )
     work_force = force or _owned(work_dir, STUDIES_TOOL_IDS, {study_file.stem, "headlines.csv"})
-    run_studies([study_file], work_dir, force=work_force)
+    run_studies([study_file], work_dir, force=work_force, scheduler=scheduler, workers=workers)
     executed_dir = work_dir / study_file.stem
     out_dir.parent.mkdir(parents=True, exist_ok=True)
     staging = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.staging-", dir=out_dir.parent))
@@ -163,6 +170,7 @@ def build_atlas(
             "work_dir": str(work_dir),
             "ended_utc": datetime.now(UTC).isoformat(timespec="seconds"),
             **provenance(),
+            "engine": (read_manifest(work_dir) or {}).get("engine"),
             "pages": names,
         }
         for page in staged:

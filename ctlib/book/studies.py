@@ -249,21 +249,21 @@ def _stop_kernels() -> list[int]:
     return found
 
 
-def _execute_to(
-    path: Path,
+def _execute_nb(
+    nb: Any,
     final: Path,
     parameters: dict[str, Any] | None,
+    cwd: str | Path,
     on_partial: Any = None,
     stopped: Any = None,
 ) -> Path:
-    """Execute with papermill into a hidden partial file; rename to ``final`` when complete.
+    """Execute ``nb`` with papermill into a hidden partial file; rename to ``final`` when complete.
 
     On a failing cell the executed notebook is kept as ``<stem>.failed.ipynb`` (it shows the
     error) and the error re-raised; on an interrupt the partial file is removed.
     """
     import papermill
 
-    nb = _read(path)
     final.parent.mkdir(parents=True, exist_ok=True)
     partial = _partial(final)
     if on_partial is not None:
@@ -274,7 +274,7 @@ def _execute_to(
             str(partial),
             parameters=parameters or {},
             kernel_name=KERNEL,
-            cwd=str(path.parent),
+            cwd=str(cwd),
             progress_bar=False,
             log_output=False,
         )
@@ -293,6 +293,17 @@ def _execute_to(
     _failed(final).unlink(missing_ok=True)
     os.replace(partial, final)
     return final
+
+
+def _execute_to(
+    path: Path,
+    final: Path,
+    parameters: dict[str, Any] | None,
+    on_partial: Any = None,
+    stopped: Any = None,
+) -> Path:
+    """Execute the notebook at ``path`` (kernel in its folder) into ``final`` (``_execute_nb``)."""
+    return _execute_nb(_read(path), final, parameters, path.parent, on_partial, stopped)
 
 
 def execute(
@@ -511,117 +522,242 @@ class _Manifest:
 
 
 def run_studies(
-    files: Iterable[str | Path], out_dir: str | Path, *, force: bool = False
+    files: Iterable[str | Path],
+    out_dir: str | Path,
+    *,
+    force: bool = False,
+    scheduler: str | None = None,
+    workers: int | None = None,
 ) -> pd.DataFrame:
-    """Execute every study of every file; write ``headlines.csv`` and return it as a frame.
+    """Execute every study of every file on Dask; write ``headlines.csv`` and return it as a frame.
+
+    The studies are submitted to a Dask cluster (:func:`ctlib.engine.dask_client`): an
+    embedded ``LocalCluster`` of ``workers`` processes (default: one per core, at most one per
+    study), or the existing cluster at ``scheduler`` (default ``$CTLIB_DASK_SCHEDULER``). Each
+    worker executes its notebook in a private folder and returns it; this process writes it.
+    The results (notebooks, ``headlines.csv``, in the order of the study files) do not depend
+    on the cluster or on the number of workers.
 
     The run folder ``out_dir`` gets a manifest ``run.json`` (parameters, ctlib version and
-    git revision, start and end time, status per study; ``complete`` is true only when every
-    study ran). Each executed notebook ``<file>/<study>.ipynb`` and ``headlines.csv`` appear
-    under their final names only when complete. A folder that already holds anything is
-    refused unless ``force`` (then only the previous run's own files are replaced).
+    git revision, the engine that ran it and its workers, start and end time, status and worker
+    per study; ``complete`` is true only when every study ran). Each executed notebook
+    ``<file>/<study>.ipynb`` and ``headlines.csv`` appear under their final names only when
+    complete. A folder that already holds anything is refused unless ``force`` (then only the
+    previous run's own files are replaced).
+
+    Parameters
+    ----------
+    files : iterable of path
+        Study matrices (YAML).
+    out_dir : path
+        The run folder.
+    force : bool
+        Replace the previous run's files in an occupied ``out_dir``.
+    scheduler : str, optional
+        Address of an existing Dask scheduler (every worker needs its own installation of
+        the same ctlib version, and the files the studies name).
+    workers : int, optional
+        Worker processes of the embedded cluster (not with ``scheduler``).
 
     Raises
     ------
     DataFileError
         Bad study file, or an occupied ``out_dir`` without ``force``.
+    ParameterError
+        Bad ``workers``; an unreachable scheduler; a worker without ctlib.
     StudyRunError
-        One or more studies failed (the others still ran; the manifest lists each).
+        One or more studies failed (the others still ran; the manifest lists each), or a
+        worker runs another ctlib version than this process.
     KeyboardInterrupt
         SIGINT or SIGTERM (:class:`RunInterrupted`): the manifest says ``interrupted``,
         kernels are stopped, no partial output is left under a final name.
     """
+    import ctlib
+    from ctlib import engine
+    from ctlib.book.notebook_task import run_study_task
+
     out_dir = Path(out_dir)
     files = [Path(f) for f in files]
+    engine.check_workers(workers)
+    address = engine.resolve_scheduler(scheduler)
     plan = _plan(files)
+    texts = {nb: _nb_text(_read(Path(nb))) for nb in dict.fromkeys(i["notebook"] for i in plan)}
     prepare_run_folder(out_dir, force, "ctlib.book.studies")
-    out_dir.mkdir(parents=True, exist_ok=True)
-    manifest = _Manifest(
-        out_dir,
-        "ctlib.book.studies",
-        {"study_files": [str(f) for f in files], "force": force},
-        plan,
-    )
-    rows, failures = [], []
-
+    if address is None and workers is None:
+        workers = min(engine.default_workers(), len(plan))
     received: list[int] = []
 
     def on_signal(signum: int, frame: Any) -> None:
-        if not received:
+        if not received:  # the first signal stops the run; the clean-up below is bounded
             received.append(signum)
-            _stop_kernels()  # first, so nbclient's own clean-up finds no kernel to interrupt
-        raise RunInterrupted(signum)
+            raise RunInterrupted(signum)
 
     previous = {}
     if _main_thread():
         for sig in (signal.SIGINT, signal.SIGTERM):
             previous[sig] = signal.signal(sig, on_signal)
-    item: dict[str, Any] = {}
     try:
-        for item in plan:
-            print(f"[studies] {item['study_file']}/{item['name']} ...", flush=True)
-            item.update(status="running", started_utc=_now())
+        with engine.dask_client(address, workers) as (client, info):
+            versions = engine.worker_versions(client)
+            out_dir.mkdir(parents=True, exist_ok=True)
+            manifest = _Manifest(
+                out_dir,
+                "ctlib.book.studies",
+                {"study_files": [str(f) for f in files], "force": force},
+                plan,
+            )
+            manifest.data["engine"] = {**info.as_dict(), "workers": versions}
             manifest.save()
-            final = out_dir / item["output"]
-
-            def note_partial(partial: Path) -> None:
-                manifest.data["partials"].append(str(partial.relative_to(out_dir)))
-                manifest.save()
-
-            partial_rel = str(_partial(final).relative_to(out_dir))
-            try:
-                _execute_to(
-                    Path(item["notebook"]),
-                    final,
-                    item["parameters"],
-                    note_partial,
-                    lambda: received[0] if received else None,
+            other = {a: v["ctlib_version"] for a, v in versions.items()}
+            other = {a: v for a, v in other.items() if v != ctlib.__version__}
+            if other:
+                manifest.finish("failed")
+                raise StudyRunError(
+                    f"worker(s) {sorted(other)} run ctlib {sorted(set(other.values()))}, this "
+                    f"process ctlib {ctlib.__version__}: install the same version on every worker"
                 )
-            except KeyboardInterrupt:
-                manifest.data["partials"].remove(partial_rel)
-                raise
-            except Exception as exc:
-                manifest.data["partials"].remove(partial_rel)
-                item.update(status="failed", ended_utc=_now(), error=_one_line(exc))
-                failed = _failed(final)
-                if failed.exists():
-                    item["failed_notebook"] = str(failed.relative_to(out_dir))
-                    manifest.data["outputs"].append(item["failed_notebook"])
-                manifest.save()
-                failures.append(f"{item['study_file']}/{item['name']}: {item['error']}")
-                print(f"[studies] FAILED {failures[-1]}", file=sys.stderr, flush=True)
-                continue
-            item.update(status="complete", ended_utc=_now())
-            manifest.data["partials"].remove(partial_rel)
-            manifest.data["outputs"].append(item["output"])
-            manifest.save()
-            for key, value in glued_values(final).items():
-                rows.append(
-                    {
-                        "study_file": item["study_file"],
-                        "study": item["name"],
-                        "notebook": item["notebook"],
-                        "name": key,
-                        "value": value,
-                    }
-                )
+            return _run_on(client, plan, texts, out_dir, manifest, received, run_study_task)
     except KeyboardInterrupt as exc:
         if received and not isinstance(exc, RunInterrupted):
             raise RunInterrupted(received[0]) from None
-        if item.get("status") == "running":
-            item.update(status="interrupted", ended_utc=_now())
-        manifest.finish("interrupted")
         raise
     finally:
         for sig, handler in previous.items():
             signal.signal(sig, handler)
+
+
+def _run_on(
+    client: Any,
+    plan: list[dict[str, Any]],
+    texts: dict[str, str],
+    out_dir: Path,
+    manifest: _Manifest,
+    received: list[int],
+    task: Any,
+) -> pd.DataFrame:
+    """Submit every study of ``plan``, write each result as it arrives, then ``headlines.csv``."""
+    import queue
+    import uuid
+
+    import distributed
+
+    token = uuid.uuid4().hex[:12]
+    stop = distributed.Event(f"ctlib-stop-{token}", client=client)
+    topic = f"ctlib-started-{token}"
+    started: queue.SimpleQueue = queue.SimpleQueue()
+    client.subscribe_topic(topic, lambda event: started.put(event[1]))
+    futures: dict[Any, int] = {}
+    for index, item in enumerate(plan):
+        notebook = Path(item["notebook"])
+        future = client.submit(
+            task,
+            texts[item["notebook"]],
+            item["parameters"],
+            str(notebook.parent.resolve()),
+            stop.name,
+            topic,
+            index,
+            key=f"ctlib-study-{token}-{index}",
+            pure=False,
+        )
+        futures[future] = index
+    rows: dict[int, list[dict[str, Any]]] = {}
+    failures: list[str] = []
+
+    def note_started() -> None:
+        changed = False
+        while True:
+            try:
+                msg = started.get_nowait()
+            except queue.Empty:
+                break
+            item = plan[int(msg["index"])]
+            if item["status"] == "pending":
+                item.update(status="running", started_utc=msg["utc"], worker=msg["worker"])
+                print(f"[studies] {item['study_file']}/{item['name']} ...", flush=True)
+                changed = True
+        if changed:
+            manifest.save()
+
+    def collect(future: Any) -> None:
+        index = futures.pop(future)
+        item = plan[index]
+        final = out_dir / item["output"]
+        try:
+            res = future.result()
+        except Exception as exc:  # the task itself failed (a worker died, ...)
+            res = {"status": "failed", "error": _one_line(exc), "notebook": None}
+        item.setdefault("started_utc", res.get("started_utc"))
+        for key in ("worker", "host", "ctlib_version"):
+            if res.get(key) is not None:
+                item[key] = res[key]
+        item["ended_utc"] = res.get("ended_utc") or _now()
+        if res["status"] == "complete":
+            write_atomic(final, res["notebook"])
+            item["status"] = "complete"
+            manifest.data["outputs"].append(item["output"])
+            rows[index] = [
+                {
+                    "study_file": item["study_file"],
+                    "study": item["name"],
+                    "notebook": item["notebook"],
+                    "name": key,
+                    "value": value,
+                }
+                for key, value in glued_values(final).items()
+            ]
+        elif res["status"] == "interrupted" and received:
+            item["status"] = "interrupted"
+        else:
+            item.update(status="failed", error=res.get("error") or "interrupted on the worker")
+            if res.get("notebook"):
+                failed = _failed(final)
+                write_atomic(failed, res["notebook"])
+                item["failed_notebook"] = str(failed.relative_to(out_dir))
+                manifest.data["outputs"].append(item["failed_notebook"])
+            failures.append(f"{item['study_file']}/{item['name']}: {item['error']}")
+            print(f"[studies] FAILED {failures[-1]}", file=sys.stderr, flush=True)
+        manifest.save()
+
+    try:
+        while futures:
+            try:
+                done = distributed.wait(list(futures), timeout=0.5, return_when="FIRST_COMPLETED")
+            except TimeoutError:
+                done = None
+            note_started()
+            for future in list(done.done) if done is not None else []:
+                collect(future)
+    except KeyboardInterrupt:
+        # Stop the kernels on the workers, keep what completed, mark the rest.
+        with contextlib.suppress(Exception):
+            stop.set()
+        end = time.monotonic() + 30.0
+        while futures and time.monotonic() < end:
+            with contextlib.suppress(TimeoutError, KeyboardInterrupt):
+                done = distributed.wait(list(futures), timeout=1.0, return_when="FIRST_COMPLETED")
+                for future in list(done.done):
+                    with contextlib.suppress(Exception):
+                        collect(future)
+            with contextlib.suppress(Exception):
+                note_started()
+            if all(plan[i]["status"] == "pending" for i in futures.values()):
+                break  # what is left never started
+        with contextlib.suppress(Exception):
+            client.cancel(list(futures))
+        for index in futures.values():
+            if plan[index]["status"] == "running":
+                plan[index].update(status="interrupted", ended_utc=_now())
+        manifest.finish("interrupted")
+        raise
     if failures:
         manifest.finish("failed")
         raise StudyRunError(
             f"{len(failures)} of {len(plan)} studies failed (see {manifest.path}); first: "
             f"{failures[0]}"
         )
-    frame = pd.DataFrame(rows, columns=["study_file", "study", "notebook", "name", "value"])
+    ordered = [row for index in range(len(plan)) for row in rows.get(index, [])]
+    frame = pd.DataFrame(ordered, columns=["study_file", "study", "notebook", "name", "value"])
     write_atomic(out_dir / "headlines.csv", frame.to_csv(index=False))
     manifest.data["outputs"].append("headlines.csv")
     manifest.finish("complete")

@@ -7,6 +7,7 @@ import sys
 from collections.abc import Sequence
 
 from ctlib.book.atlas import ATLAS_STUDY, build_atlas
+from ctlib.cli.studies import add_engine_options
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -20,6 +21,14 @@ def main(argv: Sequence[str] | None = None) -> int:
         action="store_true",
         help="overwrite files in --out / --work that the atlas did not write",
     )
+    add_engine_options(parser)
     args = parser.parse_args(sys.argv[1:] if argv is None else argv)
-    build_atlas(args.study_file, args.out, args.work, force=args.force)
+    build_atlas(
+        args.study_file,
+        args.out,
+        args.work,
+        force=args.force,
+        scheduler=args.scheduler,
+        workers=args.workers,
+    )
     return 0
