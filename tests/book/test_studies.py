@@ -159,6 +159,14 @@ def _start_run(tmp_path, out, *extra):
         text=True,
     )
     assert _wait(pid_file.exists, 120), proc.communicate(timeout=5)
+
+    def quick_done() -> bool:
+        manifest = studies.read_manifest(out) or {}
+        return any(
+            s["name"] == "quick" and s["status"] == "complete" for s in manifest.get("studies", [])
+        )
+
+    assert _wait(quick_done, 60)  # the studies run in parallel: wait for the quick one
     time.sleep(0.5)
     return proc, int(pid_file.read_text())
 
@@ -186,7 +194,10 @@ def test_sigkill_midway_leaves_an_incomplete_folder_and_no_kernel(tmp_path):
     # the finished study is at its final name; the half-run one is not; no headlines
     assert _final_notebooks(out / "matrix") == ["quick.ipynb"]
     assert not (out / "headlines.csv").exists()
-    assert manifest["partials"] == ["matrix/.stuck.partial.ipynb"]
+    # the worker executes in its own folder: nothing half-written is in the run folder
+    assert manifest["partials"] == []
+    assert sorted(p.name for p in (out / "matrix").iterdir()) == ["quick.ipynb"]
+    assert by_name["stuck"]["worker"].startswith("tcp://127.0.0.1:")
     # a rerun into the folder refuses, in one line, unless --force
     again = subprocess.run(
         [
