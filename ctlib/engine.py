@@ -125,7 +125,7 @@ def _distributed() -> Any:
 
 @contextlib.contextmanager
 def dask_client(
-    scheduler: str | None = None, workers: int | None = None
+    scheduler: str | None = None, workers: int | None = None, *, use_env: bool = True
 ) -> Iterator[tuple[Any, EngineInfo]]:
     """A Dask client on ``scheduler``, or on an embedded LocalCluster of ``workers`` processes.
 
@@ -137,6 +137,8 @@ def dask_client(
     workers : int, optional
         Worker processes of the embedded cluster (default :func:`default_workers`), one
         thread each.
+    use_env : bool
+        Whether ``$CTLIB_DASK_SCHEDULER`` stands in for a missing ``scheduler``.
 
     Yields
     ------
@@ -150,7 +152,7 @@ def dask_client(
         reached in 30 s (the message names the address).
     """
     workers = check_workers(workers)
-    address = resolve_scheduler(scheduler)
+    address = resolve_scheduler(scheduler) if (use_env or scheduler is not None) else None
     if address is not None and workers is not None:
         raise ParameterError(
             f"workers: got {workers} with scheduler {address}; an existing cluster has its own "
