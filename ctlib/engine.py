@@ -125,7 +125,11 @@ def _distributed() -> Any:
 
 @contextlib.contextmanager
 def dask_client(
-    scheduler: str | None = None, workers: int | None = None, *, use_env: bool = True
+    scheduler: str | None = None,
+    workers: int | None = None,
+    *,
+    use_env: bool = True,
+    timeout_s: float = 30.0,
 ) -> Iterator[tuple[Any, EngineInfo]]:
     """A Dask client on ``scheduler``, or on an embedded LocalCluster of ``workers`` processes.
 
@@ -139,6 +143,8 @@ def dask_client(
         thread each.
     use_env : bool
         Whether ``$CTLIB_DASK_SCHEDULER`` stands in for a missing ``scheduler``.
+    timeout_s : float
+        How long to try to reach an existing scheduler. [s]
 
     Yields
     ------
@@ -149,7 +155,7 @@ def dask_client(
     ------
     ParameterError
         Bad ``workers``; both ``scheduler`` and ``workers``; a scheduler that cannot be
-        reached in 30 s (the message names the address).
+        reached within ``timeout_s`` (the message names the address).
     """
     workers = check_workers(workers)
     address = resolve_scheduler(scheduler) if (use_env or scheduler is not None) else None
@@ -175,7 +181,7 @@ def dask_client(
         kind, address = "embedded", cluster.scheduler_address
     else:
         try:
-            client = distributed.Client(address, timeout="30s")
+            client = distributed.Client(address, timeout=f"{float(timeout_s)}s")
         except (OSError, TimeoutError, ValueError) as exc:
             raise ParameterError(
                 f"scheduler: cannot connect to the Dask scheduler at {address!r} "

@@ -57,7 +57,14 @@ from ctlib import economics, engine, screening
 from ctlib.errors import ParameterError
 from ctlib.params import ReferenceParams
 from ctlib.rng import check_seed
-from ctlib.uncertainty import MC_SEED, SOBOL_CONF_LEVEL, SOBOL_SEED, UncertainProblem, problem
+from ctlib.uncertainty import (
+    MC_SEED,
+    SOBOL_CONF_LEVEL,
+    SOBOL_SEED,
+    UncertainProblem,
+    check_conf_level,
+    problem,
+)
 from ctlib.validation import check_params
 
 __all__ = [
@@ -649,7 +656,7 @@ def sobol_large(
     n_batches = _check_power_of_two("n_batches", n_batches, 4)
     if n_batches > n_base:
         raise ParameterError(f"n_batches: got {n_batches}; at most n_base = {n_base}")
-    _check_conf_level(conf_level)
+    conf_level = check_conf_level(conf_level)
     batch_rows = n_base // n_batches
     chunk_rows = min(chunk_rows, batch_rows)
     pilot_a, _ = _sobol_base(bounds, seed, 0, min(n_base, PILOT_ROWS))
@@ -692,14 +699,3 @@ def sobol_large(
     return LargeSobolResult(
         bounds.names, n_base, seed, chunk_rows, float(conf_level), info.as_dict(), indices
     )
-
-
-def _check_conf_level(conf_level: Any) -> float:
-    """``conf_level`` as a float in (0, 1), or ParameterError naming it."""
-    if (
-        isinstance(conf_level, bool)
-        or not isinstance(conf_level, int | float | np.floating | np.integer)
-        or not 0 < float(conf_level) < 1
-    ):
-        raise ParameterError(f"conf_level: got {conf_level!r}; a number in (0, 1) is required")
-    return float(conf_level)

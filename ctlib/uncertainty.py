@@ -61,6 +61,7 @@ __all__ = [
     "UncertainProblem",
     "UncertaintyStudy",
     "binned_percentiles",
+    "check_conf_level",
     "convergence",
     "monte_carlo",
     "off_reference",
@@ -143,6 +144,22 @@ def _target(key: str) -> Target:
     if key not in TARGETS:
         raise ParameterError(f"target: got {key!r}; allowed values are {sorted(TARGETS)}")
     return TARGETS[key]
+
+
+def check_conf_level(conf_level: Any) -> float:
+    """``conf_level`` as a float in (0, 1), or :class:`ParameterError` naming it.
+
+    Refuses bools, strings, ``None``, arrays (even of one element) and values outside (0, 1).
+    """
+    if (
+        isinstance(conf_level, bool)
+        or not isinstance(conf_level, int | float | np.floating | np.integer)
+        or not 0 < float(conf_level) < 1
+    ):
+        raise ParameterError(
+            f"conf_level: got {conf_level!r}; a confidence level in (0, 1) is required"
+        )
+    return float(conf_level)
 
 
 def _check_count(name: str, n: Any, minimum: int = 2) -> int:
@@ -564,8 +581,7 @@ def sobol_analysis(
     if n_base & (n_base - 1):
         raise ParameterError(f"n_base: got {n_base}; the Sobol sequence needs a power of two")
     num_resamples = _check_count("num_resamples", num_resamples)
-    if not 0 < conf_level < 1:
-        raise ParameterError(f"conf_level: got {conf_level!r}; must lie in (0, 1)")
+    conf_level = check_conf_level(conf_level)
     keys = [_target(t).key for t in targets]
     if not keys:
         raise ParameterError("targets: need at least one target")

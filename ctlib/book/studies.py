@@ -574,7 +574,7 @@ def run_studies(
     """
     import ctlib
     from ctlib import engine
-    from ctlib.book.notebook_task import run_study_task
+    from ctlib.book._notebook_task import run_study_task
 
     out_dir = Path(out_dir)
     files = [Path(f) for f in files]

@@ -5,7 +5,7 @@ a path), executes it with papermill in a child process in a private temporary fo
 returns the executed notebook's text. The submitting process writes it into the run folder
 (atomically), so the workers need no shared file system and never write into the run folder.
 
-The child process (``python -m ctlib.book.notebook_task``) owns the Jupyter kernel, so a run
+The child process (``python -m ctlib.book._notebook_task``) owns the Jupyter kernel, so a run
 that is stopped (the run's stop :class:`distributed.Event` is set, the scheduler vanishes, or
 the worker dies) ends the child and the child stops its kernel: nothing keeps running.
 """
@@ -96,7 +96,7 @@ def run_study_task(
         src, final, err = Path(tmp, "in.ipynb"), Path(tmp, "out.ipynb"), Path(tmp, "error.txt")
         src.write_text(nb_text, encoding="utf-8")
         run_cwd = cwd if os.path.isdir(cwd) else tmp
-        command = [sys.executable, "-m", "ctlib.book.notebook_task", str(src), str(final)]
+        command = [sys.executable, "-m", "ctlib.book._notebook_task", str(src), str(final)]
         command += [json.dumps(parameters), run_cwd, str(err)]
         proc = subprocess.Popen(command, stdin=subprocess.DEVNULL)
         stopped = False
