@@ -174,7 +174,7 @@ def dask_client(
             threads_per_worker=1,
             processes=True,
             host="127.0.0.1",
-            dashboard_address=None,
+            dashboard_address="127.0.0.1:0",  # the HTTP endpoints on localhost only
             silence_logs=logging.ERROR,
         )
         client = distributed.Client(cluster)

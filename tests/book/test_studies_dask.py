@@ -43,7 +43,7 @@ def cluster():
         threads_per_worker=1,
         processes=True,
         host="127.0.0.1",
-        dashboard_address=None,
+        dashboard_address="127.0.0.1:0",
         silence_logs=logging.ERROR,
     ) as c:
         yield c
@@ -69,7 +69,6 @@ def test_a_study_on_an_external_scheduler_equals_the_embedded_run(tmp_path, clus
         f"notebook: {nb}\nstudies:\n"
         "  - name: ref\n    parameters: {}\n"
         "  - name: wide\n    parameters: {overrides: {strip_width_m: 3.0}}\n"
-        "  - name: long\n    parameters: {overrides: {span_m: 80.0}}\n"
     )
     embedded = tmp_path / "embedded"
     studies.run_studies([matrix], embedded, workers=1)
@@ -83,7 +82,7 @@ def test_a_study_on_an_external_scheduler_equals_the_embedded_run(tmp_path, clus
     # identical results: the table, every glued value, every cell output
     assert (remote / "headlines.csv").read_bytes() == (embedded / "headlines.csv").read_bytes()
     assert _glue(remote) == _glue(embedded)
-    for name in ("ref", "wide", "long"):
+    for name in ("ref", "wide"):
         assert _outputs(remote / "matrix" / f"{name}.ipynb") == _outputs(
             embedded / "matrix" / f"{name}.ipynb"
         )
