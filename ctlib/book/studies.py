@@ -5,6 +5,8 @@ Command line (used by the Makefile)::
     python -m ctlib studies execute notebooks/01_reference_design.py --out _build/nb
     python -m ctlib studies baseline notebooks/01_reference_design.py
     python -m ctlib studies studies/reference_design.yaml --out _build/studies [--force]
+    python -m ctlib studies studies/*.yaml --workers 2              # embedded cluster, 2 processes
+    python -m ctlib studies studies/*.yaml --scheduler tcp://host:8786   # an existing cluster
 
 A study file declares a notebook and a list of named parameter sets::
 
@@ -21,20 +23,30 @@ paper's reference-value assertions never run on overridden parameters. All glued
 all executed studies are collected into one tidy CSV (``headlines.csv``: study file, study,
 notebook, name, value).
 
+The studies run on Dask (:mod:`ctlib.engine`): by default an embedded ``LocalCluster`` of one
+single-thread worker process per core (at most one per study), started and closed by the run;
+``--scheduler ADDRESS`` or ``$CTLIB_DASK_SCHEDULER`` sends them to an existing cluster. A worker
+receives the notebook itself, executes it in a private folder in a child process that owns the
+kernel (:mod:`ctlib.book._notebook_task`) and returns the executed notebook; this process writes
+it. So the workers need no shared file system, only their own installation of the same ctlib
+version (checked before anything runs), and the outputs do not depend on the cluster.
+
 A run loses nothing and leaves nothing that looks complete when it is not:
 
 * every study file is validated before anything runs; study names are safe file names
   (:func:`check_name`: no path separators, no ``..``);
 * the run folder gets a manifest ``run.json`` (tool, parameters, ctlib version, git revision,
-  start and end time, status per study, the files written); ``complete`` is true only
+  the engine: scheduler address, kind and every worker's host and ctlib version; start and
+  end time, status and worker per study, the files written); ``complete`` is true only
   when every study ran;
-* each executed notebook is written under a hidden partial name and renamed to
-  ``<file>/<study>.ipynb`` when every cell ran; a failing study is kept as
-  ``<study>.failed.ipynb``; ``headlines.csv`` is written (atomically) only after all studies
-  completed;
-* SIGINT or SIGTERM stops the kernels, removes the partial notebook and marks the run
-  ``interrupted`` (exit status 130 / 143); after a SIGKILL the manifest still says
-  ``running`` / incomplete, and the kernel exits on its own (ipykernel's parent poller);
+* each executed notebook is written atomically to ``<file>/<study>.ipynb`` when every cell
+  ran; a failing study is kept as ``<study>.failed.ipynb``; ``headlines.csv`` (rows in the
+  order of the study files, whatever order the studies finished in) is written only after all
+  studies completed;
+* SIGINT or SIGTERM sets the run's stop event: every worker stops its notebook's kernel; the
+  studies that completed are kept, the running ones are marked ``interrupted`` and so is the
+  run (exit status 130 / 143); after a SIGKILL the manifest still says ``running`` /
+  incomplete, the embedded workers exit with their parent and take the kernels with them;
 * a folder that already holds anything is refused unless ``--force``; with ``--force`` only
   the files the previous run listed in its manifest are replaced or removed.
 
