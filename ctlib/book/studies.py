@@ -27,7 +27,7 @@ The studies run on Dask (:mod:`ctlib.engine`): by default an embedded ``LocalClu
 single-thread worker process per core (at most one per study), started and closed by the run;
 ``--scheduler ADDRESS`` or ``$CTLIB_DASK_SCHEDULER`` sends them to an existing cluster. A worker
 receives the notebook itself, executes it in a private folder in a child process that owns the
-kernel (:mod:`ctlib.book._notebook_task`) and returns the executed notebook; this process writes
+kernel (``python -m ctlib.book._notebook_task``) and returns the executed notebook; this process writes
 it. So the workers need no shared file system, only their own installation of the same ctlib
 version (checked before anything runs), and the outputs do not depend on the cluster.
 
@@ -89,6 +89,7 @@ __all__ = [
     "provenance",
     "read_manifest",
     "run_studies",
+    "run_study_task",
     "write_atomic",
 ]
 
@@ -533,6 +534,101 @@ class _Manifest:
         self.save()
 
 
+_POLL_S = 0.25
+
+
+def run_study_task(
+    nb_text: str,
+    parameters: dict[str, Any],
+    cwd: str,
+    stop_event: str,
+    topic: str,
+    index: int,
+) -> dict[str, Any]:
+    """Execute one notebook on this worker; return its status and the executed notebook.
+
+    Parameters
+    ----------
+    nb_text : str
+        The notebook (nbformat JSON) with its kernel metadata.
+    parameters : dict
+        Values injected by papermill after the ``parameters`` cell.
+    cwd : str
+        Working folder of the kernel if it exists on this worker (else a temporary folder).
+    stop_event : str
+        Name of the run's :class:`distributed.Event`; when set, the run stops.
+    topic : str
+        Event topic on which the task announces that it started.
+    index : int
+        Position of the study in the run's plan.
+
+    Returns
+    -------
+    dict
+        ``index``, ``status`` (``complete``, ``failed`` or ``interrupted``), ``notebook`` (the
+        executed notebook's text, or the failed one's, or None), ``error`` (one line or None),
+        ``worker``, ``host``, ``ctlib_version``, ``started_utc``, ``ended_utc``.
+    """
+    import socket
+
+    from distributed import Event, get_worker
+
+    import ctlib
+
+    worker = get_worker()
+    out: dict[str, Any] = {
+        "index": index,
+        "status": "interrupted",
+        "notebook": None,
+        "error": None,
+        "worker": worker.address,
+        "host": socket.gethostname(),
+        "ctlib_version": ctlib.__version__,
+        "started_utc": _now(),
+        "ended_utc": None,
+    }
+    event = Event(stop_event)
+    if event.is_set():  # the run was stopped before this task started
+        out["ended_utc"] = _now()
+        return out
+    worker.log_event(topic, {"index": index, "worker": worker.address, "utc": out["started_utc"]})
+    with tempfile.TemporaryDirectory(prefix="ctlib-study-") as tmp:
+        src, final, err = Path(tmp, "in.ipynb"), Path(tmp, "out.ipynb"), Path(tmp, "error.txt")
+        src.write_text(nb_text, encoding="utf-8")
+        run_cwd = cwd if os.path.isdir(cwd) else tmp
+        command = [sys.executable, "-m", "ctlib.book._notebook_task", str(src), str(final)]
+        command += [json.dumps(parameters), run_cwd, str(err)]
+        proc = subprocess.Popen(command, stdin=subprocess.DEVNULL)
+        stopped = False
+        while proc.poll() is None:
+            try:
+                stopped = bool(event.wait(timeout=_POLL_S))
+            except Exception:  # the scheduler is gone: nobody will collect the result
+                stopped = True
+            if stopped:
+                proc.terminate()
+                try:
+                    proc.wait(timeout=15)
+                except subprocess.TimeoutExpired:
+                    proc.kill()
+                    proc.wait()
+        code = proc.returncode
+        out["ended_utc"] = _now()
+        if stopped:
+            return out
+        if code == 0 and final.exists():
+            out.update(status="complete", notebook=final.read_text(encoding="utf-8"))
+            return out
+        failed = final.with_name("out.failed.ipynb")
+        message = err.read_text(encoding="utf-8").strip() if err.exists() else ""
+        out.update(
+            status="failed",
+            notebook=failed.read_text(encoding="utf-8") if failed.exists() else None,
+            error=message or f"the notebook process ended with status {code}",
+        )
+        return out
+
+
 def run_studies(
     files: Iterable[str | Path],
     out_dir: str | Path,
@@ -586,7 +682,6 @@ def run_studies(
     """
     import ctlib
     from ctlib import engine
-    from ctlib.book._notebook_task import run_study_task
 
     out_dir = Path(out_dir)
     files = [Path(f) for f in files]
