@@ -56,7 +56,7 @@ def test_monte_carlo_does_not_depend_on_chunking_or_the_cluster():
 
 
 def test_sobol_equals_salib_on_the_same_samples(model_a):
-    model, bounds = model_a
+    model, _ = model_a
     pr = uncertainty.problem("A")
     n_base = 2**14
     res = ls.sobol_large(n_base=n_base, seed=20260407, chunk_rows=2**11, n_batches=8)
