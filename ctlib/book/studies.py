@@ -703,30 +703,38 @@ def run_studies(
     if _main_thread():
         for sig in (signal.SIGINT, signal.SIGTERM):
             previous[sig] = signal.signal(sig, on_signal)
+    # The manifest is rewritten at once: a run stopped while the cluster starts must not
+    # leave the previous run's manifest claiming files that --force has just removed.
+    out_dir.mkdir(parents=True, exist_ok=True)
+    manifest = _Manifest(
+        out_dir,
+        "ctlib.book.studies",
+        {"study_files": [str(f) for f in files], "force": force},
+        plan,
+    )
     try:
         with engine.dask_client(address, workers) as (client, info):
             versions = engine.worker_versions(client)
-            out_dir.mkdir(parents=True, exist_ok=True)
-            manifest = _Manifest(
-                out_dir,
-                "ctlib.book.studies",
-                {"study_files": [str(f) for f in files], "force": force},
-                plan,
-            )
             manifest.data["engine"] = {**info.as_dict(), "workers": versions}
             manifest.save()
             other = {a: v["ctlib_version"] for a, v in versions.items()}
             other = {a: v for a, v in other.items() if v != ctlib.__version__}
             if other:
-                manifest.finish("failed")
                 raise StudyRunError(
                     f"worker(s) {sorted(other)} run ctlib {sorted(set(other.values()))}, this "
                     f"process ctlib {ctlib.__version__}: install the same version on every worker"
                 )
             return _run_on(client, plan, texts, out_dir, manifest, received, run_study_task)
     except KeyboardInterrupt as exc:
+        if manifest.data["status"] == "running":
+            manifest.finish("interrupted")
         if received and not isinstance(exc, RunInterrupted):
             raise RunInterrupted(received[0]) from None
+        raise
+    except Exception as exc:
+        if manifest.data["status"] == "running":  # the engine failed before any study ran
+            manifest.data["error"] = _one_line(exc)
+            manifest.finish("failed")
         raise
     finally:
         for sig, handler in previous.items():
