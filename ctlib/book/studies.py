@@ -874,7 +874,8 @@ def _run_on(
     ordered = [row for index in range(len(plan)) for row in rows.get(index, [])]
     frame = pd.DataFrame(ordered, columns=["study_file", "study", "notebook", "name", "value"])
     write_atomic(out_dir / "headlines.csv", frame.to_csv(index=False))
-    manifest.data["outputs"].append("headlines.csv")
+    # in the order of the study files, not the order the studies finished in
+    manifest.data["outputs"] = [item["output"] for item in plan] + ["headlines.csv"]
     manifest.finish("complete")
     print(f"[studies] {len(frame)} glued values -> {out_dir / 'headlines.csv'}")
     return frame
