@@ -12,6 +12,8 @@ NOTEBOOKS := $(sort $(wildcard notebooks/[0-9]*.py))
 NB ?= $(NOTEBOOKS)
 HAVE_XELATEX := $(shell command -v xelatex >/dev/null 2>&1 && command -v latexmk >/dev/null 2>&1 && echo yes)
 PYTEST := $(BIN)/python -m pytest
+# notebooks executed at a time by `make book` (scripts/execute_book.py): one per core
+JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 # Every kernel, test and study started from here imports the ctlib of this checkout: the checkout
 # goes first on the path (the caller's path is kept after it), and ctlib refuses to import from
@@ -20,7 +22,7 @@ export CTLIB_CHECKOUT := $(CURDIR)
 export PYTHONPATH := $(CURDIR)$(if $(PYTHONPATH),:$(PYTHONPATH))
 
 .DEFAULT_GOAL := help
-.PHONY: help env book html pdf pdf-check sys-deps test unit lint format nbval book-check studies atlas baseline nb bench clean page lock wheel-check doctor copycheck new-chapter scaffold-check dem assess
+.PHONY: help env book html pdf pdf-check sys-deps test unit lint format nbval book-check nbval-built studies atlas baseline nb bench clean page lock wheel-check doctor copycheck new-chapter scaffold-check dem assess
 
 help: ## list the targets
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/' | awk -F'\t' '{printf "  make %-10s %s\n", $$1, $$2}'
@@ -35,10 +37,14 @@ $(STAMP):
 
 env: $(STAMP) ## create the virtual environment in .venv (once)
 
-book: env atlas ## execute every notebook, build the HTML report (and the PDF if xelatex is present)
+book: env ## execute every notebook (JOBS at a time), build the HTML report (and the PDF if xelatex is present)
+	@# the atlas pages are re-executed only when the library, data, environment or studies/ changed
+	@$(BIN)/python scripts/cache_key.py --atlas-fresh _build || { $(MAKE) --no-print-directory atlas \
+	  && $(BIN)/python scripts/cache_key.py --atlas-done _build; }
 	$(BIN)/python scripts/api_page.py
 	$(BIN)/python scripts/code_map.py
 	$(BIN)/python scripts/cache_key.py _build
+	$(BIN)/python scripts/execute_book.py --jobs $(JOBS) _build
 	$(JB) build . --builder html -W -n --keep-going
 	@echo "HTML report: _build/html/index.html"
 ifeq ($(HAVE_XELATEX),yes)
@@ -84,6 +90,11 @@ nbval: env ## notebook regression against the stored baselines (all, or NB=noteb
 	PYTHONPATH=$(CURDIR)/tests:$$PYTHONPATH $(PYTEST) -q -p nbval_history --nbval --nbval-current-env \
 	  --nbval-sanitize-with tests/nbval_sanitize.cfg $(patsubst %.py,%.ipynb,$(NB))
 
+nbval-built: env ## nbval against the notebooks the last make book executed (compares, executes nothing)
+	PYTHONPATH=$(CURDIR)/tests:$$PYTHONPATH $(PYTEST) -q -p nbval_history --nbval \
+	  --nbval-executed _build/jupyter_execute \
+	  --nbval-sanitize-with tests/nbval_sanitize.cfg $(patsubst %.py,%.ipynb,$(NB))
+
 book-check: env ## clean book build with -W in HTML (and PDF + its LaTeX-log check where xelatex is present)
 	rm -rf _build
 	$(MAKE) --no-print-directory book
@@ -91,7 +102,9 @@ ifeq ($(HAVE_XELATEX),yes)
 	$(BIN)/python scripts/check_latex_log.py _build/latex/cabletract.log
 endif
 
-test: lint unit wheel-check scaffold-check book-check nbval ## everything CI runs: lint, unit tests, wheel smoke test, clean book build (-W), nbval
+# nbval-built: each notebook is executed once, by the clean book build; nbval then compares the
+# outputs that build stored with the baselines (`make nbval` alone still executes them)
+test: lint unit wheel-check scaffold-check book-check nbval-built ## everything CI runs: lint, unit tests, wheel smoke test, clean book build (-W), nbval on its outputs
 
 studies: env ## papermill runs of the study matrices in studies/*.yaml -> _build/studies/
 	$(BIN)/python -m ctlib studies studies/*.yaml --out _build/studies --force

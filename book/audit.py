@@ -37,11 +37,11 @@
 import pandas as pd
 
 from ctlib import audit
-from ctlib.book import report
+from ctlib.book import cache, report
 
 pd.set_option("display.max_colwidth", None)
 pd.set_option("display.max_rows", None)
-frame = audit.audit_frame()
+frame = cache.audit_frame()  # computed once per build, shared with the other page
 report.glue_many(audit.status_counts(frame))
 
 # %% [markdown]

@@ -33,10 +33,10 @@
 import pandas as pd
 
 from ctlib import audit, params
-from ctlib.book import report
+from ctlib.book import cache, report
 
 pd.set_option("display.max_colwidth", None)
-frame = audit.audit_frame()
+frame = cache.audit_frame()  # computed once per build, shared with the other page
 report.glue_many({f"intro_{k}": v for k, v in audit.status_counts(frame).items()})
 report.glue_many({"intro_carriage_kg": params.reference().carriage_mass_kg})
 

@@ -1,14 +1,34 @@
-"""pytest plugin for the nbval run: the checkout's ctlib, and cells executed with history on.
+"""pytest plugin for the nbval run: the checkout's ctlib, cells executed with history on, and
+a mode that compares the book build's executed notebooks instead of executing them again.
 
 nbval sends cells with ``store_history=False``; IPython then cannot see a cell's trailing
 semicolon and prints the repr that Jupyter (and the stored baselines) suppress, e.g.
 ``<matplotlib.legend.Legend at 0x...>``. Executing with history makes nbval see exactly what
 the book and ``make baseline`` see. Loaded by ``make nbval`` with ``-p nbval_history``.
+
+``--nbval-executed DIR`` (``make nbval-built``, part of ``make test``): the notebooks were
+just executed by the book build, whose executed copies are in ``DIR`` (the build's
+``_build/jupyter_execute``, laid out like the checkout). nbval then starts no kernel: each
+cell of a stored baseline ``notebooks/NN_x.ipynb`` is compared with the same cell of
+``DIR/notebooks/NN_x.ipynb`` (paths relative to pytest's root folder) by nbval's own comparison (``compare_outputs``, the same
+sanitizers, the same ``nbval-*`` cell options), so a changed number fails exactly as it does
+when nbval executes. It refuses an executed copy whose code differs from the baseline's, and
+a build made from another library, data or environment than the checkout's (the key
+``DIR/../.execution-key`` that ``scripts/cache_key.py`` stores with the build).
 """
 
 from __future__ import annotations
 
+import copy
+import os
+from pathlib import Path
+
+import nbformat
 import nbval.kernel
+import nbval.plugin
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
 
 
 def _execute_cell_input(self, cell_input, allow_stdin=None):
@@ -18,6 +38,17 @@ def _execute_cell_input(self, cell_input, allow_stdin=None):
 nbval.kernel.RunningKernel.execute_cell_input = _execute_cell_input
 
 
+def pytest_addoption(parser):
+    """``--nbval-executed DIR``: compare with the build's executed notebooks in ``DIR``."""
+    parser.getgroup("nbval").addoption(
+        "--nbval-executed",
+        default=None,
+        metavar="DIR",
+        help="compare the baselines with the executed notebooks under DIR (the book build's "
+        "_build/jupyter_execute) instead of executing them",
+    )
+
+
 def pytest_configure(config):
     """Kernels started by nbval import the ctlib of this checkout, or fail loudly.
 
@@ -25,11 +56,80 @@ def pytest_configure(config):
     (the caller's path is kept after it) and ``CTLIB_CHECKOUT`` makes ``import ctlib`` refuse
     any other copy, so a shared or foreign environment cannot test the wrong code.
     """
-    import os
-    from pathlib import Path
-
-    root = str(Path(__file__).resolve().parents[1])
+    root = str(ROOT)
     os.environ["CTLIB_CHECKOUT"] = root
     path = os.environ.get("PYTHONPATH", "")
     if path.split(os.pathsep)[0] != root:
         os.environ["PYTHONPATH"] = os.pathsep.join(p for p in (root, path) if p)
+    executed = config.getoption("nbval_executed", None)
+    if executed is not None:
+        _check_build_key(Path(executed))
+
+
+def _check_build_key(executed: Path) -> None:
+    """Fail unless the build in ``executed/..`` was made from this checkout's code and data."""
+    from ctlib.book.cache import source_key
+
+    if not executed.is_dir():
+        raise pytest.UsageError(f"--nbval-executed {executed}: no such folder (run make book)")
+    stamp = executed.parent / ".execution-key"
+    stored = stamp.read_text().strip() if stamp.is_file() else ""
+    if stored != source_key(ROOT):
+        raise pytest.UsageError(
+            f"--nbval-executed {executed}: the build was made from another library, data or "
+            f"environment than this checkout's ({stamp} differs); run make book first"
+        )
+
+
+def _code_cells(nb) -> list:
+    return [c for c in nb.cells if c.cell_type == "code"]
+
+
+_setup = nbval.plugin.IPyNbFile.setup
+_runtest = nbval.plugin.IPyNbCell.runtest
+
+
+def _file_setup(self):
+    executed_dir = self.parent.config.getoption("nbval_executed", None)
+    if executed_dir is None:
+        return _setup(self)
+    rel = Path(str(self.fspath)).resolve().relative_to(self.config.rootpath.resolve())
+    executed = Path(executed_dir) / rel
+    if not executed.is_file():
+        pytest.fail(f"{rel}: no executed copy {executed} (was it built? run make book)")
+    ran = _code_cells(nbformat.read(str(executed), as_version=4))
+    stored = _code_cells(self.nb)
+    if [c.source.strip() for c in ran] != [c.source.strip() for c in stored]:
+        pytest.fail(
+            f"{rel}: the book executed other code than the baseline holds "
+            f"({executed}); the baseline is stale (make baseline NB={rel.with_suffix('.py')})"
+        )
+    self.executed_cells = ran
+    self.setup_sanitize_files()
+
+
+def _cell_runtest(self):
+    cells = getattr(self.parent, "executed_cells", None)
+    if cells is None:
+        return _runtest(self)
+    if self.options["skip"]:
+        pytest.skip()
+    outs = [copy.deepcopy(o) for o in cells[self.cell_num].get("outputs", [])]
+    for out in outs:
+        if out.output_type == "error" and not self.options["check_exception"]:
+            self.raise_cell_error(
+                "Cell execution caused an exception (in the book build)",
+                "\n" + "\n".join(out.get("traceback", [])),
+            )
+    self.test_outputs = outs
+    outs[:] = nbval.plugin.coalesce_streams(outs)
+    unrun = self.cell.execution_count is None
+    if unrun and self.cell.outputs:
+        self.raise_cell_error("Unrun reference cell has outputs")
+    if self.options["check"] and not unrun:
+        if not self.compare_outputs(outs, nbval.plugin.coalesce_streams(self.cell.outputs)):
+            self.raise_cell_error("Cell outputs differ", "\n".join(self.comparison_traceback))
+
+
+nbval.plugin.IPyNbFile.setup = _file_setup
+nbval.plugin.IPyNbCell.runtest = _cell_runtest

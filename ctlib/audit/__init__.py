@@ -56,6 +56,7 @@ __all__ = [
     "Part",
     "assert_reproduced",
     "audit_frame",
+    "audit_records",
     "chapter_modules",
     "chapter_table",
     "claims_table",
@@ -578,35 +579,58 @@ def owned_ids(module: ModuleType) -> list[str]:
     return [i for i in ids if (prefixes and i.startswith(prefixes)) or i in extra]
 
 
-def audit_frame(modules: dict[str, ModuleType] | None = None) -> pd.DataFrame:
-    """All claim checks of all chapters joined with the ledger's text, one row per claim."""
+def _plain(value: object) -> object:
+    """A numpy scalar as the Python scalar it holds (so a record is plain JSON)."""
+    if isinstance(value, np.bool_):
+        return bool(value)
+    if isinstance(value, np.integer):
+        return int(value)
+    if isinstance(value, np.floating):
+        return float(value)
+    return value
+
+
+def audit_records(modules: dict[str, ModuleType] | None = None) -> list[dict[str, object]]:
+    """All claim checks of all chapters joined with the ledger's text, one dict per claim.
+
+    The rows of :func:`audit_frame`, as plain Python values (str, float, int, bool or None),
+    so that they can be stored as JSON and read back into an equal frame
+    (``pandas.DataFrame(records)``); the book computes them once per build
+    (:func:`ctlib.book.cache.audit_frame`).
+    """
     modules = chapter_modules() if modules is None else modules
     led = ledger()
     rows = []
     for name, module in modules.items():
         for c in module.claim_checks():
             row = led.loc[c.claim_id] if c.claim_id in led.index else None
-            rows.append(
-                {
-                    "chapter": name,
-                    "claim_id": c.claim_id,
-                    "quantity": None if row is None else row["quantity"],
-                    "paper_text": None if row is None else row["value"],
-                    "kind": None if row is None else row["kind"],
-                    "paper": c.paper,
-                    "ours": c.ours,
-                    "deviation_pct": None
-                    if c.deviation is None or c.paper == 0
-                    else 100 * c.deviation,
-                    "tolerance": c.tolerance_text,
-                    "status": c.status,
-                    "basis": c.basis,
-                    "independent": c.independent,
-                    "parts": c.parts_text,
-                    "note": c.note,
-                }
-            )
-    return pd.DataFrame(rows)
+            record = {
+                "chapter": name,
+                "claim_id": c.claim_id,
+                "quantity": None if row is None else row["quantity"],
+                "paper_text": None if row is None else row["value"],
+                "kind": None if row is None else row["kind"],
+                "paper": c.paper,
+                "ours": c.ours,
+                "deviation_pct": None if c.deviation is None or c.paper == 0 else 100 * c.deviation,
+                "tolerance": c.tolerance_text,
+                "status": c.status,
+                "basis": c.basis,
+                "independent": c.independent,
+                "parts": c.parts_text,
+                "note": c.note,
+            }
+            rows.append({k: _plain(v) for k, v in record.items()})
+    return rows
+
+
+def audit_frame(modules: dict[str, ModuleType] | None = None) -> pd.DataFrame:
+    """All claim checks of all chapters joined with the ledger's text, one row per claim.
+
+    ``pandas.DataFrame(audit_records(modules))``; the book's pages read the one computed for
+    the build (:func:`ctlib.book.cache.audit_frame`) instead of computing it each.
+    """
+    return pd.DataFrame(audit_records(modules))
 
 
 def status_counts(frame: pd.DataFrame | None = None) -> dict[str, int]:

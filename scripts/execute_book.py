@@ -1,0 +1,143 @@
+"""Execute the book's notebooks into its execution cache, several at a time, before Sphinx runs.
+
+``jupyter-book build`` executes the notebooks it does not find in its cache one after another
+in one process. This script executes them first, ``--jobs`` at a time (one process per
+notebook), exactly as the build would — the same reader (jupytext, py:percent), the same
+executor (jupyter-cache's ``single_nb_execution``, with the notebook's folder as working
+directory, the book's timeout, errors not allowed) — and stores each executed notebook in the
+build's jupyter-cache (``_build/.jupyter_cache``), so the Sphinx build then finds every
+notebook cached and only renders. A notebook already in the cache (its code cells unchanged
+since it was executed) is not executed again; ``scripts/cache_key.py`` clears the cache when
+the library, the data or the environment change, so nothing here can serve a stale page.
+
+The notebooks are those of ``_toc.yml`` (``.py`` files), minus the book's
+``execute.exclude_patterns``. Slowest first (the times of the last run are kept in
+``_build/.execution-times.json``), so the two workers finish together.
+
+Usage (``make book``): ``python scripts/execute_book.py --jobs 2 _build``
+"""
+
+from __future__ import annotations
+
+import argparse
+import fnmatch
+import json
+import os
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from pathlib import Path
+
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+TIMES = ".execution-times.json"
+
+
+def toc_notebooks(root: Path = ROOT) -> list[Path]:
+    """The ``.py`` notebooks of ``_toc.yml`` that the book executes, in the order of the toc."""
+    toc = yaml.safe_load((root / "_toc.yml").read_text(encoding="utf-8"))
+    config = yaml.safe_load((root / "_config.yml").read_text(encoding="utf-8"))
+    excluded = (config.get("execute") or {}).get("exclude_patterns") or []
+    files: list[str] = []
+
+    def walk(node: object) -> None:
+        if isinstance(node, dict):
+            if isinstance(node.get("file"), str):
+                files.append(node["file"])
+            for value in node.values():
+                walk(value)
+        elif isinstance(node, list):
+            for item in node:
+                walk(item)
+
+    walk(toc)
+    paths = []
+    for name in files:
+        path = root / f"{name}.py"
+        rel = path.relative_to(root).as_posix()
+        if path.is_file() and not any(fnmatch.fnmatch(rel, pat) for pat in excluded):
+            paths.append(path)
+    return paths
+
+
+def read(path: Path):  # -> nbformat.NotebookNode
+    """The notebook as the book reads it (``nb_custom_formats``: jupytext, py:percent)."""
+    import jupytext
+
+    return jupytext.reads(path.read_text(encoding="utf-8"), fmt="py:percent")
+
+
+def _execute(path: str, timeout: int) -> tuple[str, object, float, str | None]:
+    """Execute one notebook in this worker process (as myst-nb's cache mode does)."""
+    from jupyter_cache.executors.utils import single_nb_execution
+
+    nb = read(Path(path))
+    start = time.perf_counter()
+    result = single_nb_execution(
+        nb, cwd=str(Path(path).parent), timeout=timeout, allow_errors=False, meta_override=True
+    )
+    seconds = time.perf_counter() - start
+    return path, nb, seconds, None if result.err is None else result.exc_string
+
+
+def main(argv: list[str]) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("build", nargs="?", default=str(ROOT / "_build"))
+    parser.add_argument("-j", "--jobs", type=int, default=os.cpu_count() or 1)
+    args = parser.parse_args(argv)
+    if args.jobs < 1:
+        parser.error(f"--jobs {args.jobs}: needs at least 1 process")
+    from jupyter_cache import get_cache
+    from jupyter_cache.base import CacheBundleIn
+
+    from ctlib.book.studies import write_atomic
+
+    build = Path(args.build)
+    config = yaml.safe_load((ROOT / "_config.yml").read_text(encoding="utf-8"))
+    timeout = int((config.get("execute") or {}).get("timeout", 600))
+    cache = get_cache(str(build / ".jupyter_cache"))
+    times_file = build / TIMES
+    try:
+        times = json.loads(times_file.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        times = {}
+    todo = []
+    for path in toc_notebooks():
+        try:
+            cache.match_cache_notebook(read(path))
+        except KeyError:
+            todo.append(path)
+    rel = {str(p): p.relative_to(ROOT).as_posix() for p in todo}
+    todo.sort(key=lambda p: -float(times.get(rel[str(p)], p.stat().st_size / 1e3)))
+    print(f"[execute] {len(todo)} notebooks to execute, {args.jobs} at a time", flush=True)
+    if not todo:
+        return 0
+    failed = []
+    start = time.perf_counter()
+    with ProcessPoolExecutor(max_workers=min(args.jobs, len(todo))) as pool:
+        futures = [pool.submit(_execute, str(p), timeout) for p in todo]
+        for future in as_completed(futures):
+            path, nb, seconds, error = future.result()
+            name = rel[path]
+            times[name] = round(seconds, 2)
+            if error is not None:
+                failed.append(name)
+                print(f"[execute] FAILED {name} ({seconds:.1f} s)\n{error}", flush=True)
+                continue
+            cache.cache_notebook_bundle(
+                CacheBundleIn(nb, path, data={"execution_seconds": seconds}),
+                check_validity=False,
+                overwrite=True,
+            )
+            print(f"[execute] {name}: {seconds:.1f} s", flush=True)
+    write_atomic(times_file, json.dumps(times, indent=1, sort_keys=True) + "\n")
+    print(f"[execute] done in {time.perf_counter() - start:.1f} s", flush=True)
+    if failed:
+        print(f"[execute] {len(failed)} notebooks failed: {', '.join(failed)}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main(sys.argv[1:]))

@@ -1,0 +1,116 @@
+"""The build's on-disk results (ctlib.book.cache): keyed on code, data and config, never stale."""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from ctlib import audit
+from ctlib.book import cache
+from ctlib.errors import DataFileError
+
+ROOT = Path(__file__).resolve().parents[2]
+#: two quick chapters of the audit (the whole audit takes ~15 s; its checks are tested elsewhere)
+QUICK = ("reference", "economics")
+
+
+def _quick_modules():
+    return {k: v for k, v in audit.chapter_modules().items() if k in QUICK}
+
+
+def _fake_checkout(tmp_path: Path) -> Path:
+    (tmp_path / "ctlib").mkdir()
+    (tmp_path / "data").mkdir()
+    (tmp_path / "pyproject.toml").write_text("[project]\n")
+    (tmp_path / "constraints.txt").write_text("numpy==2.0\n")
+    (tmp_path / "ctlib" / "model.py").write_text("X = 1\n")
+    (tmp_path / "data" / "table.csv").write_text("a\n1\n")
+    return tmp_path
+
+
+def test_source_key_follows_library_data_and_environment(tmp_path):
+    root = _fake_checkout(tmp_path)
+    first = cache.source_key(root)
+    assert cache.source_key(root) == first  # deterministic
+    (root / "ctlib" / "__pycache__").mkdir()
+    (root / "ctlib" / "__pycache__" / "model.pyc").write_bytes(b"\0")
+    assert cache.source_key(root) == first  # byte-code is not source
+    for edit in ("ctlib/model.py", "data/table.csv", "constraints.txt"):
+        path = root / edit
+        old = path.read_text()
+        path.write_text(old + "# edited\n")
+        assert cache.source_key(root) != first, edit
+        path.write_text(old)
+        assert cache.source_key(root) == first
+    (root / "ctlib" / "new.py").write_text("")
+    assert cache.source_key(root) != first  # a new module changes it too
+
+
+def test_source_key_is_the_key_of_the_execution_cache():
+    spec = importlib.util.spec_from_file_location("cache_key", ROOT / "scripts" / "cache_key.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    assert module.key() == cache.source_key(ROOT) == cache.source_key()
+
+
+def test_audit_frame_is_computed_once_and_read_back_equal(tmp_path, monkeypatch):
+    monkeypatch.setenv("CTLIB_BUILD_DIR", str(tmp_path))
+    calls = []
+    real = audit.audit_records
+    fresh = audit.audit_frame(_quick_modules())
+
+    def records(modules=None):
+        calls.append(1)
+        return real(_quick_modules())
+
+    monkeypatch.setattr(audit, "audit_records", records)
+    computed = cache.audit_frame()
+    stored = tmp_path / cache.AUDIT_FILE
+    assert stored.is_file() and len(calls) == 1
+    assert json.loads(stored.read_text())["key"] == cache.source_key()
+    read = cache.audit_frame()
+    assert len(calls) == 1  # read from the file, not computed again
+    pd.testing.assert_frame_equal(computed, fresh)
+    pd.testing.assert_frame_equal(read, fresh)  # exact: dtypes, NaN, floats to the last bit
+    # another library, data or environment: the stored audit is not used
+    monkeypatch.setattr(cache, "source_key", lambda root=None: "another key")
+    pd.testing.assert_frame_equal(cache.audit_frame(), fresh)
+    assert len(calls) == 2
+    # a damaged file is recomputed, never trusted
+    stored.write_text("{not json")
+    cache.audit_frame()
+    assert len(calls) == 3
+
+
+def test_audit_records_are_plain_values():
+    for record in audit.audit_records(_quick_modules()):
+        for value in record.values():
+            assert value is None or type(value) in (str, float, int, bool), (record, value)
+
+
+def test_cached_keys_on_config_and_source(tmp_path, monkeypatch):
+    monkeypatch.setenv("CTLIB_BUILD_DIR", str(tmp_path))
+    calls = []
+
+    def compute(value):
+        calls.append(value)
+        return {"value": value}
+
+    assert cache.cached("study", lambda: compute(1), config=("a", 1)) == {"value": 1}
+    assert cache.cached("study", lambda: compute(2), config=("a", 1)) == {"value": 1}
+    assert calls == [1]  # the second call was served from disk
+    assert cache.cached("study", lambda: compute(3), config=("a", 2)) == {"value": 3}
+    monkeypatch.setattr(cache, "source_key", lambda root=None: "edited library")
+    assert cache.cached("study", lambda: compute(4), config=("a", 1)) == {"value": 4}
+    assert calls == [1, 3, 4]
+    assert len(list((tmp_path / "cache").glob("study-*.pkl"))) == 3
+
+
+def test_cached_refuses_an_unsafe_name(tmp_path, monkeypatch):
+    monkeypatch.setenv("CTLIB_BUILD_DIR", str(tmp_path))
+    with pytest.raises(DataFileError, match="cache name"):
+        cache.cached("../escape", lambda: 1)
