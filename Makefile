@@ -92,7 +92,7 @@ nbval: env ## notebook regression against the stored baselines (all, or NB=noteb
 
 nbval-built: env ## nbval against the notebooks the last make book executed (compares, executes nothing)
 	PYTHONPATH=$(CURDIR)/tests:$$PYTHONPATH $(PYTEST) -q -p nbval_history --nbval \
-	  --nbval-executed _build/jupyter_execute \
+	  --nbval-executed _build/.jupyter_cache \
 	  --nbval-sanitize-with tests/nbval_sanitize.cfg $(patsubst %.py,%.ipynb,$(NB))
 
 book-check: env ## clean book build with -W in HTML (and PDF + its LaTeX-log check where xelatex is present)

@@ -7,14 +7,15 @@ semicolon and prints the repr that Jupyter (and the stored baselines) suppress, 
 the book and ``make baseline`` see. Loaded by ``make nbval`` with ``-p nbval_history``.
 
 ``--nbval-executed DIR`` (``make nbval-built``, part of ``make test``): the notebooks were
-just executed by the book build, whose executed copies are in ``DIR`` (the build's
-``_build/jupyter_execute``, laid out like the checkout). nbval then starts no kernel: each
-cell of a stored baseline ``notebooks/NN_x.ipynb`` is compared with the same cell of
-``DIR/notebooks/NN_x.ipynb`` (paths relative to pytest's root folder) by nbval's own comparison (``compare_outputs``, the same
-sanitizers, the same ``nbval-*`` cell options), so a changed number fails exactly as it does
-when nbval executes. It refuses an executed copy whose code differs from the baseline's, and
-a build made from another library, data or environment than the checkout's (the key
-``DIR/../.execution-key`` that ``scripts/cache_key.py`` stores with the build).
+just executed by the book build, into its execution cache ``DIR`` (jupyter-cache, the build's
+``_build/.jupyter_cache``, from which Sphinx rendered every page). nbval then starts no
+kernel: each cell of a stored baseline ``notebooks/NN_x.ipynb`` is compared with the same cell
+of the cached execution of ``notebooks/NN_x.py`` by nbval's own comparison
+(``compare_outputs``, the same sanitizers, the same ``nbval-*`` cell options), so a changed
+number fails exactly as it does when nbval executes. It refuses a chapter the cache does not
+hold, a baseline whose code differs from the chapter's, and a build made from another
+library, data or environment than the checkout's (the key ``DIR/../.execution-key`` that
+``scripts/cache_key.py`` stores with the build).
 """
 
 from __future__ import annotations
@@ -23,7 +24,6 @@ import copy
 import os
 from pathlib import Path
 
-import nbformat
 import nbval.kernel
 import nbval.plugin
 import pytest
@@ -44,8 +44,8 @@ def pytest_addoption(parser):
         "--nbval-executed",
         default=None,
         metavar="DIR",
-        help="compare the baselines with the executed notebooks under DIR (the book build's "
-        "_build/jupyter_execute) instead of executing them",
+        help="compare the baselines with the book build's executions in its jupyter-cache DIR "
+        "(_build/.jupyter_cache) instead of executing them",
     )
 
 
@@ -71,7 +71,7 @@ def _check_build_key(executed: Path) -> None:
     from ctlib.book.cache import source_key
 
     if not executed.is_dir():
-        raise pytest.UsageError(f"--nbval-executed {executed}: no such folder (run make book)")
+        raise pytest.UsageError(f"--nbval-executed {executed}: no such cache (run make book)")
     stamp = executed.parent / ".execution-key"
     stored = stamp.read_text().strip() if stamp.is_file() else ""
     if stored != source_key(ROOT):
@@ -90,21 +90,29 @@ _runtest = nbval.plugin.IPyNbCell.runtest
 
 
 def _file_setup(self):
-    executed_dir = self.parent.config.getoption("nbval_executed", None)
-    if executed_dir is None:
+    cache_dir = self.parent.config.getoption("nbval_executed", None)
+    if cache_dir is None:
         return _setup(self)
-    rel = Path(str(self.fspath)).resolve().relative_to(self.config.rootpath.resolve())
-    executed = Path(executed_dir) / rel
-    if not executed.is_file():
-        pytest.fail(f"{rel}: no executed copy {executed} (was it built? run make book)")
-    ran = _code_cells(nbformat.read(str(executed), as_version=4))
+    import jupytext
+    from jupyter_cache import get_cache
+
+    baseline = Path(str(self.fspath))
+    source = baseline.with_suffix(".py")
+    if not source.is_file():
+        pytest.fail(f"{baseline}: no chapter {source.name} beside it")
+    chapter = jupytext.reads(source.read_text(encoding="utf-8"), fmt="py:percent")
     stored = _code_cells(self.nb)
-    if [c.source.strip() for c in ran] != [c.source.strip() for c in stored]:
+    if [c.source.strip() for c in _code_cells(chapter)] != [c.source.strip() for c in stored]:
         pytest.fail(
-            f"{rel}: the book executed other code than the baseline holds "
-            f"({executed}); the baseline is stale (make baseline NB={rel.with_suffix('.py')})"
+            f"{baseline.name} holds other code than {source.name}: the baseline is stale "
+            f"(make baseline NB={source})"
         )
-    self.executed_cells = ran
+    cache = get_cache(str(cache_dir))
+    try:
+        record = cache.match_cache_notebook(chapter)
+    except KeyError:
+        pytest.fail(f"{source}: not in the build's execution cache {cache_dir} (run make book)")
+    self.executed_cells = _code_cells(cache.get_cache_bundle(record.pk).nb)
     self.setup_sanitize_files()
 
 
