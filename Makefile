@@ -37,9 +37,9 @@ $(STAMP):
 
 env: $(STAMP) ## create the virtual environment in .venv (once)
 
-book: env ## execute every notebook (JOBS at a time), build the HTML report (and the PDF if xelatex is present)
+html: env ## execute every notebook (JOBS at a time) and build the HTML report, no PDF (the writing loop)
 	@# the atlas pages are re-executed only when the library, data, environment or studies/ changed
-	@$(BIN)/python scripts/cache_key.py --atlas-fresh _build || { $(MAKE) --no-print-directory atlas \
+	@$(BIN)/python scripts/cache_key.py --atlas-fresh _build || { $(ATLAS) \
 	  && $(BIN)/python scripts/cache_key.py --atlas-done _build; }
 	$(BIN)/python scripts/api_page.py
 	$(BIN)/python scripts/code_map.py
@@ -47,6 +47,8 @@ book: env ## execute every notebook (JOBS at a time), build the HTML report (and
 	$(BIN)/python scripts/execute_book.py --jobs $(JOBS) _build
 	$(JB) build . --builder html -W -n --keep-going
 	@echo "HTML report: _build/html/index.html"
+
+book: html ## execute every notebook, build the HTML report (and the PDF if xelatex is present)
 ifeq ($(HAVE_XELATEX),yes)
 	$(MAKE) --no-print-directory pdf
 else
@@ -109,8 +111,9 @@ test: lint unit wheel-check scaffold-check book-check nbval-built ## everything 
 studies: env ## papermill runs of the study matrices in studies/*.yaml -> _build/studies/
 	$(BIN)/python -m ctlib studies studies/*.yaml --out _build/studies --force
 
+ATLAS = $(BIN)/python -m ctlib atlas studies/site_atlas.yaml --out book/atlas/generated
 atlas: env ## execute the site atlas (studies/site_atlas.yaml) into book/atlas/generated/ for the book
-	$(BIN)/python -m ctlib atlas studies/site_atlas.yaml --out book/atlas/generated
+	$(ATLAS)
 
 baseline: env ## re-execute notebooks (NB=...) and store their outputs as nbval baselines
 	$(BIN)/python -m ctlib studies baseline $(NB)
