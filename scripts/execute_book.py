@@ -85,6 +85,7 @@ def main(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("build", nargs="?", default=str(ROOT / "_build"))
     parser.add_argument("-j", "--jobs", type=int, default=os.cpu_count() or 1)
+    parser.add_argument("--only", default="*", help="only the notebooks matching this pattern")
     args = parser.parse_args(argv)
     if args.jobs < 1:
         parser.error(f"--jobs {args.jobs}: needs at least 1 process")
@@ -104,6 +105,8 @@ def main(argv: list[str]) -> int:
         times = {}
     todo = []
     for path in toc_notebooks():
+        if not fnmatch.fnmatch(path.relative_to(ROOT).as_posix(), args.only):
+            continue
         try:
             cache.match_cache_notebook(read(path))
         except KeyError:

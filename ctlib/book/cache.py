@@ -22,6 +22,7 @@ import hashlib
 import json
 import os
 import pickle
+import re
 import sys
 from collections.abc import Callable, Iterator
 from pathlib import Path
@@ -29,7 +30,15 @@ from typing import Any, TypeVar
 
 import pandas as pd
 
-__all__ = ["AUDIT_FILE", "audit_frame", "build_dir", "cached", "checkout_root", "source_key"]
+__all__ = [
+    "AUDIT_FILE",
+    "audit_frame",
+    "build_dir",
+    "cached",
+    "checkout_root",
+    "source_key",
+    "study",
+]
 
 T = TypeVar("T")
 
@@ -164,8 +173,8 @@ def cached(name: str, compute: Callable[[], T], *, config: object = None) -> T:
     compute : callable
         Returns the result (picklable).
     config : object, optional
-        Everything the result depends on besides the library and the data; its ``repr`` (a
-        frozen dataclass prints every field) is part of the key.
+        Everything the result depends on besides the library and the data; its pickle (or,
+        if it cannot be pickled, its ``repr``) is part of the key.
 
     Returns
     -------
@@ -178,11 +187,58 @@ def cached(name: str, compute: Callable[[], T], *, config: object = None) -> T:
     build = build_dir()
     if build is None:
         return compute()
-    digest = hashlib.sha256(f"{source_key()}\0{name}\0{config!r}".encode()).hexdigest()[:24]
+    try:  # every bit of the configuration (a repr may abbreviate an array with "...")
+        material = pickle.dumps(config, protocol=4)
+    except (pickle.PicklingError, TypeError, AttributeError):
+        material = repr(config).encode()
+    digest = hashlib.sha256(f"{source_key()}\0{name}\0".encode() + material).hexdigest()[:24]
     path = build / "cache" / f"{name}-{digest}.pkl"
     with _locked(path.with_name(f".{path.name}.lock")):
         with contextlib.suppress(OSError, pickle.UnpicklingError, EOFError, AttributeError):
             return pickle.loads(path.read_bytes())  # our own build folder
         result = compute()
-        write_atomic(path, pickle.dumps(result))
+        try:
+            data = pickle.dumps(result, protocol=4)
+        except (pickle.PicklingError, TypeError, AttributeError):
+            return result  # not storable: computed every time, never stale
+        write_atomic(path, data)
     return result
+
+
+def study(
+    run: Callable[..., T],
+    config: object = None,
+    params: object = None,
+    seed: int | None = None,
+) -> T:
+    """A verification study's ``run(config, params[, seed])``, through the disk cache.
+
+    The face every study has (``ctlib.verification.sN_x.run``); the key is the study's module
+    and name, ``config``, ``params`` and the seed (pickled: every field), and :func:`source_key` (the library, the data, the environment). So a page that
+    runs a study the audit (or another page) of the same build already ran reads its result.
+
+    Parameters
+    ----------
+    run : callable
+        The study's ``run`` function.
+    config, params : object, optional
+        Passed to ``run`` (None: the study's defaults, which the source key covers).
+    seed : int, optional
+        Passed to ``run`` when given (random studies only).
+
+    Returns
+    -------
+    object
+        The study's ``Result``, equal to ``run(config, params[, seed])``.
+
+    Examples
+    --------
+    >>> from ctlib.verification import s1_depth
+    >>> result = study(s1_depth.run, s1_depth.Config())  # doctest: +SKIP
+    """
+    kwargs: dict[str, Any] = {"config": config, "params": params}
+    if seed is not None:
+        kwargs["seed"] = seed
+    full = f"{run.__module__}.{run.__qualname__}"
+    name = re.sub(r"[^A-Za-z0-9_.-]|\.\.+", "_", full)[-100:].lstrip(".")
+    return cached(name, lambda: run(**kwargs), config=(full, sorted(kwargs.items())))

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import importlib.util
 import json
+from dataclasses import dataclass
 from pathlib import Path
 
 import pandas as pd
@@ -114,3 +115,34 @@ def test_cached_refuses_an_unsafe_name(tmp_path, monkeypatch):
     monkeypatch.setenv("CTLIB_BUILD_DIR", str(tmp_path))
     with pytest.raises(DataFileError, match="cache name"):
         cache.cached("../escape", lambda: 1)
+
+
+def test_cached_sees_every_element_of_an_array(tmp_path, monkeypatch):
+    import numpy as np
+
+    monkeypatch.setenv("CTLIB_BUILD_DIR", str(tmp_path))
+    a, b = np.zeros(5000), np.zeros(5000)
+    b[2500] = 1.0  # the two print alike (numpy abbreviates), but are different configurations
+    assert repr(a) == repr(b)
+    assert cache.cached("arr", lambda: 1, config=a) == 1
+    assert cache.cached("arr", lambda: 2, config=b) == 2
+
+
+@dataclass(frozen=True)
+class Config:
+    n: int = 1
+
+
+def test_study_runs_a_study_once_per_key(tmp_path, monkeypatch):
+    monkeypatch.setenv("CTLIB_BUILD_DIR", str(tmp_path))
+    calls = []
+
+    def run(config=None, params=None, seed=7):
+        calls.append((config, params, seed))
+        return (config, seed)
+
+    assert cache.study(run, Config(2), seed=3) == (Config(2), 3)
+    assert cache.study(run, Config(2), seed=3) == (Config(2), 3)
+    assert cache.study(run, Config(2), seed=4) == (Config(2), 4)
+    assert cache.study(run, Config(3), seed=3) == (Config(3), 3)
+    assert calls == [(Config(2), None, 3), (Config(2), None, 4), (Config(3), None, 3)]
