@@ -22,7 +22,7 @@ export CTLIB_CHECKOUT := $(CURDIR)
 export PYTHONPATH := $(CURDIR)$(if $(PYTHONPATH),:$(PYTHONPATH))
 
 .DEFAULT_GOAL := help
-.PHONY: help env book html pdf pdf-check sys-deps test unit lint format nbval book-check nbval-built studies atlas baseline nb bench clean page lock wheel-check doctor copycheck new-chapter scaffold-check dem assess
+.PHONY: help env book html pdf pdf-check sys-deps test unit lint format nbval book-check nbval-built test-stages studies atlas baseline nb bench clean page lock wheel-check doctor copycheck new-chapter scaffold-check dem assess
 
 help: ## list the targets
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/' | awk -F'\t' '{printf "  make %-10s %s\n", $$1, $$2}'
@@ -104,9 +104,15 @@ ifeq ($(HAVE_XELATEX),yes)
 	$(BIN)/python scripts/check_latex_log.py _build/latex/cabletract.log
 endif
 
-# nbval-built: each notebook is executed once, by the clean book build; nbval then compares the
-# outputs that build stored with the baselines (`make nbval` alone still executes them)
-test: lint unit wheel-check scaffold-check book-check nbval-built ## everything CI runs: lint, unit tests, wheel smoke test, clean book build (-W), nbval on its outputs
+# Each notebook is executed once: by the clean book build; nbval then compares the outputs that
+# build stored with the baselines (nbval-built; `make nbval` alone still executes them). The
+# stages before it run JOBS at a time (the unit tests use the core the book's Sphinx and LaTeX
+# runs leave idle); each stage's output is printed whole when it ends.
+test: ## everything CI runs: lint, unit tests, wheel smoke test, scaffold, clean book build (-W), nbval on its outputs
+	$(MAKE) --no-print-directory -j$(JOBS) --output-sync=target test-stages
+	$(MAKE) --no-print-directory nbval-built
+
+test-stages: lint unit wheel-check scaffold-check book-check
 
 studies: env ## papermill runs of the study matrices in studies/*.yaml -> _build/studies/
 	$(BIN)/python -m ctlib studies studies/*.yaml --out _build/studies --force
