@@ -12,7 +12,9 @@ the library, the data or the environment change, so nothing here can serve a sta
 
 The notebooks are those of ``_toc.yml`` (``.py`` files), minus the book's
 ``execute.exclude_patterns``. Slowest first (the times of the last run are kept in
-``_build/.execution-times.json``), so the two workers finish together.
+``_build/.execution-times.json``), so the two workers finish together; the claims audit
+that the landing and audit pages read is computed once, by the first task, and those two pages
+run last.
 
 Usage (``make book``): ``python scripts/execute_book.py --jobs 2 _build``
 """
@@ -51,6 +53,8 @@ def toc_notebooks(root: Path = ROOT) -> list[Path]:
             for item in node:
                 walk(item)
 
+    if isinstance(toc.get("root"), str):
+        files.append(toc["root"])  # the landing page
     walk(toc)
     paths = []
     for name in files:
@@ -79,6 +83,19 @@ def _execute(path: str, timeout: int) -> tuple[str, object, float, str | None]:
     )
     seconds = time.perf_counter() - start
     return path, nb, seconds, None if result.err is None else result.exc_string
+
+
+def _audit(build: str) -> float:
+    """Compute the build's claims audit (``_build/audit/claims.json``) in this worker."""
+    from ctlib.book import cache
+
+    start = time.perf_counter()
+    cache.audit_frame(build)
+    return time.perf_counter() - start
+
+
+def _uses_audit(path: Path) -> bool:
+    return "cache.audit_frame()" in path.read_text(encoding="utf-8")
 
 
 def main(argv: list[str]) -> int:
@@ -112,15 +129,24 @@ def main(argv: list[str]) -> int:
         except KeyError:
             todo.append(path)
     rel = {str(p): p.relative_to(ROOT).as_posix() for p in todo}
+    # slowest first; the pages that read the claims audit last, while a worker computes the
+    # audit first (once, for both: ctlib.book.cache.audit_frame), so no worker waits for it
     todo.sort(key=lambda p: -float(times.get(rel[str(p)], p.stat().st_size / 1e3)))
+    audit_pages = [p for p in todo if _uses_audit(p)]
+    todo = [p for p in todo if p not in audit_pages] + audit_pages
     print(f"[execute] {len(todo)} notebooks to execute, {args.jobs} at a time", flush=True)
     if not todo:
         return 0
     failed = []
     start = time.perf_counter()
-    with ProcessPoolExecutor(max_workers=min(args.jobs, len(todo))) as pool:
-        futures = [pool.submit(_execute, str(p), timeout) for p in todo]
+    os.environ["CTLIB_BUILD_DIR"] = str(build.resolve())  # where the kernels find the audit
+    with ProcessPoolExecutor(max_workers=min(args.jobs, len(todo) + bool(audit_pages))) as pool:
+        futures = [pool.submit(_audit, str(build))] if audit_pages else []
+        futures += [pool.submit(_execute, str(p), timeout) for p in todo]
         for future in as_completed(futures):
+            if future is futures[0] and audit_pages:
+                print(f"[execute] claims audit: {future.result():.1f} s", flush=True)
+                continue
             path, nb, seconds, error = future.result()
             name = rel[path]
             times[name] = round(seconds, 2)
