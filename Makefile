@@ -106,13 +106,14 @@ endif
 
 # Each notebook is executed once: by the clean book build; nbval then compares the outputs that
 # build stored with the baselines (nbval-built; `make nbval` alone still executes them). The
-# stages before it run JOBS at a time (the unit tests use the core the book's Sphinx and LaTeX
-# runs leave idle); each stage's output is printed whole when it ends.
+# stages before it run JOBS at a time, the book build (the longest) first, so the other stages
+# use the core its Sphinx and LaTeX runs leave idle; each stage's output is printed whole when
+# it ends.
 test: ## everything CI runs: lint, unit tests, wheel smoke test, scaffold, clean book build (-W), nbval on its outputs
 	$(MAKE) --no-print-directory -j$(JOBS) --output-sync=target test-stages
 	$(MAKE) --no-print-directory nbval-built
 
-test-stages: lint unit wheel-check scaffold-check book-check
+test-stages: book-check lint unit wheel-check scaffold-check
 
 studies: env ## papermill runs of the study matrices in studies/*.yaml -> _build/studies/
 	$(BIN)/python -m ctlib studies studies/*.yaml --out _build/studies --force
