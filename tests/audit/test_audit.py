@@ -307,11 +307,16 @@ def test_ledger_value_columns_are_numbers():
 
 
 def test_models_never_import_the_audit():
-    """Layering: no ctlib module outside ctlib/audit imports the audit (no cycles)."""
+    """Layering: no ctlib module below the audit imports it (no cycles).
+
+    The book layer and the CLI sit above the audit (shape of issue 12, scripts/check_layers.py)
+    and may import it: ``ctlib.book.cache`` computes the audit once per build.
+    """
     root = Path(audit.__file__).parent.parent
     offenders = []
     for path in sorted(root.rglob("*.py")):
-        if "audit" in path.relative_to(root).parts:
+        parts = path.relative_to(root).parts
+        if "audit" in parts or parts[0] in ("book", "cli"):
             continue
         for node in ast.walk(ast.parse(path.read_text())):
             names = []
