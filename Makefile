@@ -12,6 +12,8 @@ NOTEBOOKS := $(sort $(wildcard notebooks/[0-9]*.py))
 NB ?= $(NOTEBOOKS)
 HAVE_XELATEX := $(shell command -v xelatex >/dev/null 2>&1 && command -v latexmk >/dev/null 2>&1 && echo yes)
 PYTEST := $(BIN)/python -m pytest
+# notebooks executed at a time by `make book` (scripts/execute_book.py): one per core
+JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 # Every kernel, test and study started from here imports the ctlib of this checkout: the checkout
 # goes first on the path (the caller's path is kept after it), and ctlib refuses to import from
@@ -20,7 +22,7 @@ export CTLIB_CHECKOUT := $(CURDIR)
 export PYTHONPATH := $(CURDIR)$(if $(PYTHONPATH),:$(PYTHONPATH))
 
 .DEFAULT_GOAL := help
-.PHONY: help env book html pdf pdf-check sys-deps test unit lint format nbval book-check studies atlas baseline nb bench clean page lock wheel-check doctor copycheck new-chapter scaffold-check dem assess
+.PHONY: help env book html pdf pdf-check sys-deps test unit lint format nbval book-check nbval-built test-stages studies atlas baseline nb bench clean page lock wheel-check doctor copycheck new-chapter scaffold-check dem assess
 
 help: ## list the targets
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/' | awk -F'\t' '{printf "  make %-10s %s\n", $$1, $$2}'
@@ -35,12 +37,18 @@ $(STAMP):
 
 env: $(STAMP) ## create the virtual environment in .venv (once)
 
-book: env atlas ## execute every notebook, build the HTML report (and the PDF if xelatex is present)
+html: env ## execute every notebook (JOBS at a time) and build the HTML report, no PDF (the writing loop)
+	@# the atlas pages are re-executed only when the library, data, environment or studies/ changed
+	@$(BIN)/python scripts/cache_key.py --atlas-fresh _build || { $(ATLAS) \
+	  && $(BIN)/python scripts/cache_key.py --atlas-done _build; }
 	$(BIN)/python scripts/api_page.py
 	$(BIN)/python scripts/code_map.py
 	$(BIN)/python scripts/cache_key.py _build
+	$(BIN)/python scripts/execute_book.py --jobs $(JOBS) _build
 	$(JB) build . --builder html -W -n --keep-going
 	@echo "HTML report: _build/html/index.html"
+
+book: html ## execute every notebook, build the HTML report (and the PDF if xelatex is present)
 ifeq ($(HAVE_XELATEX),yes)
 	$(MAKE) --no-print-directory pdf
 else
@@ -87,6 +95,11 @@ nbval: env ## notebook regression against the stored baselines (all, or NB=noteb
 	PYTHONPATH=$(CURDIR)/tests:$$PYTHONPATH $(PYTEST) -q -p nbval_history --nbval --nbval-current-env \
 	  --nbval-sanitize-with tests/nbval_sanitize.cfg $(patsubst %.py,%.ipynb,$(NB))
 
+nbval-built: env ## nbval against the notebooks the last make book executed (compares, executes nothing)
+	PYTHONPATH=$(CURDIR)/tests:$$PYTHONPATH $(PYTEST) -q -p nbval_history --nbval \
+	  --nbval-executed _build/.jupyter_cache \
+	  --nbval-sanitize-with tests/nbval_sanitize.cfg $(patsubst %.py,%.ipynb,$(NB))
+
 book-check: env ## clean book build with -W in HTML (and PDF + its LaTeX-log check where xelatex is present)
 	rm -rf _build
 	$(MAKE) --no-print-directory book
@@ -94,13 +107,23 @@ ifeq ($(HAVE_XELATEX),yes)
 	$(BIN)/python scripts/check_latex_log.py _build/latex/cabletract.log
 endif
 
-test: lint unit wheel-check scaffold-check book-check nbval ## everything CI runs: lint, unit tests, wheel smoke test, clean book build (-W), nbval
+# Each notebook is executed once: by the clean book build; nbval then compares the outputs that
+# build stored with the baselines (nbval-built; `make nbval` alone still executes them). The
+# stages before it run JOBS at a time, the book build (the longest) first, so the other stages
+# use the core its Sphinx and LaTeX runs leave idle; each stage's output is printed whole when
+# it ends.
+test: ## everything CI runs: lint, unit tests, wheel smoke test, scaffold, clean book build (-W), nbval on its outputs
+	$(MAKE) --no-print-directory -j$(JOBS) --output-sync=target test-stages
+	$(MAKE) --no-print-directory nbval-built
+
+test-stages: book-check lint unit wheel-check scaffold-check
 
 studies: env ## papermill runs of the study matrices in studies/*.yaml -> _build/studies/
 	$(BIN)/python -m ctlib studies studies/*.yaml --out _build/studies --force
 
+ATLAS = $(BIN)/python -m ctlib atlas studies/site_atlas.yaml --out book/atlas/generated
 atlas: env ## execute the site atlas (studies/site_atlas.yaml) into book/atlas/generated/ for the book
-	$(BIN)/python -m ctlib atlas studies/site_atlas.yaml --out book/atlas/generated
+	$(ATLAS)
 
 baseline: env ## re-execute notebooks (NB=...) and store their outputs as nbval baselines
 	$(BIN)/python -m ctlib studies baseline $(NB)
@@ -127,8 +150,7 @@ new-chapter: env ## scaffold a chapter: NAME=topic PART=models|verification [LED
 scaffold-check: env ## scaffold a throw-away chapter in a temporary copy and run the contributor's loop on it
 	bash scripts/scaffold_check.sh $(VENV)
 
-JOBS ?= 1
-dem: env ## regenerate the S3 3-D DEM artefact data/dem3d (45-70 min on 2 shared cores; JOBS=2 runs two passes at once; FORCE=1 to replace it)
+dem: env ## regenerate the S3 3-D DEM artefact data/dem3d (about 50 min for one core; JOBS passes at once, default one per core; FORCE=1 to replace it)
 	nice -n 10 $(BIN)/python -m ctlib.verification.s3_soil_tool.sweep --out data/dem3d/ --jobs $(JOBS) $(if $(FORCE),--force)
 
 WEATHER ?= data/examples/723170TYA.CSV
