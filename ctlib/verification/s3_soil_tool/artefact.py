@@ -470,8 +470,8 @@ def engine_comparison() -> pd.DataFrame:
                 for a, b in zip(t["download_mb"], t["installed_mb"], strict=True)
             ],
             "pip install [s]": [f"{v:.1f}" for v in t["install_s"]],
-            "Particle-steps/s (wall / CPU)": [
-                f"{a:.1e} / {b:.1e}"
+            "Particle-steps/s, millions (wall / CPU)": [
+                f"{a / 1e6:.2g} / {b / 1e6:.2g}"
                 for a, b in zip(
                     t["rain_particle_steps_per_wall_s"],
                     t["rain_particle_steps_per_cpu_s"],
