@@ -272,7 +272,7 @@ def check_scalar(
     ``(lower, upper]`` when ``lower_inclusive`` is false; no upper bound when ``upper`` is
     None. A plain Python float inside the interval returns at once (the battery dispatch and
     the envelope sweeps call this per site-year); anything else takes the full checks of
-    :func:`check_in_range` and :func:`as_scalar`.
+    :func:`check_in_range` and ``as_scalar``.
 
     Raises
     ------

@@ -112,7 +112,8 @@ class Artefact:
     manifest : Mapping
         ``manifest.json`` as read (read-only view).
     runs : pandas.DataFrame
-        ``runs.csv``: one row per pass (the columns of :meth:`study.Result.frame`).
+        ``runs.csv``: one row per pass (the columns of
+        :meth:`ctlib.verification.s3_soil_tool.study.Result.frame`).
     bed : Mapping
         The one row of ``bed.csv`` (read-only view).
     """
@@ -184,7 +185,7 @@ class Artefact:
         )
 
     def gates(self) -> dict[str, bool]:
-        """The D-39 trend gates of the stored passes (:func:`study.trends`)."""
+        """The D-39 trend gates of the stored passes (:func:`~ctlib.verification.s3_soil_tool.study.trends`)."""
         return study.trends(self.runs, self.config)
 
     def headline(self) -> dict[str, float | int]:
