@@ -72,14 +72,27 @@ def read(path: Path):  # -> nbformat.NotebookNode
     return jupytext.reads(path.read_text(encoding="utf-8"), fmt="py:percent")
 
 
+#: Seconds to wait for a cell's outputs after its execute reply (nbclient's default is 4).
+IOPUB_TIMEOUT_S = 120
+
+
 def _execute(path: str, timeout: int) -> tuple[str, object, float, str | None]:
     """Execute one notebook in this worker process (as myst-nb's cache mode does)."""
     from jupyter_cache.executors.utils import single_nb_execution
 
     nb = read(Path(path))
     start = time.perf_counter()
+    # nbclient waits only 4 s by default for a cell's last outputs after its reply and then
+    # drops them without an error; on a loaded machine that silently lost the last glue values
+    # of a chapter. Wait longer, and fail rather than store a notebook with missing outputs.
     result = single_nb_execution(
-        nb, cwd=str(Path(path).parent), timeout=timeout, allow_errors=False, meta_override=True
+        nb,
+        cwd=str(Path(path).parent),
+        timeout=timeout,
+        allow_errors=False,
+        meta_override=True,
+        iopub_timeout=IOPUB_TIMEOUT_S,
+        raise_on_iopub_timeout=True,
     )
     seconds = time.perf_counter() - start
     return path, nb, seconds, None if result.err is None else result.exc_string

@@ -409,6 +409,9 @@ def run_assess(
             cwd=str(template.parent),
             progress_bar=progress,
             log_output=False,
+            # nbclient drops a cell's late outputs after 4 s by default, silently: fail instead
+            iopub_timeout=120,
+            raise_on_iopub_timeout=True,
         )
         latex = pdf and _have_latex()
         with tqdm(

@@ -290,6 +290,9 @@ def _execute_nb(
             cwd=str(cwd),
             progress_bar=False,
             log_output=False,
+            # nbclient drops a cell's late outputs after 4 s by default, silently: fail instead
+            iopub_timeout=120,
+            raise_on_iopub_timeout=True,
         )
     except KeyboardInterrupt:
         _stop_kernels()
