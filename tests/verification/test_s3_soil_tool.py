@@ -417,3 +417,29 @@ def test_chapter_summary_joins_the_3d_artefact_and_the_2d_slice():
     assert out["slice2d_n_particles"] == s2["n_particles"]
     assert out["n_particles"] == art.summary()["n_particles"] != s2["n_particles"]
     assert out["wedge_40_kn"] == s2["wedge_40_kn"] and out["crossing_cm"] == s2["crossing_cm"]
+
+
+def test_a_signal_during_the_kernel_stops_the_run_cleanly():
+    # A raising signal handler used to crash the interpreter (segmentation fault) when it
+    # fired while the compiled kernel handed back its results; now it is delivered after.
+    import signal
+    import subprocess
+    import sys
+
+    code = (
+        "import signal\n"
+        "from ctlib.verification.s3_soil_tool import study\n"
+        "class Stop(Exception): pass\n"
+        "def stop(*_): raise Stop()\n"
+        "signal.signal(signal.SIGALRM, stop)\n"
+        "signal.setitimer(signal.ITIMER_REAL, 0.5)\n"
+        "try:\n"
+        "    study.pack_bed(study.Config.reduced(), 7)\n"
+        "    print('finished')\n"
+        "except Stop:\n"
+        "    print('stopped')\n"
+    )
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, (proc.returncode, proc.stderr[-500:])
+    assert proc.stdout.strip() in {"stopped", "finished"}
+    assert signal.getsignal(signal.SIGALRM) is not None

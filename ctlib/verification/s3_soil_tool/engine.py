@@ -21,7 +21,10 @@ summation order). Integration is symplectic Euler.
 
 from __future__ import annotations
 
+import contextlib
 import functools
+import signal
+import threading
 
 import numba
 import numpy as np
@@ -578,6 +581,34 @@ def integrate(
     return keys, hist, rebuilds
 
 
+#: Signals whose Python handlers are held back while the compiled kernel runs.
+_DEFERRED_SIGNALS = frozenset(
+    getattr(signal, name) for name in ("SIGINT", "SIGTERM", "SIGALRM") if hasattr(signal, name)
+)
+
+
+@contextlib.contextmanager
+def _signals_deferred():
+    """Hold SIGINT, SIGTERM and SIGALRM back until the compiled kernel has returned.
+
+    A Python signal handler that raises (Ctrl-C's KeyboardInterrupt, a timeout alarm) while
+    numba's dispatcher hands the kernel's results back crashed the interpreter with a
+    segmentation fault. Blocking the signals in this thread for the call and unblocking them
+    afterwards delivers them at the next Python instruction instead: the run stops cleanly,
+    only up to one kernel call later.
+    """
+    if threading.current_thread() is not threading.main_thread() or not hasattr(
+        signal, "pthread_sigmask"
+    ):
+        yield
+        return
+    previous = signal.pthread_sigmask(signal.SIG_BLOCK, _DEFERRED_SIGNALS)
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+
+
 class State:
     """Positions, velocities and contact histories of one simulation (internal)."""
 
@@ -632,30 +663,31 @@ class State:
         In N, length ``n_steps // every``.
         """
         fx = np.zeros(n_steps // every)
-        self.keys, self.hist, k = integrate(
-            self.pos,
-            self.vel,
-            self.omg,
-            self.rad,
-            self.mass,
-            self.inert,
-            self.keys,
-            self.hist,
-            self.whist,
-            self.ref,
-            self.mat,
-            self.dt,
-            self.skin,
-            self.lo,
-            self.hi,
-            self.box,
-            self.tool,
-            self.tool_on,
-            self.gravity,
-            int(n_steps),
-            int(every),
-            fx,
-        )
+        with _signals_deferred():
+            self.keys, self.hist, k = integrate(
+                self.pos,
+                self.vel,
+                self.omg,
+                self.rad,
+                self.mass,
+                self.inert,
+                self.keys,
+                self.hist,
+                self.whist,
+                self.ref,
+                self.mat,
+                self.dt,
+                self.skin,
+                self.lo,
+                self.hi,
+                self.box,
+                self.tool,
+                self.tool_on,
+                self.gravity,
+                int(n_steps),
+                int(every),
+                fx,
+            )
         self.n_rebuilds += int(k)
         return fx
 
