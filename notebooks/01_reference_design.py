@@ -59,7 +59,7 @@ report.glue_many(audit_reference.paper_values())
 screening.parameter_frame(p, "technical")
 
 # %% [markdown]
-# The economic entries (the paper's tab:econparams) sit in the same set; the capex of
+# The economic entries (the paper's table of economic parameters) sit in the same set; the capex of
 # {glue:text}`capex_eur:,.0f` EUR is the sum of the itemised bill below.
 #
 # Two entries are not free inputs but follow from others (column `role`): the capex is
@@ -164,8 +164,8 @@ report.format_table(screening.flag_shares(grid), {"share of the map [%]": "{:.1f
 # %% [markdown]
 # ## The reference and the unidirectional rows
 #
-# The table below is the first two rows of the paper's variant comparison
-# (tab:variants-numbers), evaluated here by the same call. The unidirectional design drops the
+# The table below is the first two rows of the paper's variant comparison, evaluated here by
+# the same call. The unidirectional design drops the
 # {glue:text}`regen_drive_eur:,.0f` EUR four-quadrant drive and runs at the one-way efficiency. The
 # simple payback divides the capex with a {glue:text}`sales_margin_pct:.0f` % sales margin by the diesel the reference tractor
 # would burn on the energy-limited area: {glue:text}`payback_months:.1f` months for the

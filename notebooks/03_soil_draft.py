@@ -157,7 +157,7 @@ soil.agronomic_view()
 #
 # For the anchor question the co-designed library is sampled once more, alone, at
 # {glue:text}`cod_v_lo_kmh:g`–{glue:text}`cod_v_hi_kmh:g` km/h but with the depth spread to
-# ±{glue:text}`violin_dt_cm:.0f` cm around each tool's typical depth (the paper's fig:f4 run). The
+# ±{glue:text}`violin_dt_cm:.0f` cm around each tool's typical depth (the run behind the paper's draft-distribution figure). The
 # distributions are set against the two nine-auger Anchor envelopes of the physics chapter:
 # {glue:text}`khand_kn:.1f` kN for loose sand ({glue:text}`khand_n:.0f` N per auger, Khand et al.)
 # and {glue:text}`magnum_kn:.0f` kN for medium-dense sand
@@ -256,7 +256,7 @@ audit_soil.comparison_table(values)
 #   {glue:text}`stated_v_lo_kmh:g`–{glue:text}`stated_v_hi_kmh:g` km/h and ±{glue:text}`stated_dt_cm:.0f` cm
 #   for every tool. Those ranges do not give its table (ripper P50
 #   {glue:text}`stated_ripper_n:,.0f` N, sweep {glue:text}`stated_sweep_n:,.0f` N). The table
-#   comes from the two-library run described above, and the fig:f4 distributions from the
+#   comes from the two-library run described above, and the draft distributions of that figure from the
 #   {glue:text}`cod_v_lo_kmh:g`–{glue:text}`cod_v_hi_kmh:g` km/h, ±{glue:text}`violin_dt_cm:.0f` cm run its
 #   caption names.
 # * **Ripper speed curve (D-08).** The paper quotes {glue:text}`paper_ripper_2_kn:.2f` kN at

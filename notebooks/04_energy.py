@@ -234,7 +234,7 @@ report.format_table(run.alpha_frame(), {"α [-]": "{:.4f}"})
 # envelope minima of Palencia ({glue:text}`min_palencia_h` h against
 # {glue:text}`paper_min_palencia_h:.0f`) and Beauce ({glue:text}`min_beauce_h` h against
 # {glue:text}`paper_min_beauce_h:.0f`) reproduce the paper within its tolerances, and so does α
-# ({glue:text}`alpha_ratio:.4f` against {glue:text}`paper_alpha_ratio:.3f`). Two readouts of its fig:f8 do
+# ({glue:text}`alpha_ratio:.4f` against {glue:text}`paper_alpha_ratio:.3f`). Two readouts of its harvest-fit figure do
 # not: the paper reads fewer than {glue:text}`paper_star_saopaulo_h:.0f` grid hours for São Paulo
 # and about {glue:text}`paper_star_konya_h:.0f` for Konya at the reference hardware, where its own model, rebuilt here, gives {glue:text}`star_saopaulo_h` and
 # {glue:text}`star_konya_h` h (decision D-15). The arithmetic above shows why: no site harvests

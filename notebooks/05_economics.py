@@ -274,8 +274,8 @@ fig = figures.life_cycle_co2(p)
 # ## Comparison with the paper
 #
 # The cash flow, the farm-size table, the additive frame and the life-cycle table are closed
-# forms; they reproduce every printed number of the paper (tab:cashflow, tab:npv-farmsize to
-# the euro, tab:lca to the printed digit). The tornado reproduces the four values the paper
+# forms; they reproduce every printed number of the paper (the cash-flow and farm-size NPV tables to
+# the euro, the LCA table to the printed digit). The tornado reproduces the four values the paper
 # states and its count of sign-changing drivers, with {glue:text}`n_chosen_drivers` bounds of our
 # own. Where the paper
 # only approximates, we print the exact value: the NPV with the Dyneema line is

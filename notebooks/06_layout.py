@@ -115,7 +115,7 @@ report.format_table(
 fig = figures.eta_classes(p)
 
 # %% [markdown]
-# The table gives the class statistics beside the paper's tab:eta-classes; percentiles are
+# The table gives the class statistics beside the paper's table of shape classes; percentiles are
 # numpy's linear interpolation. The last column is the median a planner without the
 # orientation sweep (θ = 0 only) would report: {glue:text}`loss_convex_pts:.1f`,
 # {glue:text}`loss_concave_pts:.1f` and {glue:text}`loss_real_pts:.1f` points lower on the near-convex,
@@ -215,7 +215,7 @@ fig = figures.time_budget(p)
 #
 # ## Comparison with the paper
 #
-# Every class statistic of tab:eta-classes is reproduced to the printed digit, because the
+# Every class statistic of that table is reproduced to the printed digit, because the
 # corpus is regenerated with the original recipe and seed. The corpus median
 # ({glue:text}`median_eta_frac:.3f` against {glue:text}`paper_median_eta_frac:.2f`), the one-corner penalty, the small extra loss of
 # the concave class and the {glue:text}`paper_fixed_loss_lo_pts:.0f`–{glue:text}`paper_fixed_loss_hi_pts:.0f` point loss of a fixed orientation all agree. The paper's

@@ -155,7 +155,7 @@ report.format_table(
 # %% [markdown]
 # ## What it means, and the comparison with the paper
 #
-# Every number of tab:vehicle-pressures and tab:compaction is reproduced: the pressures
+# Every number of the paper's vehicle-pressure and compaction tables is reproduced: the pressures
 # ({glue:text}`tractor_mean_kpa:.1f` / {glue:text}`tractor_max_kpa:.0f` and
 # {glue:text}`carriage_mean_kpa:.2f` kPa), the pressure ratio {glue:text}`pressure_ratio:.2f`
 # (paper {glue:text}`paper_pressure_ratio:.1f`), its square {glue:text}`pressure_sq_ratio:.1f`

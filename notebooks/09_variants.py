@@ -134,7 +134,7 @@ fig = variants_figures.bars(p)
 fig = variants_figures.plus_plan(p)
 
 # %% [markdown]
-# ## Variants considered (tab:variants)
+# ## Variants considered
 #
 # The paper names seven members of the family. Two setup-side variants are implemented as
 # transformations but kept out of the comparison, because setup is a small part of the daily
@@ -158,7 +158,7 @@ variants.status_table(p)
 # %% [markdown]
 # ## Comparison with the paper
 #
-# Every cell of tab:variants-numbers is reproduced within half a percent, with the ratios to
+# Every cell of the paper's table of variant numbers is reproduced within half a percent, with the ratios to
 # their printed precision. Two inconsistencies of the paper are resolved rather than copied.
 # Its reconciliation paragraph quotes a {glue:text}`paper_payback_alt_months:.1f`-month baseline payback against the
 # table's {glue:text}`paper_base_payback_months:.1f`; only the table's value follows from one formula for all three rows (a {glue:text}`sales_margin_pct:.0f` % sales

@@ -190,7 +190,7 @@ report.format_table(audit_s4.claim_frame(), {"paper": number_text, "ours": numbe
 #   {glue:text}`n_khand_14kn`–{glue:text}`n_khand_15kn` and {glue:text}`n_magnum_15kn`; at {glue:text}`plough_hi_kn:.0f` kN the
 #   off-grid area is down to {glue:text}`t_15kn_decares_per_day:.2f` decares a day, while the grid-backed NPV is
 #   still {glue:text}`npv_grid_15kn_eur:,.0f` EUR.
-# * **"About {glue:text}`paper_e_factor_ratio:.0f`× more energy" without co-design** (sec:codesign-sensitivity): the computed
+# * **"About {glue:text}`paper_e_factor_ratio:.0f`× more energy" without co-design** (the paper's co-design sensitivity section): the computed
 #   factor at the S4 endpoint is ×{glue:text}`e_ratio_end:.2f` and at the library median
 #   ×{glue:text}`e_ratio_conv:.2f` (spec decision D-46); the book quotes these rather than the
 #   rounded {glue:text}`paper_e_factor_ratio:.0f`×.

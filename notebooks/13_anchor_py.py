@@ -193,7 +193,7 @@ report.format_table(
 #
 # ## Comparison with the paper
 #
-# The paper (sec:v-s7) reports {glue:text}`paper_loose_free_kn:.1f` kN for the loose free-head pile and
+# The paper's pile study (S7) reports {glue:text}`paper_loose_free_kn:.1f` kN for the loose free-head pile and
 # {glue:text}`paper_md_fixed_kn:.1f` kN for the
 # medium-dense fixed-head pile; ours are {glue:text}`h_loose_free_kn:.2f` and
 # {glue:text}`h_md_fixed_kn:.2f` kN ({glue:text}`dev_loose_pct:+.1f` % and
