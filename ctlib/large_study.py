@@ -65,7 +65,7 @@ from ctlib.uncertainty import (
     check_conf_level,
     problem,
 )
-from ctlib.validation import check_params
+from ctlib.validation import check_integer, check_params
 
 __all__ = [
     "CHUNK_ROWS",
@@ -263,8 +263,11 @@ def memory_ceiling_bytes(
     (:data:`MODEL_BYTES_PER_ROW`). A Monte Carlo chunk needs less (one ``D``-column block).
     [B]
     """
-    c, d, t = int(chunk_rows), int(num_vars), int(n_targets)
-    return c * (8 * 5 * d + 8 * 3 * t + int(model_bytes_per_row))
+    c = check_integer("chunk_rows", chunk_rows, 1, 2**40)
+    d = check_integer("num_vars", num_vars, 1, 10_000)
+    t = check_integer("n_targets", n_targets, 1, 10_000)
+    m = check_integer("model_bytes_per_row", model_bytes_per_row, 0, 2**40)
+    return c * (8 * 5 * d + 8 * 3 * t + m)
 
 
 def salib_memory_bytes(n_base: int, num_vars: int = 20, second_order: bool = True) -> dict:

@@ -9,6 +9,7 @@ import matplotlib
 matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt
+import numpy as np
 import pytest
 
 from ctlib import params, screening
@@ -45,3 +46,12 @@ def test_figure_axes_labelled_with_units(make):
         _labelled(fig)
     finally:
         plt.close(fig)
+
+
+@pytest.mark.parametrize("bad", [np.zeros((2, 3, 4)), np.array([1800.0]), "text"])
+def test_area_limits_refuses_a_draft_sweep_that_is_not_1d(bad):
+    from ctlib.errors import ParameterError
+    from ctlib.params import reference
+
+    with pytest.raises(ParameterError, match="draft_n"):
+        reference_design.area_limits(reference(), bad)

@@ -176,3 +176,10 @@ def test_bad_targets_and_bounds():
 def test_sobol_analysis_refuses_a_bad_conf_level(bad):
     with pytest.raises(ParameterError, match="conf_level"):
         uncertainty.sobol_analysis("A", n_base=8, conf_level=bad)
+
+
+@pytest.mark.parametrize("name", ["chunk_rows", "num_vars", "n_targets", "model_bytes_per_row"])
+@pytest.mark.parametrize("bad", [float("nan"), None, [1, 2], "x", -1])
+def test_memory_ceiling_refuses_bad_sizes(name, bad):
+    with pytest.raises(ParameterError, match=name):
+        ls.memory_ceiling_bytes(**{name: bad})

@@ -56,7 +56,7 @@ from ctlib.energy.pv import (
 )
 from ctlib.energy.weather import HOURS_PER_YEAR, Weather, check_weather, cos_zenith
 from ctlib.errors import DataFileError, ParameterError
-from ctlib.validation import check_in_range, check_nonnegative
+from ctlib.validation import as_scalar, check_in_range, check_nonnegative
 
 __all__ = [
     "AOI_MODELS",
@@ -143,7 +143,7 @@ def synthetic_geometry(lat_deg: float, day_of_year: ArrayLike, hour: ArrayLike) 
     """
     from ctlib.energy.weather import declination_deg
 
-    lat = float(check_in_range("lat_deg", lat_deg, -90.0, 90.0))
+    lat = as_scalar("lat_deg", check_in_range("lat_deg", lat_deg, -90.0, 90.0))
     cz = np.clip(cos_zenith(lat, day_of_year, hour), -1.0, 1.0)
     zen = np.degrees(np.arccos(cz))
     dec = np.radians(declination_deg(day_of_year))

@@ -12,7 +12,9 @@ from matplotlib.lines import Line2D
 
 from ctlib import plotting, screening
 from ctlib.constants import SECONDS_PER_HOUR
+from ctlib.errors import ParameterError
 from ctlib.params import ReferenceParams
+from ctlib.validation import as_float_array
 
 __all__ = ["FLAG_COLORS", "area_limits", "flag_map", "round_energy"]
 
@@ -74,10 +76,16 @@ def round_energy(p: ReferenceParams) -> Figure:
 
 
 def area_limits(p: ReferenceParams, draft_n: object = screening.AREA_SWEEP_DRAFT_N) -> Figure:
-    """The three daily-area limits of eq:time [dec/day] against the implement draft [N].
+    """The three daily-area limits [dec/day] of the screening model against the draft [N].
 
-    All other parameters of ``p`` unchanged, with the reference marked.
+    All other parameters of ``p`` unchanged, with the reference marked. ``draft_n`` is a 1-d
+    sweep of drafts (at least two).
     """
+    drafts = as_float_array("draft_n", draft_n)
+    if drafts.ndim != 1 or drafts.size < 2:
+        raise ParameterError(
+            f"draft_n: expected a 1-d sweep of at least 2 drafts [N], got shape {drafts.shape}"
+        )
     sweep = screening.evaluate(p.replace(draft_n=draft_n))
     ref = screening.evaluate(p).scalar()
     fig, ax = plotting.figure()

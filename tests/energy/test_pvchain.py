@@ -244,3 +244,12 @@ def test_file_weather_whose_file_is_gone_raises(konya):
     gone = replace(konya, source="/nonexistent/konya.epw")
     with pytest.raises(DataFileError, match="does not exist"):
         pvchain.pv_chain(gone)
+
+
+@pytest.mark.parametrize("bad", [np.zeros((2, 3)), np.array([])])
+def test_synthetic_geometry_refuses_an_array_latitude(bad):
+    from ctlib.energy import pvchain
+    from ctlib.errors import ParameterError
+
+    with pytest.raises(ParameterError, match="lat_deg"):
+        pvchain.synthetic_geometry(bad, np.arange(1, 4), np.arange(3))
