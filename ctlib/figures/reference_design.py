@@ -76,7 +76,7 @@ def round_energy(p: ReferenceParams) -> Figure:
 
 
 def area_limits(p: ReferenceParams, draft_n: object = screening.AREA_SWEEP_DRAFT_N) -> Figure:
-    """The three daily-area limits [dec/day] of the screening model against the draft [N].
+    """The three daily-area limits [dec/day] (the paper's eq:time) against the implement draft [N].
 
     All other parameters of ``p`` unchanged, with the reference marked. ``draft_n`` is a 1-d
     sweep of drafts (at least two).
