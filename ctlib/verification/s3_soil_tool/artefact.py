@@ -54,20 +54,7 @@ PROTOTYPES_FILE = "dem_engine_prototypes.csv"
 #: were computed with 9.81 m/s² (the engine's constant until then). [m/s²]
 LEGACY_GRAVITY_M_S2 = 9.81
 
-RUN_COLUMNS = (
-    "width_m",
-    "depth_m",
-    "friction",
-    "dem_draft_n",
-    "dem_draft_std_n",
-    "dem_disturbed_area_m2",
-    "n_particles",
-    "n_steps",
-    "wall_time_s",
-    "wedge_draft_n",
-    "wedge_field_draft_n",
-    "wedge_disturbed_area_m2",
-)
+RUN_COLUMNS = study.RUN_COLUMNS
 BED_COLUMNS = (
     "n_particles",
     "bulk_density_kg_per_m3",

@@ -34,6 +34,7 @@ from ctlib.verification.s3_soil_tool import engine, wedge
 
 __all__ = [
     "DEFAULT_SEED",
+    "RUN_COLUMNS",
     "Bed",
     "Config",
     "CutResult",
@@ -48,6 +49,21 @@ __all__ = [
 ]
 
 DEFAULT_SEED = 20260413
+#: Columns of :meth:`Result.frame` (and of the artefact's ``runs.csv``), in order.
+RUN_COLUMNS = (
+    "width_m",
+    "depth_m",
+    "friction",
+    "dem_draft_n",
+    "dem_draft_std_n",
+    "dem_disturbed_area_m2",
+    "n_particles",
+    "n_steps",
+    "wall_time_s",
+    "wedge_draft_n",
+    "wedge_field_draft_n",
+    "wedge_disturbed_area_m2",
+)
 
 
 @dataclass(frozen=True)
@@ -509,18 +525,8 @@ class Result:
             }
             for r in self.runs
         ]
-        cols = [
-            "width_m",
-            "depth_m",
-            "friction",
-            "dem_draft_n",
-            "dem_draft_std_n",
-            "dem_disturbed_area_m2",
-            "n_particles",
-            "n_steps",
-            "wall_time_s",
-        ]
-        out = pd.DataFrame(rows, columns=cols).astype(float)
+        dem_cols = [c for c in RUN_COLUMNS if not c.startswith("wedge_")]
+        out = pd.DataFrame(rows, columns=dem_cols).astype(float)
         out[["n_particles", "n_steps"]] = out[["n_particles", "n_steps"]].astype(int)
         d, w = out["depth_m"].to_numpy(), out["width_m"].to_numpy()
         out["wedge_draft_n"] = wedge.draft_n(d, w)
