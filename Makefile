@@ -85,8 +85,10 @@ format: env ## apply ruff's formatter and autofixes
 	$(BIN)/ruff check --fix .
 	$(BIN)/ruff format .
 
+# The unit tests run on JOBS processes (pytest-xdist); a test file stays on one of them, so
+# its module fixtures are computed once.
 unit: env ## unit tests and the docstring examples of ctlib (quick everyday loop)
-	$(PYTEST) -q --doctest-modules -m "not wheel" tests ctlib
+	$(PYTEST) -q -n $(JOBS) --dist loadfile --doctest-modules -m "not wheel" tests ctlib
 
 wheel-check: env ## build the wheel, install it in a throwaway venv outside the checkout, run it there
 	$(PYTEST) -q -rP -m wheel tests/test_packaging.py
@@ -100,8 +102,12 @@ nbval-built: env ## nbval against the notebooks the last make book executed (com
 	  --nbval-executed _build/.jupyter_cache \
 	  --nbval-sanitize-with tests/nbval_sanitize.cfg $(patsubst %.py,%.ipynb,$(NB))
 
-book-check: env ## clean book build with -W in HTML (and PDF + its LaTeX-log check where xelatex is present)
-	rm -rf _build
+# A clean Sphinx build (every page read and written again, so -W sees every warning); the
+# keyed results it reads (executed notebooks, study results, the claims audit: scripts/
+# cache_key.py, ctlib.cache) are kept while the library, data and environment are unchanged.
+SPHINX_OUT := _build/html _build/latex _build/.doctrees _build/jupyter_execute
+book-check: env ## clean Sphinx build with -W in HTML (and PDF + its LaTeX-log check where xelatex is present)
+	rm -rf $(SPHINX_OUT)
 	$(MAKE) --no-print-directory book
 ifeq ($(HAVE_XELATEX),yes)
 	$(BIN)/python scripts/check_latex_log.py _build/latex/cabletract.log

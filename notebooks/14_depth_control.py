@@ -37,7 +37,7 @@ bandwidth_hz = 2.0
 # %% tags=["hide-input"]
 import pandas as pd
 
-from ctlib import params, plotting
+from ctlib import cache, params, plotting
 from ctlib.audit import depth_control as audit_depth
 from ctlib.book import report
 from ctlib.figures import depth_control as figures_dc
@@ -50,7 +50,10 @@ p = params.reference(**overrides)
 check_reference = (
     check_reference and not p.overrides() and reserve_n == 1600.0 and bandwidth_hz == 2.0
 )
-result = s1_depth.run(s1_depth.Config(reserve_n=reserve_n, bandwidth_hz=bandwidth_hz), p)
+# computed once per library version; the audit of the same build reads the same result
+result = cache.study(
+    s1_depth.run, s1_depth.Config(reserve_n=reserve_n, bandwidth_hz=bandwidth_hz), p
+)
 report.glue_many(result.summary())
 report.glue_many(audit_depth.paper_values())
 

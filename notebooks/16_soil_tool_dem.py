@@ -40,7 +40,7 @@ check_reference = True
 # %% tags=["hide-input"]
 import pandas as pd
 
-from ctlib import audit, plotting
+from ctlib import audit, cache, plotting
 from ctlib.audit import dem as audit_dem
 from ctlib.book import report
 from ctlib.figures import soil_tool
@@ -52,7 +52,8 @@ check_reference = (
     check_reference and not overrides and seed == lab2d.DEFAULT_SEED and artefact_dir is None
 )
 art = artefact.load(artefact_dir)
-slice2d = lab2d.run(lab2d.Config.with_dem(**overrides), seed=seed)
+# computed once per library version; the audit of the same build reads the same result
+slice2d = cache.study(lab2d.run, lab2d.Config.with_dem(**overrides), seed=seed)
 report.glue_many(artefact.chapter_summary(art, slice2d))
 report.glue_many(artefact.validation_summary(art.config))
 report.glue_many(artefact.engine_summary())

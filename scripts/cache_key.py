@@ -12,7 +12,8 @@ one stored with the cache.
 ``--atlas-fresh`` instead answers whether the site atlas pages (``book/atlas/generated``,
 written by ``make atlas``) were made from the same library, data, environment and study
 files (``studies/``): exit 0 if so (the build may skip the atlas), 1 if they must be
-re-executed. ``--atlas-done`` records that they were.
+re-executed. ``--atlas-done`` records that they were (``book/atlas/.generated-key``, beside
+the pages: a clean build folder keeps atlas pages that are still current).
 
 Usage (``make book``): ``python scripts/cache_key.py _build``
 """
@@ -30,6 +31,9 @@ from ctlib.book.studies import write_atomic
 ROOT = Path(__file__).resolve().parents[1]
 CACHED = (".jupyter_cache", "jupyter_execute", "cache")
 ATLAS_PAGES = ROOT / "book" / "atlas" / "generated"
+#: The key the atlas pages were made with; beside the pages (not in _build), so a clean build
+#: folder keeps pages that are still current.
+ATLAS_STAMP = ROOT / "book" / "atlas" / ".generated-key"
 
 
 def key() -> str:
@@ -48,7 +52,7 @@ def atlas_key() -> str:
 
 def atlas(build: Path, done: bool) -> int:
     """``--atlas-fresh`` (exit 0: the atlas pages are current) or ``--atlas-done``."""
-    stamp = build / ".atlas-key"
+    stamp = ATLAS_STAMP
     if done:
         write_atomic(stamp, atlas_key() + "\n")
         return 0
@@ -77,7 +81,9 @@ def main(argv: list[str]) -> int:
     if new == old:
         print("execution cache kept: library, data and environment unchanged")
         return 0
-    for name in CACHED:
+    # Without a stamp there is nothing stale to clear: the study results a test or a page
+    # stored in a new build folder (_build/cache, keyed themselves) were made by this code.
+    for name in CACHED if old else ():
         shutil.rmtree(build / name, ignore_errors=True)
     build.mkdir(parents=True, exist_ok=True)
     write_atomic(stamp, new + "\n")

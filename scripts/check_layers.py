@@ -2,7 +2,7 @@
 
 Layers, bottom to top::
 
-    core          ctlib.constants errors validation rng data params formatting (and ctlib itself)
+    core          ctlib.constants errors validation rng data params formatting cache (and ctlib)
     models        physics soil energy screening economics lca layout fields_io compaction
                   competitors uncertainty variants envelope narrative farm verification
     presentation  plotting schematics figures
@@ -35,6 +35,7 @@ PREFIX_LAYER: dict[str, str] = {
     "ctlib.data": "core",
     "ctlib.params": "core",
     "ctlib.formatting": "core",
+    "ctlib.cache": "core",
     **{
         f"ctlib.{m}": "models"
         for m in (

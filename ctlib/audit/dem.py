@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import pandas as pd
 
+from ctlib import cache
 from ctlib.audit import (
     ClaimCheck,
     diverges,
@@ -33,16 +34,25 @@ TREND_GATES = (
 PARTICLES_EXPECTED_REL_TOL = 0.03
 
 
+def reference_slice() -> lab2d.Result:
+    """The 2-D slice at the chapter's defaults, computed once per library version.
+
+    Keyed as chapter 16 runs it at its reference (``Config.with_dem()``, the default seed), so
+    the audit and the chapter of one build share one run (:func:`ctlib.cache.study`).
+    """
+    return cache.study(lab2d.run, lab2d.Config.with_dem(), seed=lab2d.DEFAULT_SEED)
+
+
 def claim_checks() -> list[ClaimCheck]:
     """Our value of each claim owned by this chapter.
 
-    Reads the stored 3-D sweep ``data/dem3d/`` (no pass is recomputed) and runs the 2-D slice
-    at its defaults (five seeded passes, ~6 s the first time in a process).
+    Reads the stored 3-D sweep ``data/dem3d/`` (no pass is recomputed) and the 2-D slice
+    at its defaults (:func:`reference_slice`: five seeded passes, ~6 s the first time).
     """
     art = artefact.load()
     s = art.summary()
     gates = art.gates()
-    s2 = lab2d.run().summary()
+    s2 = reference_slice().summary()
     failed = [k for k, ok in gates.items() if not ok]
     three = f"3-D {s['n_particles']:,} spheres"
     return [
@@ -131,7 +141,7 @@ def claims_frame() -> pd.DataFrame:
         ``Status`` (of :func:`claim_checks`, with the basis of a divergence).
     """
     s = artefact.load().summary()
-    s2 = lab2d.run().summary()
+    s2 = reference_slice().summary()
     checks = {c.claim_id: c for c in claim_checks()}
     dash = "–"
     gates = f"{s['n_gates_ok']} of {s['n_gates']} gates"

@@ -7,6 +7,7 @@ come from the ledger.
 
 from __future__ import annotations
 
+from ctlib import cache, params
 from ctlib.audit import (
     ClaimCheck,
     input_value,
@@ -33,10 +34,13 @@ def claim_checks(result: s1_depth.Result | None = None) -> list[ClaimCheck]:
     Parameters
     ----------
     result : ctlib.verification.s1_depth.Result, optional
-        A reference run of the study (the chapter passes its own); default: run it (about
-        30 s).
+        A reference run of the study (the chapter passes its own); default: the reference
+        run, computed once per library version and read from the build's disk cache
+        (:func:`ctlib.cache.study`) after that.
     """
-    s = (s1_depth.run() if result is None else result).summary()
+    if result is None:  # the chapter's reference run, shared through the build's disk cache
+        result = cache.study(s1_depth.run, s1_depth.Config(), params.reference())
+    s = result.summary()
     return [
         reproduced(
             "s1_sag_check",

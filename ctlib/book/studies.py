@@ -60,7 +60,6 @@ import ast
 import contextlib
 import json
 import os
-import re
 import signal
 import subprocess
 import sys
@@ -74,6 +73,7 @@ from typing import Any
 import pandas as pd
 import yaml
 
+from ctlib.cache import check_name, write_atomic
 from ctlib.errors import DataFileError
 
 __all__ = [
@@ -96,7 +96,6 @@ __all__ = [
 KERNEL = "python3"
 #: Manifest of a run folder.
 RUN_MANIFEST = "run.json"
-_SAFE_NAME = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.\-]{0,99}")
 GLUE_PREFIX = "application/papermill.record/"
 
 
@@ -124,23 +123,6 @@ class RunInterrupted(KeyboardInterrupt):
     def __init__(self, signum: int = signal.SIGINT) -> None:
         super().__init__(f"signal {signum}")
         self.signum = int(signum)
-
-
-def check_name(name: Any, what: str = "study name") -> str:
-    """A study or site name that is safe as a file name (no separators, no ``..``).
-
-    Raises
-    ------
-    DataFileError
-        If ``name`` is not a string of letters, digits, ``_``, ``-`` and ``.`` (not first),
-        at most 100 characters, or contains ``..``.
-    """
-    if not isinstance(name, str) or not _SAFE_NAME.fullmatch(name) or ".." in name:
-        raise DataFileError(
-            f"{what} {name!r} is not a safe file name: use letters, digits, '_', '-' and '.' "
-            "(not first; no '..', no path separators), at most 100 characters"
-        )
-    return name
 
 
 def provenance() -> dict[str, Any]:
@@ -173,33 +155,6 @@ def provenance() -> dict[str, Any]:
 
 def _now() -> str:
     return datetime.now(UTC).isoformat(timespec="seconds")
-
-
-def write_atomic(path: str | Path, data: str | bytes) -> Path:
-    """Write ``data`` to a temporary file beside ``path`` and rename it into place.
-
-    A reader never sees a half-written ``path``: it is the old file or the new one.
-    """
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    try:
-        mode = path.stat().st_mode & 0o777  # keep the permissions of the file replaced
-    except OSError:
-        umask = os.umask(0)
-        os.umask(umask)
-        mode = 0o666 & ~umask
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".partial")
-    try:
-        os.fchmod(fd, mode)
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data.encode() if isinstance(data, str) else data)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return path
 
 
 def read_manifest(folder: str | Path) -> dict[str, Any] | None:

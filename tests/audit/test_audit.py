@@ -17,7 +17,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from ctlib import audit, params
+from ctlib import audit, cache, params
 from ctlib.audit import ClaimCheck
 
 MODULES = audit.chapter_modules()
@@ -232,6 +232,8 @@ def _input_objects(p) -> dict[int, str]:
 
 def _checks_with_one_reference(monkeypatch):
     """Every check recomputed while ``params.reference()`` returns one fixed instance."""
+    # recomputed, not read from the disk cache: an unpickled result never shares an object
+    monkeypatch.setenv(cache.NO_CACHE_ENV, "1")
     fixed = params.reference()
     original = params.reference
     monkeypatch.setattr(params, "reference", lambda **kw: original(**kw) if kw else fixed)

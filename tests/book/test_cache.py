@@ -11,6 +11,7 @@ import pandas as pd
 import pytest
 
 from ctlib import audit
+from ctlib import cache as core_cache
 from ctlib.book import cache
 from ctlib.errors import DataFileError
 
@@ -105,10 +106,45 @@ def test_cached_keys_on_config_and_source(tmp_path, monkeypatch):
     assert cache.cached("study", lambda: compute(2), config=("a", 1)) == {"value": 1}
     assert calls == [1]  # the second call was served from disk
     assert cache.cached("study", lambda: compute(3), config=("a", 2)) == {"value": 3}
-    monkeypatch.setattr(cache, "source_key", lambda root=None: "edited library")
+    monkeypatch.setattr(core_cache, "source_key", lambda root=None: "edited library")
     assert cache.cached("study", lambda: compute(4), config=("a", 1)) == {"value": 4}
     assert calls == [1, 3, 4]
     assert len(list((tmp_path / "cache").glob("study-*.pkl"))) == 3
+    monkeypatch.setenv(core_cache.NO_CACHE_ENV, "1")  # computed afresh, nothing stored
+    assert cache.cached("study", lambda: compute(5), config=("a", 1)) == {"value": 5}
+    assert calls == [1, 3, 4, 5]
+    assert len(list((tmp_path / "cache").glob("study-*.pkl"))) == 3
+
+
+def test_the_audit_and_the_chapters_share_the_reference_studies(tmp_path, monkeypatch):
+    """The audit keys its S1 and 2-D slice runs exactly as chapters 14 and 16 do at the
+    reference, so one build computes each once; and the stored result equals a direct run."""
+    from ctlib import params
+    from ctlib.audit import dem, depth_control
+    from ctlib.verification import s1_depth
+    from ctlib.verification.s3_soil_tool import lab2d
+
+    monkeypatch.setenv("CTLIB_BUILD_DIR", str(tmp_path))
+    calls = []
+    monkeypatch.setattr(core_cache, "source_key", lambda root=None: "fixed")
+
+    def fake_run(config=None, params=None, seed=None):
+        calls.append((config, params, seed))
+        return ("result", len(calls))
+
+    fake_run.__module__, fake_run.__qualname__ = s1_depth.run.__module__, "run"
+    # what chapter 14 passes at its reference (papermill's defaults) and what the audit passes
+    chapter = core_cache.study(
+        fake_run, s1_depth.Config(reserve_n=1600.0, bandwidth_hz=2.0), params.reference(**{})
+    )
+    assert core_cache.study(fake_run, s1_depth.Config(), params.reference()) == chapter
+    assert len(calls) == 1
+    fake_run.__module__ = lab2d.run.__module__
+    slice_chapter = core_cache.study(fake_run, lab2d.Config.with_dem(), seed=lab2d.DEFAULT_SEED)
+    monkeypatch.setattr(lab2d, "run", fake_run)
+    assert dem.reference_slice() == slice_chapter
+    assert len(calls) == 2
+    assert depth_control.cache is core_cache
 
 
 def test_cached_refuses_an_unsafe_name(tmp_path, monkeypatch):
