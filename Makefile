@@ -55,8 +55,10 @@ else
 	@echo "xelatex not found: PDF skipped (run 'sudo make sys-deps' then 'make pdf')"
 endif
 
+# -xelatex: each xelatex pass writes an .xdv, xdvipdfmx makes the PDF once (not on every pass);
+# the same option as ctlib.book.assess.LATEXMK_OPTIONS
 pdf: env ## build the PDF report (needs the TeX set of 'make sys-deps'); reuses executed notebooks
-	$(JB) build . --builder pdflatex -W -n --keep-going
+	LATEXMKOPTS=-xelatex $(JB) build . --builder pdflatex -W -n --keep-going
 	@echo "PDF report: _build/latex/cabletract.pdf"
 	@# the HTML's download menu links to the PDF next to it (book/_static/pdf_download.js); the
 	@# marker cabletract-pdf.js tells the pages that it is there (readable from file:// too)

@@ -98,6 +98,11 @@ code { font-size: .9em; background: #f4f4f4; padding: 0 .2em; border-radius: 3px
 footer { margin-top: 3rem; font-size: .8rem; color: #666; border-top: 1px solid #ddd; }
 """
 
+#: latexmk options for Sphinx's LaTeX Makefile (its ``LATEXMKOPTS``): in ``-xelatex`` mode
+#: every xelatex pass writes only an .xdv and xdvipdfmx makes the PDF once, at the end, instead
+#: of embedding every figure on each of the three passes (the book's PDF: 27 CPU-s -> 15).
+LATEXMK_OPTIONS = "-xelatex"
+
 
 def template_path() -> Path:
     """The report template of this checkout.
@@ -313,6 +318,7 @@ def _build_pdf(executed: Path, staging: Path) -> Path:
         text=True,
         timeout=600,
         check=False,
+        env={**os.environ, "LATEXMKOPTS": LATEXMK_OPTIONS},
     )
     pdf = book / "_build" / "latex" / "report.pdf"
     if run.returncode != 0 or not pdf.is_file():
