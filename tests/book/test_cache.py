@@ -52,11 +52,39 @@ def test_source_key_follows_library_data_and_environment(tmp_path):
     assert cache.source_key(root) != first  # a new module changes it too
 
 
-def test_source_key_is_the_key_of_the_execution_cache():
+def _cache_key_script():
     spec = importlib.util.spec_from_file_location("cache_key", ROOT / "scripts" / "cache_key.py")
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
+    return module
+
+
+def test_source_key_is_the_key_of_the_execution_cache():
+    module = _cache_key_script()
     assert module.key() == cache.source_key(ROOT) == cache.source_key()
+
+
+def test_cache_key_clears_only_results_of_other_code(tmp_path, monkeypatch):
+    """A new build folder keeps the keyed results already in it; a changed key clears them."""
+    module = _cache_key_script()
+    keys = iter(["one", "one", "two"])
+    monkeypatch.setattr(module, "key", lambda: next(keys))
+    stored = tmp_path / "cache" / "study-abc.pkl"
+    stored.parent.mkdir()
+    stored.write_bytes(b"x")  # a test stored it before the first build (no stamp yet)
+    assert module.main([str(tmp_path)]) == 0
+    assert stored.exists()
+    assert module.main([str(tmp_path)]) == 0  # same key: kept
+    assert stored.exists()
+    assert module.main([str(tmp_path)]) == 0  # the library changed: cleared
+    assert not stored.exists()
+    assert (tmp_path / ".execution-key").read_text().strip() == "two"
+
+
+def test_atlas_stamp_lives_beside_the_pages_not_in_the_build_folder():
+    module = _cache_key_script()
+    assert module.ATLAS_STAMP.parent == module.ATLAS_PAGES.parent
+    assert "_build" not in module.ATLAS_STAMP.parts
 
 
 def test_audit_frame_is_computed_once_and_read_back_equal(tmp_path, monkeypatch):
