@@ -326,7 +326,7 @@ def _to_metres(
     azimuthal equal-area frame centred on the farm.
     """
     xy = shapely.get_coordinates(geoms)
-    if src == "guess":
+    if isinstance(src, str) and src == "guess":  # a pyproj CRS would parse "guess" (0.3 s)
         _check_lonlat(xy, source)
         src = CRS.from_epsg(4326)
         label = "WGS84 longitude/latitude (no crs member)"
