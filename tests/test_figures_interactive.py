@@ -16,7 +16,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
-from ctlib import envelope, uncertainty
+from ctlib import cache, envelope, uncertainty
 from ctlib.energy import chapter
 from ctlib.errors import ParameterError
 from ctlib.figures import interactive
@@ -33,14 +33,16 @@ HOVER_UNITS = {
 }
 
 
+# The two chapter results the figures draw, through the disk cache (ctlib.cache: keyed on the
+# library, the data and the environment, so a rerun of unchanged code reads them back).
 @pytest.fixture(scope="module")
 def energy_run():
-    return chapter.run()
+    return cache.cached("ctlib.energy.chapter.run", chapter.run)
 
 
 @pytest.fixture(scope="module")
 def study():
-    return uncertainty.study()
+    return cache.cached("ctlib.uncertainty.study", uncertainty.study)
 
 
 @pytest.fixture(scope="module")
@@ -109,14 +111,16 @@ def test_static_figure_is_closed(figures, name):
     assert not plt.fignum_exists(figures[name].static.number)
 
 
-def test_div_id_and_html_are_the_same_on_every_call(energy_run, study):
+def test_div_id_and_html_are_the_same_on_every_call(figures, energy_run, study):
+    """A second call gives the div id and the HTML of the first (the module's figures)."""
     pairs = [
-        (interactive.envelope_maps(), interactive.envelope_maps()),
-        (interactive.calendars(energy_run), interactive.calendars(energy_run)),
-        (interactive.grid_hours_maps(energy_run), interactive.grid_hours_maps(energy_run)),
-        (interactive.sobol_indices(study), interactive.sobol_indices(study)),
+        (figures["fig-envelope-maps"], interactive.envelope_maps()),
+        (figures["fig-energy-calendar"], interactive.calendars(energy_run)),
+        (figures["fig-energy-grid-hours"], interactive.grid_hours_maps(energy_run)),
+        (figures["fig-uq-sobol"], interactive.sobol_indices(study)),
     ]
     for a, b in pairs:
+        assert a is not b
         assert a.div_id == b.div_id == f"{a.name}-plot"
         assert a.html() == b.html()
 

@@ -1,11 +1,19 @@
-"""ctlib assess end to end: the report, its numbers against the library, no network resource."""
+"""ctlib assess end to end: the report, its numbers against the library, no network resource.
+
+The report is made by ``main(argv)`` in this process; the other commands run there too
+(:func:`_ctlib_here`), but for one success and one failure of a real ``python -m ctlib``
+process (:func:`_ctlib`).
+"""
 
 from __future__ import annotations
 
+import io
 import json
+import logging
 import re
 import subprocess
 import sys
+import warnings
 from pathlib import Path
 
 import pandas as pd
@@ -29,6 +37,43 @@ def _ctlib(*args: str) -> subprocess.CompletedProcess:
     return subprocess.run(
         [sys.executable, "-m", "ctlib", *args], capture_output=True, text=True, timeout=300
     )
+
+
+def _ctlib_here(capsys: pytest.CaptureFixture[str], *args: str) -> subprocess.CompletedProcess:
+    """``ctlib ARGS`` run by ``main`` in this process, reported as :func:`_ctlib` reports it.
+
+    The exit status is ``main``'s return value or its ``SystemExit`` code (argparse's usage
+    errors). What a real process would add to its stderr is added here too: every warning
+    Python's default filters show, and every log record of level WARNING or above (pytest
+    captures both in this process, so they would otherwise go unseen).
+    """
+    capsys.readouterr()  # drop what the test printed before
+    logged = io.StringIO()
+    handler = logging.StreamHandler(logged)
+    handler.setLevel(logging.WARNING)
+    root = logging.getLogger()
+    root.addHandler(handler)
+    try:
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.resetwarnings()
+            warnings.simplefilter("always")  # then the filters of a plain interpreter
+            for category in (
+                DeprecationWarning,
+                PendingDeprecationWarning,
+                ImportWarning,
+                ResourceWarning,
+            ):
+                warnings.simplefilter("ignore", category)
+            try:
+                status = main(list(args))
+            except SystemExit as exc:
+                status = exc.code
+    finally:
+        root.removeHandler(handler)
+    out, err = capsys.readouterr()
+    err += "".join(f"{w.filename}:{w.lineno}: {w.category.__name__}: {w.message}\n" for w in caught)
+    err += logged.getvalue()
+    return subprocess.CompletedProcess(["ctlib", *args], status, out, err)
 
 
 @pytest.fixture(scope="module")
@@ -121,12 +166,13 @@ def test_rerun_into_its_own_folder_and_refusal_of_a_foreign_one(report, tmp_path
         ("fields", '{"type": "FeatureCollection", "features": []}', "has no features"),
     ],
 )
-def test_bad_files_fail_with_one_line(tmp_path, which, content, match):
+def test_bad_files_fail_with_one_line(tmp_path, capsys, which, content, match):
     bad = tmp_path / ("w.epw" if which == "weather" else "f.geojson")
     bad.write_text(content)
     weather, fields = (bad, FARM) if which == "weather" else (WEATHER, bad)
-    run = _ctlib(
-        "assess", "--weather", str(weather), "--fields", str(fields), "--out", str(tmp_path / "out")
+    out = str(tmp_path / "out")
+    run = _ctlib_here(
+        capsys, "assess", "--weather", str(weather), "--fields", str(fields), "--out", out
     )
     assert run.returncode == 1
     assert run.stderr.count("\n") == 1 and match in run.stderr, run.stderr
@@ -134,8 +180,9 @@ def test_bad_files_fail_with_one_line(tmp_path, which, content, match):
     assert not (tmp_path / "out").exists()
 
 
-def test_bad_setting_is_a_usage_error(tmp_path):
-    run = _ctlib(
+def test_bad_setting_is_a_usage_error(tmp_path, capsys):
+    run = _ctlib_here(
+        capsys,
         "assess",
         "--weather",
         str(WEATHER),
@@ -159,26 +206,34 @@ def test_substitute_glue_formats_and_refuses_unknown_names():
         runner.substitute_glue("{glue:text}`name:.1f`", values)
 
 
-def test_layout_prints_accounting_and_season_verdict():
+def test_layout_prints_accounting_and_season_verdict(capsys):
     run = _ctlib("layout", str(FARM))
     assert run.returncode == 0
     assert "accounting: per_round (default)" in run.stdout
     assert re.search(
         r"season: 176\.2 h needed of 1700 h available \(170 days x 10 h\): fits", run.stdout
     )
-    short = _ctlib(
-        "layout", str(FARM), "--season-days", "10", "--hours-per-day", "4", "--accounting", "paper"
+    short = _ctlib_here(
+        capsys,
+        "layout",
+        str(FARM),
+        "--season-days",
+        "10",
+        "--hours-per-day",
+        "4",
+        "--accounting",
+        "paper",
     )
     assert "accounting: paper" in short.stdout and "does NOT fit" in short.stdout
 
 
-def test_evaluate_takes_the_harvest_from_a_weather_file():
-    run = _ctlib("evaluate", "--weather", str(WEATHER))
+def test_evaluate_takes_the_harvest_from_a_weather_file(capsys):
+    run = _ctlib_here(capsys, "evaluate", "--weather", str(WEATHER))
     assert run.returncode == 0, run.stderr
     weather, _ = farm.read_site(WEATHER)
     p = params.reference()
     harvest = farm.screening_harvest(weather, farm.season_window(weather, 170, 10.0), p)
     assert f"solar_hours_h = {harvest['solar_hours_h']:.4g} h/day" in run.stdout
     assert "GREENSBORO" in run.stdout
-    clash = _ctlib("evaluate", "--weather", str(WEATHER), "wind_power_w=50")
+    clash = _ctlib_here(capsys, "evaluate", "--weather", str(WEATHER), "wind_power_w=50")
     assert clash.returncode == 2 and "set from --weather" in clash.stderr

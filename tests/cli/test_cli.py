@@ -1,10 +1,18 @@
-"""Every command-line failure is one line on stderr and a non-zero exit; --debug shows more."""
+"""Every command-line failure is one line on stderr and a non-zero exit; --debug shows more.
+
+Most cases call ``main(argv)`` in this process (:func:`_ctlib_here`: the same exit status and
+messages, without the cost of a new interpreter); one case of each exit status runs the real
+``python -m ctlib`` process (:func:`_ctlib`).
+"""
 
 from __future__ import annotations
 
+import io
 import json
+import logging
 import subprocess
 import sys
+import warnings
 from pathlib import Path
 
 import pytest
@@ -20,6 +28,43 @@ def _ctlib(*args: str) -> subprocess.CompletedProcess:
     return subprocess.run(
         [sys.executable, "-m", "ctlib", *args], capture_output=True, text=True, timeout=120
     )
+
+
+def _ctlib_here(capsys: pytest.CaptureFixture[str], *args: str) -> subprocess.CompletedProcess:
+    """``ctlib ARGS`` run by ``main`` in this process, reported as :func:`_ctlib` reports it.
+
+    The exit status is ``main``'s return value or its ``SystemExit`` code (argparse's usage
+    errors). What a real process would add to its stderr is added here too: every warning
+    Python's default filters show, and every log record of level WARNING or above (pytest
+    captures both in this process, so they would otherwise go unseen).
+    """
+    capsys.readouterr()  # drop what the test printed before
+    logged = io.StringIO()
+    handler = logging.StreamHandler(logged)
+    handler.setLevel(logging.WARNING)
+    root = logging.getLogger()
+    root.addHandler(handler)
+    try:
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.resetwarnings()
+            warnings.simplefilter("always")  # then the filters of a plain interpreter
+            for category in (
+                DeprecationWarning,
+                PendingDeprecationWarning,
+                ImportWarning,
+                ResourceWarning,
+            ):
+                warnings.simplefilter("ignore", category)
+            try:
+                status = main(list(args))
+            except SystemExit as exc:
+                status = exc.code
+    finally:
+        root.removeHandler(handler)
+    out, err = capsys.readouterr()
+    err += "".join(f"{w.filename}:{w.lineno}: {w.category.__name__}: {w.message}\n" for w in caught)
+    err += logged.getvalue()
+    return subprocess.CompletedProcess(["ctlib", *args], status, out, err)
 
 
 def test_layout_csv_refuses_to_overwrite_without_force(tmp_path, capsys):
@@ -42,19 +87,22 @@ def test_layout_csv_refuses_to_overwrite_without_force(tmp_path, capsys):
         (b'{"type": "FeatureCollection", "features": [1]}', "feature 1: expected a GeoJSON"),
     ],
 )
-def test_layout_bad_files_one_line(tmp_path, content, match):
+def test_layout_bad_files_one_line(tmp_path, capsys, content, match):
     path = tmp_path / "farm.geojson"
     path.write_bytes(content)
-    run = _ctlib("layout", str(path))
+    run = _ctlib_here(capsys, "layout", str(path))
     assert run.returncode == 1
     assert run.stderr.count("\n") == 1 and match in run.stderr
     assert "Traceback" not in run.stderr
 
 
-@pytest.mark.parametrize("arg", ["span_m=-5", "span_m=abc", "nonsense=1"])
-def test_evaluate_bad_override_is_an_error_line_not_a_traceback(arg):
+@pytest.mark.parametrize(
+    ("arg", "where"),
+    [("span_m=-5", "process"), ("span_m=abc", "in-process"), ("nonsense=1", "in-process")],
+)
+def test_evaluate_bad_override_is_an_error_line_not_a_traceback(capsys, arg, where):
     """ctlib evaluate reports through argparse: its usage line, then one error line."""
-    run = _ctlib("evaluate", arg)
+    run = _ctlib("evaluate", arg) if where == "process" else _ctlib_here(capsys, "evaluate", arg)
     assert run.returncode == 2 and "Traceback" not in run.stderr
     lines = run.stderr.strip().splitlines()
     assert lines[0].startswith("usage: ctlib evaluate") and len(lines) == 2
@@ -72,12 +120,12 @@ def test_run_cli_one_line_and_debug():
     assert one_line(ValueError("x")) == "ValueError: x"
 
 
-def test_unknown_failure_in_a_command_has_no_traceback(tmp_path):
+def test_unknown_failure_in_a_command_has_no_traceback(tmp_path, capsys):
     """An error raised inside a dependency still comes out as one line."""
     path = tmp_path / "farm.geojson"
     path.write_text(json.dumps({"type": "FeatureCollection", "features": [], "crs": 5}))
     run = _ctlib("layout", str(path))
     assert run.returncode == 1 and "Traceback" not in run.stderr
-    debug = _ctlib("layout", str(tmp_path / "missing.geojson"), "--debug")
+    debug = _ctlib_here(capsys, "layout", str(tmp_path / "missing.geojson"), "--debug")
     assert debug.returncode == 1  # layout catches ctlib errors itself: still one line
     assert debug.stderr.count("\n") == 1
