@@ -351,8 +351,15 @@ def _worker_main() -> None:
     print(json.dumps(run(only=set(recorded["covered"]))))
 
 
-@pytest.fixture(scope="module")
-def fuzz_report() -> dict[str, Any]:
+class _NotStored(Exception):
+    """A report whose verdict depends on the machine's load: used once, never stored."""
+
+    def __init__(self, report: dict[str, Any]) -> None:
+        super().__init__("report with a timeout")
+        self.report = report
+
+
+def _worker_report() -> dict[str, Any]:
     proc = subprocess.run(
         [sys.executable, __file__, "--worker"],
         capture_output=True,
@@ -362,7 +369,29 @@ def fuzz_report() -> dict[str, Any]:
         check=False,
     )
     assert proc.returncode == 0, proc.stderr[-2000:]
-    return json.loads(proc.stdout.strip().splitlines()[-1])
+    report = json.loads(proc.stdout.strip().splitlines()[-1])
+    recorded = json.loads(BASELINE_FILE.read_text())["covered"]
+    if report["counts"]["hang"] or sorted(report["covered"]) != sorted(recorded):
+        raise _NotStored(report)  # a case or a valid call ran out of time: not deterministic
+    return report
+
+
+@pytest.fixture(scope="module")
+def fuzz_report() -> dict[str, Any]:
+    """The harness's report on the recorded functions, from a worker process.
+
+    Read through the disk cache (:func:`ctlib.cache.cached`): its key covers the library, the
+    data and the environment, and here this file (the harness) and the baseline too, so a rerun
+    of unchanged code reads the report the last run computed. A report in which a timeout
+    decided something (a hang, a valid call too slow to count as covered) is not stored.
+    """
+    from ctlib import cache
+
+    config = {"harness": Path(__file__).read_bytes(), "baseline": BASELINE_FILE.read_bytes()}
+    try:
+        return cache.cached("tests.public_api_fuzz.report", _worker_report, config=config)
+    except _NotStored as exc:
+        return exc.report
 
 
 def _failing(report: dict[str, Any], cls: str) -> list[str]:
