@@ -52,6 +52,7 @@ def _ctlib_here(capsys: pytest.CaptureFixture[str], *args: str) -> subprocess.Co
     handler = logging.StreamHandler(logged)
     handler.setLevel(logging.WARNING)
     root = logging.getLogger()
+    before = list(root.handlers)
     root.addHandler(handler)
     try:
         with warnings.catch_warnings(record=True) as caught:
@@ -69,7 +70,8 @@ def _ctlib_here(capsys: pytest.CaptureFixture[str], *args: str) -> subprocess.Co
             except SystemExit as exc:
                 status = exc.code
     finally:
-        root.removeHandler(handler)
+        for added in set(root.handlers) - set(before):  # ours, and any a command configured
+            root.removeHandler(added)
     out, err = capsys.readouterr()
     err += "".join(f"{w.filename}:{w.lineno}: {w.category.__name__}: {w.message}\n" for w in caught)
     err += logged.getvalue()

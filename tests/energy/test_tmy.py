@@ -6,6 +6,7 @@ back must return the same hours.
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 
 import numpy as np
@@ -108,14 +109,23 @@ TMY3 = PVLIB_DATA / "723170TYA.CSV"  # NSRDB TMY3, Greensboro NC
 TMY2 = PVLIB_DATA / "12839.tm2"  # NSRDB TMY2, Miami FL
 
 
+@pytest.fixture(scope="module")
+def shipped():
+    """``tmy.read_typical_year`` of a pvlib-shipped file, read once for the module's tests.
+
+    The tests only look at the (frozen) Weather it returns.
+    """
+    return functools.cache(tmy.read_typical_year)
+
+
 @pytest.mark.parametrize(
     ("path", "fmt", "ghi_kwh", "temp_c"),
     [(TMY3, "tmy3", 1566.2, 14.42), (TMY2, "tmy2", 1792.6, 24.31)],
 )
-def test_pvlib_shipped_typical_years(path, fmt, ghi_kwh, temp_c):
+def test_pvlib_shipped_typical_years(shipped, path, fmt, ghi_kwh, temp_c):
     """The real TMY3 (.CSV, not PVGIS) and TMY2 of pvlib pass every check."""
     assert tmy.detect_format(path.read_text(errors="replace")[:4096]) == fmt
-    w = tmy.read_typical_year(path)
+    w = shipped(path)
     assert w.annual_ghi_kwh_m2 == pytest.approx(ghi_kwh, abs=0.1)
     assert w.temp_air_c.mean() == pytest.approx(temp_c, abs=0.01)
     assert len(w.ghi_w_m2) == weather.HOURS_PER_YEAR
@@ -127,9 +137,9 @@ def test_pvlib_shipped_typical_years(path, fmt, ghi_kwh, temp_c):
         tmy.read_typical_year(path, fmt="pvgis_csv")
 
 
-def test_tmy3_leap_february_keeps_28_february(tmp_path):
+def test_tmy3_leap_february_keeps_28_february(shipped):
     """pvlib moves the 02/28 24:00 row of a leap source year to 1 March; the reader does not."""
-    w = tmy.read_typical_year(TMY3)
+    w = shipped(TMY3)
     assert w.ghi_w_m2.shape == (8760,)
 
 
