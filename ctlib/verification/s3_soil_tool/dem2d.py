@@ -31,6 +31,7 @@ given seed (spec seed 20260413).
 from __future__ import annotations
 
 import functools
+import math
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -339,6 +340,11 @@ class _Sim:
         self.xi = np.zeros(0)
         self.tool_x: float | None = None
         self.tool_tip_z = 0.0
+        #: the compiled step (:func:`_step_compiled`), or None for the numpy reference
+        self.kernel = _step_compiled()
+        self._tables_src: tuple | None = None
+        self._tables_val: tuple = ()
+        self._moved_sq = np.zeros(1)
         self._build_list()
 
     def _build_list(self) -> None:
@@ -350,7 +356,23 @@ class _Sim:
         self.pos_at_build = self.pos.copy()
 
     def forces(self, global_damping: float = 0.0) -> tuple[NDArray[np.float64], float]:
-        """Forces on the grains [N/m] and the horizontal force the tool exerts [N/m]."""
+        """Forces on the grains [N/m] and the horizontal force the tool exerts [N/m].
+
+        The compiled kernel when numba is there (:attr:`kernel`), else :meth:`forces_numpy`;
+        both update the tangential-spring history and give bit-identical results.
+        """
+        if self.kernel is None:
+            return self.forces_numpy(global_damping)
+        f = np.empty_like(self.pos)
+        tool_fx = self._run_kernel(f, global_damping, integrate=False)
+        return f, tool_fx
+
+    def forces_numpy(self, global_damping: float = 0.0) -> tuple[NDArray[np.float64], float]:
+        """Forces on the grains [N/m] and the tool's horizontal force [N/m] (numpy reference).
+
+        The reference the compiled kernel (:func:`_step_loop`) must match bit for bit
+        (tests/verification/test_s3_dem2d_kernel.py).
+        """
         n = self.r.size
         cfg = self.cfg
         f = np.zeros_like(self.pos)
@@ -455,15 +477,245 @@ class _Sim:
         return float(fc[:, 0].sum())
 
     def step(self, global_damping: float = 0.0) -> float:
-        f, tool_fx = self.forces(global_damping)
-        self.vel += f / self.m[:, None] * self.dt
-        self.pos += self.vel * self.dt
+        """One semi-implicit Euler step; the tool's horizontal force [N/m]."""
+        if self.kernel is None:
+            f, tool_fx = self.forces_numpy(global_damping)
+            self.vel += f / self.m[:, None] * self.dt
+            self.pos += self.vel * self.dt
+            moved = np.max(np.sum((self.pos - self.pos_at_build) ** 2, axis=1))
+        else:
+            f = np.empty_like(self.pos)
+            tool_fx = self._run_kernel(f, global_damping, integrate=True)
+            moved = self._moved_sq[0]
         if self.tool_x is not None:
             self.tool_x += self.cfg.tool_speed_m_per_s * self.dt
-        moved = np.max(np.sum((self.pos - self.pos_at_build) ** 2, axis=1))
         if moved > (0.5 * self.skin) ** 2:
             self._build_list()
         return tool_fx
+
+    def _tables(self) -> tuple[NDArray[np.int64], NDArray[np.float64], NDArray[np.float64]]:
+        """Per neighbour list: key order, pair and grain dashpots (rebuilt when they change).
+
+        The dashpots are :func:`_damping` of every listed pair and every grain: elementwise,
+        so the values are those the reference computes on the pairs in contact.
+        """
+        src = self._tables_src
+        if src is None or src[0] is not self.pi or src[1] is not self.pj or src[2] is not self.m:
+            mi, mj = self.m[self.pi], self.m[self.pj]
+            gam_pair = _damping(mi * mj / (mi + mj), self.k, self.cfg.restitution, self.dt)
+            gam_grain = _damping(self.m, self.k, self.cfg.restitution, self.dt)
+            order = np.argsort(self.pi * self.r.size + self.pj).astype(np.int64)
+            self._tables_val = (
+                np.ascontiguousarray(order),
+                np.ascontiguousarray(gam_pair, dtype=np.float64),
+                np.ascontiguousarray(gam_grain, dtype=np.float64),
+            )
+            self._tables_src = (self.pi, self.pj, self.m)
+        return self._tables_val
+
+    def _run_kernel(self, f: NDArray[np.float64], global_damping: float, integrate: bool) -> float:
+        """Call the compiled step on the state (in place) and keep the new history."""
+        cfg = self.cfg
+        order, gam_pair, gam_grain = self._tables()
+        tool_on = self.tool_x is not None
+        tool_fc = np.empty((self.r.size, 2))
+        self.keys, self.xi, n_tool = self.kernel(
+            self.pos, self.vel, self.pos_at_build, self.r, self.m,
+            np.ascontiguousarray(self.pi, dtype=np.int64),
+            np.ascontiguousarray(self.pj, dtype=np.int64),
+            order, gam_pair, gam_grain, self.keys, self.xi,
+            float(self.k), float(self.kt), float(self.dt), float(self.mu), _SQRT_2_7,
+            float(cfg.wall_friction), float(cfg.bin_length_m),
+            tool_on, float(self.tool_x) if tool_on else 0.0, float(self.tool_tip_z),
+            0.5 * cfg.tool_thickness_m, float(cfg.tool_speed_m_per_s),
+            float(np.tan(np.deg2rad(cfg.tool_friction_deg))),
+            float(global_damping), integrate, f, tool_fc, self._moved_sq,
+        )  # fmt: skip
+        # the reference sums the tool's contact forces with numpy (pairwise), so does this
+        return float(tool_fc[:n_tool, 0].sum()) if n_tool else 0.0
+
+
+# ---------------------------------------------------------------- compiled kernel (numba)
+
+#: ``np.sqrt(2 / 7)``, the tangential over the normal dashpot of a grain pair [-].
+_SQRT_2_7 = float(np.sqrt(2.0 / 7.0))
+_KERNEL: list = []  # the compiled step, built on first use
+
+
+def _step_loop(pos, vel, pos_at_build, r, m, pi, pj, order, gam_pair, gam_grain, prev_keys,
+               prev_xi, k, kt, dt, mu, gam_t_factor, wall_mu, bin_length, tool_on, tool_x,
+               tool_tip_z, half, tool_speed, tool_mu, global_damping, integrate, f, tool_fc,
+               moved_sq):  # fmt: skip
+    """Forces of one step (and, with ``integrate``, the step itself), in place.
+
+    The arithmetic of :meth:`_Sim.forces_numpy` in the same order, so the results are
+    bit-identical (no fastmath): a dot product of two columns is ``a0*b0 + a1*b1``; the
+    grain-grain forces are summed per grain in pair order into one array for the ``j`` ends
+    and one for the ``i`` ends, then subtracted (``np.bincount(j, w) - np.bincount(i, w)``);
+    every grain then takes the bottom, left and right wall, the tool and the global damping, in
+    that order. The tangential history is read by a merge of the neighbour list walked in key
+    order with the previous (sorted) contact keys, and written back in key order.
+
+    Returns the new contact keys and springs (sorted by key) and the number of tool contacts,
+    whose forces are the first rows of ``tool_fc``; with ``integrate`` the velocities and
+    positions are stepped and ``moved_sq[0]`` is the largest squared move since the list
+    was built.
+    """
+    n = r.size
+    n_pairs = pi.size
+    n_prev = prev_keys.size
+    keys_out = np.empty(n_pairs, dtype=np.int64)
+    xi_out = np.empty(n_pairs)
+    touch = np.zeros(n_pairs, dtype=np.bool_)
+    fij0 = np.empty(n_pairs)
+    fij1 = np.empty(n_pairs)
+    # grain-grain contacts, in key order (the history's order)
+    n_c = 0
+    q = 0
+    for s in range(n_pairs):
+        p = order[s]
+        i = pi[p]
+        j = pj[p]
+        d0 = pos[j, 0] - pos[i, 0]
+        d1 = pos[j, 1] - pos[i, 1]
+        dist = math.hypot(d0, d1)
+        overlap = r[i] + r[j] - dist
+        if not overlap > 0.0:
+            continue
+        n0 = d0 / dist
+        n1 = d1 / dist
+        t0 = -n1
+        t1 = n0
+        dv0 = vel[j, 0] - vel[i, 0]
+        dv1 = vel[j, 1] - vel[i, 1]
+        vn = dv0 * n0 + dv1 * n1
+        vt = dv0 * t0 + dv1 * t1
+        gam = gam_pair[p]
+        fn = k * overlap - gam * vn
+        if not (fn >= 0.0 or fn != fn):  # np.maximum(fn, 0.0), NaN kept
+            fn = 0.0
+        key = i * n + j
+        while q < n_prev and prev_keys[q] < key:
+            q += 1
+        xi = 0.0
+        if q < n_prev and prev_keys[q] == key:
+            xi = prev_xi[q]
+        xi = xi + vt * dt
+        ft = -kt * xi - (gam * gam_t_factor) * vt
+        cap = mu * fn
+        if abs(ft) > cap:
+            ft = (1.0 if ft > 0.0 else -1.0) * cap
+            xi = -ft / kt
+        keys_out[n_c] = key
+        xi_out[n_c] = xi
+        n_c += 1
+        touch[p] = True
+        fij0[p] = fn * n0 + ft * t0
+        fij1[p] = fn * n1 + ft * t1
+    # the two bincounts of each component, in pair order
+    on_j0 = np.zeros(n)
+    on_i0 = np.zeros(n)
+    on_j1 = np.zeros(n)
+    on_i1 = np.zeros(n)
+    for p in range(n_pairs):
+        if touch[p]:
+            i = pi[p]
+            j = pj[p]
+            on_j0[j] += fij0[p]
+            on_i0[i] += fij0[p]
+            on_j1[j] += fij1[p]
+            on_i1[i] += fij1[p]
+    n_tool = 0
+    for a in range(n):
+        fa0 = 0.0 + (on_j0[a] - on_i0[a])
+        fa1 = -m[a] * G_M_PER_S2 + (on_j1[a] - on_i1[a])
+        # rigid surfaces: 0 bottom (+z), 1 left (+x), 2 right (-x), 3 the tool
+        for w in range(4):
+            if w == 0:
+                overlap = r[a] - pos[a, 1]
+                n0, n1, wall_vx, mu_w = 0.0, 1.0, 0.0, wall_mu
+            elif w == 1:
+                overlap = r[a] - pos[a, 0]
+                n0, n1, wall_vx, mu_w = 1.0, 0.0, 0.0, wall_mu
+            elif w == 2:
+                overlap = r[a] - (bin_length - pos[a, 0])
+                n0, n1, wall_vx, mu_w = -1.0, 0.0, 0.0, wall_mu
+            else:
+                if not tool_on:
+                    continue
+                dx = pos[a, 0] - tool_x
+                if not abs(dx) < r[a] + half:
+                    continue
+                zc = pos[a, 1]
+                if not (zc >= tool_tip_z or zc != zc):  # np.maximum(z, tip)
+                    zc = tool_tip_z
+                v1 = pos[a, 1] - zc
+                dist = math.hypot(dx, v1)
+                overlap = r[a] + half - dist
+                den = dist
+                if not (den >= 1e-12 or den != den):  # np.maximum(dist, 1e-12)
+                    den = 1e-12
+                n0 = dx / den
+                n1 = v1 / den
+                wall_vx, mu_w = tool_speed, tool_mu
+            if not overlap > 0.0:
+                continue
+            t0 = -n1
+            t1 = n0
+            dv0 = vel[a, 0] - wall_vx
+            dv1 = vel[a, 1] - 0.0
+            vn = dv0 * n0 + dv1 * n1
+            vt = dv0 * t0 + dv1 * t1
+            gam = gam_grain[a]
+            fn = k * overlap - gam * vn
+            if not (fn >= 0.0 or fn != fn):
+                fn = 0.0
+            lim = mu_w * fn
+            visc = 2.0 * gam * abs(vt)
+            if not (lim <= visc or lim != lim):  # np.minimum(lim, visc)
+                lim = visc
+            sgn = 1.0 if vt > 0.0 else (-1.0 if vt < 0.0 else (0.0 if vt == 0.0 else vt))
+            ft = -sgn * lim
+            fc0 = fn * n0 + ft * t0
+            fc1 = fn * n1 + ft * t1
+            fa0 += fc0
+            fa1 += fc1
+            if w == 3:
+                tool_fc[n_tool, 0] = fc0
+                tool_fc[n_tool, 1] = fc1
+                n_tool += 1
+        if global_damping != 0.0:
+            fa0 -= global_damping * m[a] * vel[a, 0]
+            fa1 -= global_damping * m[a] * vel[a, 1]
+        f[a, 0] = fa0
+        f[a, 1] = fa1
+    if integrate:
+        worst = -np.inf
+        for a in range(n):
+            vel[a, 0] += f[a, 0] / m[a] * dt
+            vel[a, 1] += f[a, 1] / m[a] * dt
+            pos[a, 0] += vel[a, 0] * dt
+            pos[a, 1] += vel[a, 1] * dt
+            e0 = pos[a, 0] - pos_at_build[a, 0]
+            e1 = pos[a, 1] - pos_at_build[a, 1]
+            sq = e0 * e0 + e1 * e1
+            if sq > worst or sq != sq:
+                worst = sq
+        moved_sq[0] = worst
+    return keys_out[:n_c], xi_out[:n_c], n_tool
+
+
+def _step_compiled():
+    """The numba-compiled :func:`_step_loop`, or ``None`` where numba is not installed."""
+    if not _KERNEL:
+        try:
+            import numba
+        except ImportError:  # pragma: no cover - numba is a declared dependency
+            _KERNEL.append(None)
+        else:
+            # cache: compiled once per machine (numba's cache folder), not once per run
+            _KERNEL.append(numba.njit(cache=True, nogil=True)(_step_loop))
+    return _KERNEL[0]
 
 
 def collide_pair(
