@@ -345,6 +345,11 @@ class _Sim:
         self._tables_src: tuple | None = None
         self._tables_val: tuple = ()
         self._moved_sq = np.zeros(1)
+        self._tool_consts = (
+            0.5 * cfg.tool_thickness_m,
+            float(cfg.tool_speed_m_per_s),
+            float(np.tan(np.deg2rad(cfg.tool_friction_deg))),
+        )
         self._build_list()
 
     def _build_list(self) -> None:
@@ -493,43 +498,40 @@ class _Sim:
             self._build_list()
         return tool_fx
 
-    def _tables(self) -> tuple[NDArray[np.int64], NDArray[np.float64], NDArray[np.float64]]:
-        """Per neighbour list: key order, pair and grain dashpots (rebuilt when they change).
+    def _tables(self) -> tuple:
+        """The kernel's inputs that change only with the neighbour list (rebuilt with it).
 
-        The dashpots are :func:`_damping` of every listed pair and every grain: elementwise,
-        so the values are those the reference computes on the pairs in contact.
+        The pairs, their order by contact key, the pair and grain dashpots (:func:`_damping`
+        of every listed pair and every grain: elementwise, so the values are those the
+        reference computes on the pairs in contact) and the scalar constants.
         """
         src = self._tables_src
         if src is None or src[0] is not self.pi or src[1] is not self.pj or src[2] is not self.m:
+            cfg = self.cfg
             mi, mj = self.m[self.pi], self.m[self.pj]
-            gam_pair = _damping(mi * mj / (mi + mj), self.k, self.cfg.restitution, self.dt)
-            gam_grain = _damping(self.m, self.k, self.cfg.restitution, self.dt)
-            order = np.argsort(self.pi * self.r.size + self.pj).astype(np.int64)
+            gam_pair = _damping(mi * mj / (mi + mj), self.k, cfg.restitution, self.dt)
+            gam_grain = _damping(self.m, self.k, cfg.restitution, self.dt)
+            order = np.argsort(self.pi * self.r.size + self.pj)
             self._tables_val = (
-                np.ascontiguousarray(order),
+                np.ascontiguousarray(self.pi, dtype=np.int64),
+                np.ascontiguousarray(self.pj, dtype=np.int64),
+                np.ascontiguousarray(order, dtype=np.int64),
                 np.ascontiguousarray(gam_pair, dtype=np.float64),
                 np.ascontiguousarray(gam_grain, dtype=np.float64),
-            )
+                float(self.k), float(self.kt), float(self.dt), float(self.mu), _SQRT_2_7,
+                float(cfg.wall_friction), float(cfg.bin_length_m),
+            )  # fmt: skip
             self._tables_src = (self.pi, self.pj, self.m)
         return self._tables_val
 
     def _run_kernel(self, f: NDArray[np.float64], global_damping: float, integrate: bool) -> float:
         """Call the compiled step on the state (in place) and keep the new history."""
-        cfg = self.cfg
-        order, gam_pair, gam_grain = self._tables()
-        tool_on = self.tool_x is not None
+        pairs, tool_on = self._tables(), self.tool_x is not None
         tool_fc = np.empty((self.r.size, 2))
         self.keys, self.xi, n_tool = self.kernel(
-            self.pos, self.vel, self.pos_at_build, self.r, self.m,
-            np.ascontiguousarray(self.pi, dtype=np.int64),
-            np.ascontiguousarray(self.pj, dtype=np.int64),
-            order, gam_pair, gam_grain, self.keys, self.xi,
-            float(self.k), float(self.kt), float(self.dt), float(self.mu), _SQRT_2_7,
-            float(cfg.wall_friction), float(cfg.bin_length_m),
+            self.pos, self.vel, self.pos_at_build, self.r, self.m, *pairs, self.keys, self.xi,
             tool_on, float(self.tool_x) if tool_on else 0.0, float(self.tool_tip_z),
-            0.5 * cfg.tool_thickness_m, float(cfg.tool_speed_m_per_s),
-            float(np.tan(np.deg2rad(cfg.tool_friction_deg))),
-            float(global_damping), integrate, f, tool_fc, self._moved_sq,
+            *self._tool_consts, float(global_damping), integrate, f, tool_fc, self._moved_sq,
         )  # fmt: skip
         # the reference sums the tool's contact forces with numpy (pairwise), so does this
         return float(tool_fc[:n_tool, 0].sum()) if n_tool else 0.0
@@ -542,8 +544,8 @@ _SQRT_2_7 = float(np.sqrt(2.0 / 7.0))
 _KERNEL: list = []  # the compiled step, built on first use
 
 
-def _step_loop(pos, vel, pos_at_build, r, m, pi, pj, order, gam_pair, gam_grain, prev_keys,
-               prev_xi, k, kt, dt, mu, gam_t_factor, wall_mu, bin_length, tool_on, tool_x,
+def _step_loop(pos, vel, pos_at_build, r, m, pi, pj, order, gam_pair, gam_grain, k, kt, dt,
+               mu, gam_t_factor, wall_mu, bin_length, prev_keys, prev_xi, tool_on, tool_x,
                tool_tip_z, half, tool_speed, tool_mu, global_damping, integrate, f, tool_fc,
                moved_sq):  # fmt: skip
     """Forces of one step (and, with ``integrate``, the step itself), in place.
