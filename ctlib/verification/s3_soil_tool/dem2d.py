@@ -25,7 +25,9 @@ out in N/m and a tool of width ``w`` draws ``F = F' w`` (plane strain: no side c
 
 Integration is semi-implicit Euler with a Verlet neighbour list rebuilt from a
 :class:`scipy.spatial.cKDTree` when a grain has moved half the skin. Deterministic for a
-given seed (spec seed 20260413).
+given seed (spec seed 20260413). The step is compiled with numba (``_step_loop``, issue 19);
+``_Sim.forces_numpy`` is the numpy reference it matches bit for bit
+(tests/verification/test_s3_dem2d_kernel.py), used where numba is missing.
 """
 
 from __future__ import annotations
