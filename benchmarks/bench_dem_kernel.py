@@ -3,8 +3,9 @@
 Run with ``.venv/bin/python benchmarks/bench_dem_kernel.py [repeats]``. On the chapter's bed
 (default :class:`~ctlib.verification.s3_soil_tool.dem2d.DemConfig`, seed 20260413) it times
 the 4 cm blade pass (``dem2d._cut`` uncached) with the kernel off and on, ``repeats`` times
-each (default 5, alternating), and prints min/median/max grain-steps per second of both paths,
-the speed-up of the medians and whether the two passes are bit-identical. The compile (or
+each (default 5, alternating), and prints min/median/max grain-steps per wall-clock second of
+both paths, the median per CPU second of the process (steadier on a shared machine), the
+speed-up of the medians and whether the two passes are bit-identical. The compile (or
 the load from numba's cache) is done before the timing.
 """
 
@@ -22,16 +23,16 @@ from ctlib.verification.s3_soil_tool import dem2d as dem
 DEPTH_M = 0.04
 
 
-def _pass(kernel_on: bool) -> tuple[float, dem.CutResult]:
-    """One uncached 4 cm pass on the chapter's bed; (seconds, result)."""
+def _pass(kernel_on: bool) -> tuple[float, float, dem.CutResult]:
+    """One uncached 4 cm pass on the chapter's bed; (wall s, CPU s, result)."""
     compiled = dem._step_compiled
     if not kernel_on:
         dem._step_compiled = lambda: None
     try:
         cfg = dem.DemConfig()
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         res = dem._cut.__wrapped__(cfg, dem.DEFAULT_SEED, DEPTH_M, cfg.friction)
-        return time.perf_counter() - t0, res
+        return time.perf_counter() - t0, time.process_time() - c0, res
     finally:
         dem._step_compiled = compiled
 
@@ -47,11 +48,13 @@ def main(repeats: int = 5) -> dict[str, float]:
     dem._step_compiled()
     _pass(True)  # compile, or load from numba's cache
     times: dict[str, list[float]] = {"numpy": [], "numba": []}
+    cpu: dict[str, list[float]] = {"numpy": [], "numba": []}
     results: dict[str, dem.CutResult] = {}
     for _ in range(repeats):
         for label, on in (("numpy", False), ("numba", True)):
-            t, res = _pass(on)
+            t, c, res = _pass(on)
             times[label].append(t)
+            cpu[label].append(c)
             results[label] = res
     n_steps = results["numpy"].n_steps
     grain_steps = bed.n_particles * n_steps
@@ -60,11 +63,13 @@ def main(repeats: int = 5) -> dict[str, float]:
     for label, ts in times.items():
         rates = sorted(grain_steps / t for t in ts)
         med = statistics.median(rates)
+        per_cpu = grain_steps / statistics.median(cpu[label])
         out[f"{label}_grain_steps_per_s"] = med
+        out[f"{label}_grain_steps_per_cpu_s"] = per_cpu
         print(
             f"  {label}: grain-steps/s min {rates[0]:,.0f} median {med:,.0f} max "
             f"{rates[-1]:,.0f} ({1e6 * statistics.median(ts) / n_steps:.1f} us/step, "
-            f"{repeats} runs)"
+            f"{repeats} runs); per CPU second {per_cpu:,.0f}"
         )
     out["speed_up"] = out["numba_grain_steps_per_s"] / out["numpy_grain_steps_per_s"]
     same = _identical(results["numpy"], results["numba"])
