@@ -91,6 +91,10 @@ def test_site_report_runs_on_a_typical_year_file(tmp_path):
 
 # --- the atlas never deletes what it did not write (issue 14) -------------------------------
 
+# A stand-in for the site report: it glues what the atlas reads (site_id, site_name) and fails
+# on request. It imports no model, so each page costs a kernel start, not the library's import;
+# it glues with myst-nb directly, as ``report.glue_many`` does. The real template is executed by
+# test_site_report_runs_on_a_typical_year_file.
 FAKE_REPORT = """\
 # %% [markdown]
 # # Site report
@@ -100,12 +104,17 @@ site = "x"
 fail = False
 
 # %%
-from ctlib.book import report
+from myst_nb import glue
 
 if fail:
     raise RuntimeError("site report failed on purpose")
-report.glue_many({"site_id": site, "site_name": site.upper()})
+glue("site_id", site, display=False)
+glue("site_name", site.upper(), display=False)
 """
+
+#: Worker processes of the atlas runs below: which files the atlas writes, keeps or removes does
+#: not depend on how many pages execute at once, and each worker process costs a start.
+ONE_WORKER = 1
 
 
 def _atlas_matrix(tmp_path, sites, failing=()):
@@ -125,7 +134,7 @@ def test_foreign_file_survives_a_run_and_a_failed_run(tmp_path):
     out, work = tmp_path / "generated", tmp_path / "work"
     out.mkdir()
     (out / "my_notes.md").write_text("my own page")
-    pages = atlas.build_atlas(_atlas_matrix(tmp_path, ["A", "B"]), out, work)
+    pages = atlas.build_atlas(_atlas_matrix(tmp_path, ["A", "B"]), out, work, workers=ONE_WORKER)
     assert [p.name for p in pages] == ["A.ipynb", "B.ipynb"]
     assert (out / "my_notes.md").read_text() == "my own page"
     manifest = studies.read_manifest(out)
@@ -133,12 +142,14 @@ def test_foreign_file_survives_a_run_and_a_failed_run(tmp_path):
     before = {p.name: p.read_bytes() for p in out.iterdir()}
     # a failed run (site B breaks) changes nothing in --out
     with pytest.raises(studies.StudyRunError, match="1 of 2 studies failed"):
-        atlas.build_atlas(_atlas_matrix(tmp_path, ["A", "B"], failing=["B"]), out, work)
+        atlas.build_atlas(
+            _atlas_matrix(tmp_path, ["A", "B"], failing=["B"]), out, work, workers=ONE_WORKER
+        )
     assert {p.name: p.read_bytes() for p in out.iterdir()} == before
     assert not [p for p in tmp_path.iterdir() if ".staging-" in p.name]
     # a rerun into its own output needs no --force (make atlas); a removed site's page goes,
     # the foreign file stays
-    atlas.build_atlas(_atlas_matrix(tmp_path, ["A"]), out, work)
+    atlas.build_atlas(_atlas_matrix(tmp_path, ["A"]), out, work, workers=ONE_WORKER)
     assert sorted(p.name for p in out.iterdir()) == ["A.ipynb", "my_notes.md", "run.json"]
     first = nbformat.read(out / "A.ipynb", as_version=4).cells[0].source
     assert first.startswith("(atlas-a)=\n# A")

@@ -72,6 +72,7 @@ def test_run_studies_collects_glue_and_disables_reference_checks(tiny_notebook, 
         "  - name: ref\n    parameters: {}\n"
         "  - name: wide\n    parameters: {overrides: {strip_width_m: 3.0}}\n"
     )
+    # the default engine (an embedded cluster, one worker per study up to the cores), in-process
     frame = studies.run_studies([matrix], tmp_path / "out")
     assert (tmp_path / "out" / "headlines.csv").exists()
     table = frame.pivot(index="study", columns="name", values="value")
@@ -95,6 +96,9 @@ import sys  # noqa: E402
 import time  # noqa: E402
 from pathlib import Path  # noqa: E402
 
+# A purpose-built notebook that runs, fails or takes long enough to be interrupted. It imports
+# no model (ctlib is not needed to run, fail or be stopped): each run costs a kernel start, not
+# the import of the library. It glues with myst-nb directly, as ``report.glue_many`` does.
 SLEEPY = textwrap.dedent(
     """\
     # %% tags=["parameters"]
@@ -107,16 +111,22 @@ SLEEPY = textwrap.dedent(
     import time
     from pathlib import Path
 
-    from ctlib.book import report
+    from myst_nb import glue
 
     if pid_file:
         Path(pid_file).write_text(str(os.getpid()))
     if fail:
         raise ValueError("this study fails on purpose")
     time.sleep(sleep_s)
-    report.glue_many({"slept_s": sleep_s})
+    glue("slept_s", sleep_s, display=False)
     """
 )
+
+#: Worker processes of the embedded cluster of the in-process runs below: what they check (the
+#: run folder, the manifest, the files kept) does not depend on how many studies run at once,
+#: and each worker process costs a start. The default engine is run by
+#: ``test_run_studies_collects_glue_and_disables_reference_checks`` and the SIGKILL test.
+ONE_WORKER = 1
 
 
 def _matrix(tmp_path, studies_yaml: str, name="matrix") -> Path:
@@ -146,6 +156,7 @@ def _wait(predicate, timeout_s: float) -> bool:
 
 
 def _start_run(tmp_path, out, *extra):
+    """Start ``ctlib studies`` on a quick and a stuck study; return when the quick one is done."""
     pid_file = tmp_path / "kernel.pid"
     matrix = _matrix(
         tmp_path,
@@ -166,7 +177,7 @@ def _start_run(tmp_path, out, *extra):
             s["name"] == "quick" and s["status"] == "complete" for s in manifest.get("studies", [])
         )
 
-    assert _wait(quick_done, 60)  # the studies run in parallel: wait for the quick one
+    assert _wait(quick_done, 60)  # with two workers they run in parallel: wait for the quick one
     time.sleep(0.5)
     return proc, int(pid_file.read_text())
 
@@ -177,7 +188,7 @@ def _final_notebooks(folder: Path) -> list[str]:
 
 @pytest.mark.slow
 @pytest.mark.skipif(not Path("/proc").is_dir(), reason="needs /proc to find the kernel")
-def test_sigkill_midway_leaves_an_incomplete_folder_and_no_kernel(tmp_path):
+def test_sigkill_midway_leaves_an_incomplete_folder_and_no_kernel(tmp_path, capsys):
     out = tmp_path / "run"
     proc, kernel = _start_run(tmp_path, out)
     assert _alive(kernel)
@@ -198,24 +209,16 @@ def test_sigkill_midway_leaves_an_incomplete_folder_and_no_kernel(tmp_path):
     assert manifest["partials"] == []
     assert sorted(p.name for p in (out / "matrix").iterdir()) == ["quick.ipynb"]
     assert by_name["stuck"]["worker"].startswith("tcp://127.0.0.1:")
-    # a rerun into the folder refuses, in one line, unless --force
-    again = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "ctlib",
-            "studies",
-            str(tmp_path / "matrix.yaml"),
-            "--out",
-            str(out),
-        ],
-        capture_output=True,
-        text=True,
-        timeout=60,
-    )
-    assert again.returncode == 1
-    assert again.stderr.count("\n") == 1 and "pass --force" in again.stderr
-    assert "Traceback" not in again.stderr
+    # a rerun into the folder refuses, in one line, unless --force (the command line in this
+    # process: its exit status in a real process is checked by test_bad_study_file_in_a_real_process)
+    from ctlib.cli import main
+
+    capsys.readouterr()
+    assert main(["studies", str(tmp_path / "matrix.yaml"), "--out", str(out)]) == 1
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "pass --force" in err and "holds a running run" in err
+    assert "Traceback" not in err
+    assert json.loads((out / "run.json").read_text()) == manifest  # the refusal touched nothing
 
 
 @pytest.mark.slow
@@ -223,7 +226,9 @@ def test_sigkill_midway_leaves_an_incomplete_folder_and_no_kernel(tmp_path):
 @pytest.mark.parametrize(("sig", "code"), [(signal.SIGTERM, 143), (signal.SIGINT, 130)])
 def test_sigterm_and_sigint_mark_the_run_interrupted_and_stop_the_kernel(tmp_path, sig, code):
     out = tmp_path / "run"
-    proc, kernel = _start_run(tmp_path, out)
+    # one worker: the quick study completes, then the stuck one runs when the signal comes (the
+    # SIGKILL test runs the default two workers, the two studies at once)
+    proc, kernel = _start_run(tmp_path, out, "--workers", str(ONE_WORKER))
     os.kill(proc.pid, sig)
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == code, err
@@ -246,7 +251,7 @@ def test_failed_study_is_kept_under_a_failed_name(tmp_path):
     )
     out = tmp_path / "run"
     with pytest.raises(studies.StudyRunError, match=r"1 of 2 studies failed.*ValueError: this"):
-        studies.run_studies([matrix], out)
+        studies.run_studies([matrix], out, workers=ONE_WORKER)
     manifest = studies.read_manifest(out)
     assert manifest["status"] == "failed" and not manifest["complete"]
     assert _final_notebooks(out / "matrix") == ["bad.failed.ipynb", "ok.ipynb"]
@@ -257,7 +262,7 @@ def test_failed_study_is_kept_under_a_failed_name(tmp_path):
 def test_rerun_refused_unless_force_and_force_keeps_foreign_files(tmp_path):
     matrix = _matrix(tmp_path, "- name: a\n  parameters: {}\n- name: b\n  parameters: {}\n")
     out = tmp_path / "run"
-    studies.run_studies([matrix], out)
+    studies.run_studies([matrix], out, workers=ONE_WORKER)
     manifest = studies.read_manifest(out)
     assert manifest["complete"] is True and manifest["status"] == "complete"
     assert manifest["outputs"] == ["matrix/a.ipynb", "matrix/b.ipynb", "headlines.csv"]
@@ -268,7 +273,7 @@ def test_rerun_refused_unless_force_and_force_keeps_foreign_files(tmp_path):
     (out / "mine.txt").write_text("my notes")
     (out / "matrix" / "mine.ipynb").write_text("{}")
     smaller = _matrix(tmp_path, "- name: a\n  parameters: {}\n")
-    studies.run_studies([smaller], out, force=True)
+    studies.run_studies([smaller], out, force=True, workers=ONE_WORKER)
     assert (out / "mine.txt").read_text() == "my notes"
     assert sorted(p.name for p in (out / "matrix").iterdir()) == ["a.ipynb", "mine.ipynb"]
 
@@ -291,24 +296,42 @@ def test_unsafe_study_names_refused(tmp_path, name):
     assert not (tmp_path / "out").exists() and not (tmp_path.parent / "escaped").exists()
 
 
-@pytest.mark.parametrize(
-    ("text", "match"),
-    [
-        (None, "does not exist"),
-        ("notebook: x.py\nstudies: [\n", r"not valid YAML at line 3"),
-        ("- 1\n- 2\n", "needs 'notebook' and 'studies'"),
-        ("notebook: x.py\nstudies: 5\n", "'studies' must be a non-empty list"),
-        ("notebook: x.py\nstudies: [7]\n", "study 1 must be a mapping"),
-        ("notebook: 3\nstudies: [{name: a}]\n", "'notebook' must be a path"),
-    ],
-)
-def test_bad_study_files_are_one_line_errors(tmp_path, text, match):
+BAD_STUDY_FILES = [
+    (None, "does not exist"),
+    ("notebook: x.py\nstudies: [\n", r"not valid YAML at line 3"),
+    ("- 1\n- 2\n", "needs 'notebook' and 'studies'"),
+    ("notebook: x.py\nstudies: 5\n", "'studies' must be a non-empty list"),
+    ("notebook: x.py\nstudies: [7]\n", "study 1 must be a mapping"),
+    ("notebook: 3\nstudies: [{name: a}]\n", "'notebook' must be a path"),
+]
+
+
+@pytest.mark.parametrize(("text", "match"), BAD_STUDY_FILES)
+def test_bad_study_files_are_one_line_errors(tmp_path, capsys, text, match):
+    from ctlib.cli import main
+
     path = tmp_path / "s.yaml"
     if text is not None:
         path.write_text(text)
     with pytest.raises(DataFileError, match=match) as info:
         studies.load_study_file(path)
     assert "\n" not in str(info.value)
+    # the command line, in this process (the console script's own process is checked below)
+    capsys.readouterr()
+    code = main(["studies", str(path), "--out", str(tmp_path / "o")])
+    err = capsys.readouterr().err
+    assert code == 1 and err.count("\n") == 1 and "Traceback" not in err
+    assert err.startswith("ctlib studies: error: ") and str(info.value) in err
+    assert not (tmp_path / "o").exists()
+    # --debug lets the exception through (the interpreter prints its traceback)
+    with pytest.raises(DataFileError, match=match):
+        main(["studies", str(path), "--out", str(tmp_path / "o"), "--debug"])
+
+
+def test_bad_study_file_in_a_real_process(tmp_path):
+    """``python -m ctlib studies``: one line and status 1; with --debug, the traceback."""
+    path = tmp_path / "s.yaml"
+    path.write_text(BAD_STUDY_FILES[1][0])
     cli = subprocess.run(
         [sys.executable, "-m", "ctlib", "studies", str(path), "--out", str(tmp_path / "o")],
         capture_output=True,
@@ -316,13 +339,17 @@ def test_bad_study_files_are_one_line_errors(tmp_path, text, match):
         timeout=60,
     )
     assert cli.returncode == 1 and cli.stderr.count("\n") == 1 and "Traceback" not in cli.stderr
+    assert "not valid YAML at line 3" in cli.stderr
     debug = subprocess.run(
         [sys.executable, "-m", "ctlib", "studies", str(path), "--debug"],
         capture_output=True,
         text=True,
         timeout=60,
+        cwd=tmp_path,
     )
     assert debug.returncode == 1 and "Traceback" in debug.stderr
+    assert "DataFileError" in debug.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["s.yaml"]
 
 
 def test_write_atomic_leaves_no_partial(tmp_path):

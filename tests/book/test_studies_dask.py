@@ -34,6 +34,20 @@ NOTEBOOK = textwrap.dedent(
     """
 )
 
+# For a test of where a study runs, not of what it computes: a notebook that imports no model
+# (one kernel start, not the library's import).
+BARE = textwrap.dedent(
+    """\
+    # %% tags=["parameters"]
+    x = 0
+
+    # %%
+    from myst_nb import glue
+
+    glue("x", x, display=False)
+    """
+)
+
 
 @pytest.fixture(scope="module")
 def cluster():
@@ -105,8 +119,8 @@ def test_a_study_on_an_external_scheduler_equals_the_embedded_run(tmp_path, clus
 
 
 def test_the_environment_names_the_scheduler(tmp_path, cluster, monkeypatch):
-    nb = tmp_path / "tiny.py"
-    nb.write_text(NOTEBOOK)
+    nb = tmp_path / "bare.py"
+    nb.write_text(BARE)
     matrix = tmp_path / "m.yaml"
     matrix.write_text(f"notebook: {nb}\nstudies:\n  - name: ref\n    parameters: {{}}\n")
     monkeypatch.setenv("CTLIB_DASK_SCHEDULER", cluster.scheduler_address)
@@ -114,3 +128,5 @@ def test_the_environment_names_the_scheduler(tmp_path, cluster, monkeypatch):
     manifest = studies.read_manifest(tmp_path / "out")
     assert manifest["engine"]["scheduler"] == cluster.scheduler_address
     assert manifest["engine"]["kind"] == "scheduler"
+    assert manifest["complete"] is True
+    assert manifest["studies"][0]["worker"] in set(cluster.scheduler_info["workers"])
