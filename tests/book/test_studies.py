@@ -75,6 +75,8 @@ def test_run_studies_collects_glue_and_disables_reference_checks(tiny_notebook, 
     # the default engine (an embedded cluster, one worker per study up to the cores), in-process
     frame = studies.run_studies([matrix], tmp_path / "out")
     assert (tmp_path / "out" / "headlines.csv").exists()
+    # the rows follow the study file, whichever of the two parallel studies finished first
+    assert list(frame["study"].drop_duplicates()) == ["ref", "wide"]
     table = frame.pivot(index="study", columns="name", values="value")
     assert float(table.loc["ref", "dec_offgrid"]) == pytest.approx(11.5958, rel=1e-4)
     # doubling the strip width doubles the off-grid area of the screening model
