@@ -68,13 +68,15 @@ import time
 from collections.abc import Iterable
 from datetime import UTC, datetime
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import pandas as pd
 import yaml
 
 from ctlib.cache import check_name, write_atomic
 from ctlib.errors import DataFileError
+
+if TYPE_CHECKING:  # pandas only for the results table: every kernel's child imports this
+    import pandas as pd
 
 __all__ = [
     "RUN_MANIFEST",
@@ -830,6 +832,8 @@ def _run_on(
             f"{failures[0]}"
         )
     ordered = [row for index in range(len(plan)) for row in rows.get(index, [])]
+    import pandas as pd
+
     frame = pd.DataFrame(ordered, columns=["study_file", "study", "notebook", "name", "value"])
     write_atomic(out_dir / "headlines.csv", frame.to_csv(index=False))
     # in the order of the study files, not the order the studies finished in
