@@ -11,11 +11,27 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from ctlib import cache
 from ctlib.errors import ParameterError
 from ctlib.verification import s3_soil_tool as s3
 from ctlib.verification.s3_soil_tool import engine, study, sweep
 
 ARTEFACT = Path(__file__).resolve().parents[2] / "data" / "dem3d"
+
+#: A tiny bed (about 70 spheres, six short passes) for what does not depend on the bed's size:
+#: determinism, what cut_bed computes, the sweep's --jobs.
+TINY = dataclasses.replace(
+    s3.Config.reduced(),
+    bin_length_m=0.07,
+    bin_width_m=0.04,
+    bed_depth_m=0.03,
+    widths_m=(0.01, 0.02),
+    depths_m=(0.01, 0.02),
+    travel_m=0.02,
+    tool_start_m=0.02,
+    deposition_s=0.05,
+    rest_s=0.02,
+)
 
 
 # Validation case 1: a sphere's Hertz impact on a wall.
@@ -67,7 +83,17 @@ def test_time_step_is_a_fifth_of_rayleigh():
 
 @pytest.fixture(scope="module")
 def reduced():
-    return s3.run(s3.Config.reduced())
+    # Through the disk cache (ctlib.cache, keyed on the library, the data and the config; its
+    # round trip is tests/book/test_cache.py's): a second run of the tests reads it.
+    cfg, seed = s3.Config.reduced(), s3.DEFAULT_SEED
+    return cache.cached(
+        "s3_soil_tool.study.run-reduced", lambda: s3.run(cfg, seed), config=(cfg, seed)
+    )
+
+
+@pytest.fixture(scope="module")
+def tiny():
+    return s3.run(TINY)
 
 
 def test_reduced_bed_packs_near_the_spec_density(reduced):
@@ -101,10 +127,14 @@ def test_reduced_summary_and_frame(reduced):
     assert 0.0 < summary["dem_draft_ratio"] < 1.0
 
 
-def test_deterministic_for_a_seed(reduced):
-    cfg = reduced.config
-    again = study._cut.__wrapped__(cfg, s3.DEFAULT_SEED, 0.015, 0.02, cfg.friction)
-    first = next(r for r in reduced.runs if r.width_m == 0.015 and r.depth_m == 0.02)
+def test_deterministic_for_a_seed(tiny):
+    # The bed's size does not matter: the tiny bed, packed and cut again past the caches.
+    cfg = tiny.config
+    bed = study._packed.__wrapped__(cfg, s3.DEFAULT_SEED)
+    np.testing.assert_array_equal(bed.pos_m, tiny.bed.pos_m)
+    np.testing.assert_array_equal(bed.radius_m, tiny.bed.radius_m)
+    again = study._cut.__wrapped__(cfg, s3.DEFAULT_SEED, 0.01, 0.02, cfg.friction)
+    first = next(r for r in tiny.runs if r.width_m == 0.01 and r.depth_m == 0.02)
     assert again.draft_n == first.draft_n
     assert again.disturbed_area_m2 == first.disturbed_area_m2
 
@@ -221,17 +251,19 @@ def test_the_engine_runs_at_the_configured_gravity():
 # The second core: the sweep's passes in a process pool (--jobs).
 
 
-def test_sweep_jobs_2_gives_the_serial_artefact(reduced, tmp_path):
-    # --jobs 1 takes the passes of the reduced fixture from the in-process cache (computed
-    # serially); --jobs 2 recomputes them in two spawned worker processes from the same bed.
+def test_sweep_jobs_2_gives_the_serial_artefact(tiny, tmp_path):
+    # On the tiny bed (the sameness does not depend on the bed's size): --jobs 1 takes the
+    # passes of the tiny fixture from the in-process cache (computed serially); --jobs 2
+    # recomputes them in two spawned worker processes from the same bed.
     one, two = tmp_path / "one", tmp_path / "two"
-    assert sweep.main(["--out", str(one), "--reduced", "--jobs", "1"]) == 0
-    assert sweep.main(["--out", str(two), "--reduced", "--jobs", "2"]) == 0
+    assert sweep.main(["--out", str(one), "--jobs", "1"], config=TINY) == 0
+    assert sweep.main(["--out", str(two), "--jobs", "2"], config=TINY) == 0
     timing = ["wall_time_s"]
     a = pd.read_csv(one / "runs.csv").drop(columns=timing)
     b = pd.read_csv(two / "runs.csv").drop(columns=timing)
     pd.testing.assert_frame_equal(a, b, check_exact=True)
-    cases = s3.cases(reduced.config)
+    cases = s3.cases(tiny.config)
+    assert len(cases) == 6
     np.testing.assert_allclose(b[["width_m", "depth_m", "friction"]].to_numpy(), np.array(cases))
     meta = [json.loads((d / "manifest.json").read_text()) for d in (one, two)]
     assert [m["jobs"] for m in meta] == [1, 2]
@@ -239,7 +271,7 @@ def test_sweep_jobs_2_gives_the_serial_artefact(reduced, tmp_path):
     for m in meta:
         m["summary"].pop("wall_time_s")
     assert meta[0]["summary"] == meta[1]["summary"]
-    assert meta[0]["config_sha256_16"] == meta[1]["config_sha256_16"]
+    assert meta[0]["config_sha256_16"] == meta[1]["config_sha256_16"] == TINY.digest()
     bed = [pd.read_csv(d / "bed.csv").drop(columns="pack_wall_time_s") for d in (one, two)]
     pd.testing.assert_frame_equal(*bed)
 
@@ -251,9 +283,9 @@ def test_sweep_rejects_a_bad_jobs_count(tmp_path, capsys, jobs):
     assert not (tmp_path / "x").exists()
 
 
-def test_cut_bed_is_what_cut_computes(reduced):
-    first = reduced.runs[0]
-    again = study.cut_bed(reduced.bed, first.width_m, first.depth_m, first.friction)
+def test_cut_bed_is_what_cut_computes(tiny):
+    first = tiny.runs[-1]  # the tiny bed: what cut_bed computes does not depend on its size
+    again = study.cut_bed(tiny.bed, first.width_m, first.depth_m, first.friction)
     assert again.draft_n == first.draft_n
     assert again.disturbed_area_m2 == first.disturbed_area_m2
     np.testing.assert_array_equal(again.force_n, first.force_n)
@@ -411,7 +443,8 @@ def test_chapter_summary_joins_the_3d_artefact_and_the_2d_slice():
     if not (ARTEFACT / "manifest.json").exists():
         pytest.skip("no artefact in data/dem3d")
     art = artefact.load()
-    slice2d = lab2d.run()
+    # the book's call (the audit and chapter 16): one computation per library version
+    slice2d = cache.study(lab2d.run, lab2d.Config.with_dem(), seed=lab2d.DEFAULT_SEED)
     out = artefact.chapter_summary(art, slice2d)
     s2 = slice2d.summary()
     assert out["slice2d_n_particles"] == s2["n_particles"]

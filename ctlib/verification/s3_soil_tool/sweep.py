@@ -67,7 +67,16 @@ def _write(
     n_cases: int,
     wall_s: float,
     jobs: int = 1,
+    core_solid_fraction: float | None = None,
 ) -> None:
+    """Write the artefact of ``runs`` (of ``n_cases`` planned) into ``out``, atomically.
+
+    ``core_solid_fraction`` is the bed's
+    :meth:`~ctlib.verification.s3_soil_tool.study.Bed.core_solid_fraction` when the caller
+    has it (:func:`main` computes it once for its many writes); None computes it here.
+    """
+    if core_solid_fraction is None:
+        core_solid_fraction = bed.core_solid_fraction()
     res = study.Result(cfg, seed, bed, tuple(runs), wall_s)
     frame = res.frame()
     _atomic_write(out / "runs.csv", frame.to_csv(index=False, float_format="%.6g"))
@@ -77,7 +86,7 @@ def _write(
                 "n_particles": bed.n_particles,
                 "bulk_density_kg_per_m3": bed.bulk_density_kg_per_m3,
                 "solid_fraction": bed.solid_fraction,
-                "core_solid_fraction": bed.core_solid_fraction(),
+                "core_solid_fraction": core_solid_fraction,
                 "time_step_s": cfg.time_step_s(),
                 "pack_wall_time_s": bed.wall_time_s,
             }
@@ -137,8 +146,25 @@ def _passes(
             raise
 
 
-def main(argv: list[str] | None = None) -> int:
-    """Command-line entry point; returns the exit status."""
+def main(argv: list[str] | None = None, *, config: study.Config | None = None) -> int:
+    """Command-line entry point; returns the exit status.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The command-line arguments (default ``sys.argv[1:]``).
+    config : Config, optional
+        For a caller in Python: sweep this configuration instead of the spec's (or, with
+        ``--reduced``, the CI bed's); the manifest records it as it records any other. A
+        tiny bed lets a test check what does not depend on the bed's size.
+
+    Raises
+    ------
+    ctlib.errors.ParameterError
+        For a ``config`` that is not a :class:`~ctlib.verification.s3_soil_tool.study.Config`.
+    """
+    if config is not None and not isinstance(config, study.Config):
+        raise ParameterError(f"config: got {type(config).__name__}; a Config is required")
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", required=True, type=Path, help="output folder")
     ap.add_argument("--reduced", action="store_true", help="the CI bed (Config.reduced())")
@@ -160,7 +186,10 @@ def main(argv: list[str] | None = None) -> int:
             file=sys.stderr,
         )
         return 2
-    cfg = study.Config.reduced() if args.reduced else study.Config()
+    if config is not None:
+        cfg = config
+    else:
+        cfg = study.Config.reduced() if args.reduced else study.Config()
     try:
         seed = check_seed(args.seed)
     except ParameterError as exc:
@@ -174,13 +203,14 @@ def main(argv: list[str] | None = None) -> int:
     bar.set_postfix_str("packing the bed")
     bed = study.pack_bed(cfg, seed)
     bar.update(1)
+    core = bed.core_solid_fraction()  # once: the bed is the same in every write below
     done: dict[int, study.CutResult] = {}
-    _write(out, cfg, seed, bed, [], len(todo), time.perf_counter() - t0, args.jobs)
+    _write(out, cfg, seed, bed, [], len(todo), time.perf_counter() - t0, args.jobs, core)
     bar.set_postfix_str(f"{len(todo)} passes on {jobs} process(es)")
     for k, res in _passes(bed, todo, jobs):
         done[k] = res
         runs = [done[i] for i in sorted(done)]  # the original order (a partial artefact too)
-        _write(out, cfg, seed, bed, runs, len(todo), time.perf_counter() - t0, args.jobs)
+        _write(out, cfg, seed, bed, runs, len(todo), time.perf_counter() - t0, args.jobs, core)
         w, d, mu = todo[k]
         bar.set_postfix_str(f"done w {100 * w:.1f} cm, d {100 * d:.0f} cm, mu {mu:.1f}")
         bar.update(1)
