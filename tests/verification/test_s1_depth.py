@@ -97,8 +97,14 @@ def test_vectorised_equals_per_cell():
             assert env.liftoff_s[i, j] == pytest.approx(float(one.liftoff_s), abs=1e-12)
 
 
-def test_envelope_reference_grid_s1_reserve_spec():
-    env = dc.envelope()
+@pytest.fixture(scope="module")
+def reference_envelope():
+    """The envelope over the reference grid, computed here (two tests read it)."""
+    return dc.envelope()
+
+
+def test_envelope_reference_grid_s1_reserve_spec(reference_envelope):
+    env = reference_envelope
     assert dc.minimum_reserve_n(env, 5.0) / 1e3 == pytest.approx(1.75, rel=0.15)
     assert dc.minimum_reserve_n(env, 3.0) == 1750.0
     assert env.peak_error_m.max() < dc.DEPTH_TOLERANCE_M
@@ -151,7 +157,7 @@ def test_bad_input():
 
 # --- the study (Config, run, Result) ------------------------------------------------------
 
-from ctlib import params  # noqa: E402
+from ctlib import cache, params  # noqa: E402
 from ctlib.verification import cable_model, s1_depth  # noqa: E402
 
 #: A small set-up: short runs, a 2 x 2 envelope, a short energy check.
@@ -165,21 +171,24 @@ SMALL = s1_depth.Config(
 
 @pytest.fixture(scope="module")
 def small():
-    return s1_depth.run(SMALL)
+    # The chapter's study, read as the audit and chapter 14 read it (ctlib.cache.study, the
+    # same call): one computation per library version for the book and the tests.
+    return cache.study(s1_depth.run, s1_depth.Config(), params.reference())
 
 
-def test_study_summary_equals_direct_calls(small):
+def test_study_summary_equals_direct_calls(small, reference_envelope):
+    assert small.config == s1_depth.Config()
     s = small.summary()
     stiff = cable_model.cable_point_stiffness(tension_h_n=1800.0, gravity=False)
     assert s["k_cable_n_per_m"] == stiff["stiffness_n_per_m"]
     assert s["sag_err_pct"] == cable_model.cable_sag_check(tension_h_n=1800.0)["error_pct"]
     plant = dc.carriage_plant(cable_stiffness_n_per_m=stiff["stiffness_n_per_m"])
-    pid = dc.simulate(plant, "stone", "pid", duration_s=1.0)
+    pid = dc.simulate(plant, "stone", "pid", duration_s=small.config.durations_s()["stone"])
     assert s["pid_peak_mm"] == 1e3 * float(pid.peak_error_m)
     assert s["pid_lift_s"] == float(pid.liftoff_s)
-    env = dc.envelope([1250.0, 1750.0], [2.0, 5.0])
+    env = reference_envelope  # the default Config's grid is the reference grid
     assert s["n0_5hz_kn"] == dc.minimum_reserve_n(env, 5.0) / 1e3
-    assert s["n_env_cells"] == 4 and s["n_runs"] == 9
+    assert s["n_env_cells"] == env.peak_error_m.size == 9 * 8 and s["n_runs"] == 9
     assert s["delta0_mm"] == pytest.approx(1e3 * 1600.0 / 3e5)
     assert all(np.isfinite(v) for v in small.headline().values())
 
@@ -201,8 +210,8 @@ def test_study_frame_one_row_per_run(small):
 
 def test_study_override_moves_dependent_keys(small):
     p = params.reference(draft_n=3600.0)
-    cfg = s1_depth.Config(
-        run_duration_s=(1.0, 1.0, 1.0),
+    cfg = s1_depth.Config(  # short runs: the keys compared here do not depend on them
+        run_duration_s=(0.2, 0.2, 0.2),
         energy_duration_s=0.02,
         envelope_reserve_n=(1750.0,),
         envelope_bandwidth_hz=(5.0,),

@@ -7,12 +7,18 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
+from ctlib import cache
 from ctlib.errors import ParameterError
 from ctlib.verification.s3_soil_tool import dem2d as dem
 
 # A tiny, short bed keeps the tests fast; the chapter runs the default configuration.
 TINY = dem.DemConfig(
     bin_length_m=0.12, bed_depth_m=0.05, travel_m=0.05, tool_start_m=0.02, settle_s=0.15
+)
+# A smaller one still (about 25 grains, a short settle) for determinism, which does not
+# depend on the bed's size.
+SPECK = dem.DemConfig(
+    bin_length_m=0.08, bed_depth_m=0.04, travel_m=0.02, tool_start_m=0.02, settle_s=0.05
 )
 
 
@@ -64,12 +70,14 @@ def test_oblique_collision_momentum_and_friction_loss() -> None:
 
 
 def test_bed_is_deterministic_and_seed_dependent() -> None:
-    a = dem.pack_bed(TINY, seed=7)
+    a = dem.pack_bed(SPECK, seed=7)
     dem._packed.cache_clear()
-    b = dem.pack_bed(TINY, seed=7)
+    b = dem.pack_bed(SPECK, seed=7)
+    assert a is not b
     np.testing.assert_array_equal(a.x_m, b.x_m)
+    np.testing.assert_array_equal(a.z_m, b.z_m)
     np.testing.assert_array_equal(a.radius_m, b.radius_m)
-    c = dem.pack_bed(TINY, seed=8)
+    c = dem.pack_bed(SPECK, seed=8)
     assert not np.array_equal(a.radius_m, c.radius_m)
 
 
@@ -86,9 +94,14 @@ def test_cut_is_deterministic_and_draft_rises_with_depth_and_friction() -> None:
     shallow = dem.cut(0.015, config=TINY)
     deep = dem.cut(0.03, config=TINY)
     grippy = dem.cut(0.03, friction=0.8, config=TINY)
+    # determinism does not depend on the bed's size: recomputed on the smaller bed
+    first = dem.cut(0.02, config=SPECK)
     dem._cut.cache_clear()
-    again = dem.cut(0.03, config=TINY)
-    assert again.draft_n_per_m == deep.draft_n_per_m
+    again = dem.cut(0.02, config=SPECK)
+    assert again is not first
+    assert again.draft_n_per_m == first.draft_n_per_m
+    assert again.disturbed_depth_m == first.disturbed_depth_m
+    np.testing.assert_array_equal(again.force_n_per_m, first.force_n_per_m)
     assert deep.draft_n_per_m > shallow.draft_n_per_m > 0
     assert grippy.draft_n_per_m > deep.draft_n_per_m
     assert deep.disturbed_depth_m > shallow.disturbed_depth_m > 0
@@ -98,7 +111,8 @@ def test_cut_is_deterministic_and_draft_rises_with_depth_and_friction() -> None:
 
 def test_sweep_trends_and_ratios_on_tiny_bed() -> None:
     cfg = replace(TINY, bed_depth_m=0.08, bin_length_m=0.16, travel_m=0.06)
-    sweep = dem.lab_sweep(cfg)
+    # through the disk cache (ctlib.cache; its round trip is tests/book/test_cache.py's)
+    sweep = cache.cached("s3_soil_tool.dem2d.lab_sweep", lambda: dem.lab_sweep(cfg), config=cfg)
     assert len(sweep) == 11
     gates = dem.trends(sweep)
     assert gates["rises_with_depth"] and gates["rises_with_width"]
