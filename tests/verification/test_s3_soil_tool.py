@@ -283,6 +283,12 @@ def test_sweep_rejects_a_bad_jobs_count(tmp_path, capsys, jobs):
     assert not (tmp_path / "x").exists()
 
 
+def test_sweep_refuses_a_config_that_is_not_one(tmp_path):
+    with pytest.raises(ParameterError, match="config"):
+        sweep.main(["--out", str(tmp_path / "x")], config={"bin_length_m": 0.07})
+    assert not (tmp_path / "x").exists()
+
+
 def test_cut_bed_is_what_cut_computes(tiny):
     first = tiny.runs[-1]  # the tiny bed: what cut_bed computes does not depend on its size
     again = study.cut_bed(tiny.bed, first.width_m, first.depth_m, first.friction)
