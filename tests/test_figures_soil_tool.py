@@ -10,13 +10,15 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import pytest
 
+from ctlib.audit import dem as audit_dem
 from ctlib.figures import soil_tool
 from ctlib.verification.s3_soil_tool import artefact, lab2d
 
 
 @pytest.fixture(scope="module")
 def inputs() -> tuple[artefact.Artefact, lab2d.Result]:
-    return artefact.load(), lab2d.run()
+    # the chapter's 2-D slice, as the book computes it (shared through ctlib.cache)
+    return artefact.load(), audit_dem.reference_slice()
 
 
 @pytest.mark.parametrize("name", ["draft_lab_and_field", "tilth"])
