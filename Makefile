@@ -22,7 +22,7 @@ export CTLIB_CHECKOUT := $(CURDIR)
 export PYTHONPATH := $(CURDIR)$(if $(PYTHONPATH),:$(PYTHONPATH))
 
 .DEFAULT_GOAL := help
-.PHONY: help env book html pdf pdf-check sys-deps test unit lint format nbval book-check nbval-built test-stages studies atlas baseline nb bench clean page lock wheel-check doctor copycheck new-chapter scaffold-check dem assess
+.PHONY: help env executed pdf-copy book html pdf pdf-check sys-deps test unit lint format nbval book-check nbval-built test-stages studies atlas baseline nb bench clean page lock wheel-check doctor copycheck new-chapter scaffold-check dem assess
 
 help: ## list the targets
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/' | awk -F'\t' '{printf "  make %-10s %s\n", $$1, $$2}'
@@ -37,17 +37,35 @@ $(STAMP):
 
 env: $(STAMP) ## create the virtual environment in .venv (once)
 
-html: env ## execute every notebook (JOBS at a time) and build the HTML report, no PDF (the writing loop)
+# The two generated pages are regenerated only when what they are read from is newer.
+CTLIB_SOURCES := $(shell find ctlib -name '*.py' -not -path '*/__pycache__/*')
+PAGE_SOURCES := $(NOTEBOOKS) $(shell find book -name '*.py' -not -path 'book/_ext/*')
+book/api.md: $(CTLIB_SOURCES) scripts/api_page.py | env
+	$(BIN)/python scripts/api_page.py
+	@touch $@
+book/code_map.md: $(CTLIB_SOURCES) $(PAGE_SOURCES) scripts/code_map.py | env
+	$(BIN)/python scripts/code_map.py
+	@touch $@
+
+executed: env book/api.md book/code_map.md
 	@# the atlas pages are re-executed only when the library, data, environment or studies/ changed
 	@$(BIN)/python scripts/cache_key.py --atlas-fresh _build || { $(ATLAS) \
 	  && $(BIN)/python scripts/cache_key.py --atlas-done _build; }
-	$(BIN)/python scripts/api_page.py
-	$(BIN)/python scripts/code_map.py
 	$(BIN)/python scripts/cache_key.py _build
 	$(BIN)/python scripts/execute_book.py --jobs $(JOBS) _build
+
+# latexmk in its -xelatex mode: each xelatex pass writes an .xdv and xdvipdfmx makes the PDF once
+# (not on every pass), at compression level 1 (book/_latex/latexmkrc); as
+# ctlib.book.assess.LATEXMK_ENV does
+LATEXMK_ENV = LATEXMKOPTS=-xelatex LATEXMKRCSYS=$(CURDIR)/book/_latex/latexmkrc
+
+html: executed ## execute every notebook (JOBS at a time) and build the HTML report, no PDF (the writing loop)
 	$(JB) build . --builder html -W -n --keep-going
 	@echo "HTML report: _build/html/index.html"
 
+# The HTML build reads the pages; the LaTeX build after it reuses what it read. (The other way
+# round the HTML build would read every page again: the LaTeX builder changes a setting,
+# numfig_secnum_depth, that Sphinx's reading depends on.)
 book: html ## execute every notebook, build the HTML report (and the PDF if xelatex is present)
 ifeq ($(HAVE_XELATEX),yes)
 	$(MAKE) --no-print-directory pdf
@@ -55,13 +73,14 @@ else
 	@echo "xelatex not found: PDF skipped (run 'sudo make sys-deps' then 'make pdf')"
 endif
 
-# -xelatex: each xelatex pass writes an .xdv, xdvipdfmx makes the PDF once (not on every pass);
-# the same option as ctlib.book.assess.LATEXMK_OPTIONS
 pdf: env ## build the PDF report (needs the TeX set of 'make sys-deps'); reuses executed notebooks
-	LATEXMKOPTS=-xelatex $(JB) build . --builder pdflatex -W -n --keep-going
+	$(LATEXMK_ENV) $(JB) build . --builder pdflatex -W -n --keep-going
 	@echo "PDF report: _build/latex/cabletract.pdf"
-	@# the HTML's download menu links to the PDF next to it (book/_static/pdf_download.js); the
-	@# marker cabletract-pdf.js tells the pages that it is there (readable from file:// too)
+	$(MAKE) --no-print-directory pdf-copy
+
+# the HTML's download menu links to the PDF next to it (book/_static/pdf_download.js); the
+# marker cabletract-pdf.js tells the pages that it is there (readable from file:// too)
+pdf-copy:
 	@if [ -d _build/html ]; then cp _build/latex/cabletract.pdf _build/html/cabletract.pdf.tmp \
 	  && mv _build/html/cabletract.pdf.tmp _build/html/cabletract.pdf \
 	  && echo 'window.cabletractPdf = "cabletract.pdf";' > _build/html/cabletract-pdf.js.tmp \

@@ -98,10 +98,15 @@ code { font-size: .9em; background: #f4f4f4; padding: 0 .2em; border-radius: 3px
 footer { margin-top: 3rem; font-size: .8rem; color: #666; border-top: 1px solid #ddd; }
 """
 
-#: latexmk options for Sphinx's LaTeX Makefile (its ``LATEXMKOPTS``): in ``-xelatex`` mode
-#: every xelatex pass writes only an .xdv and xdvipdfmx makes the PDF once, at the end, instead
-#: of embedding every figure on each of the three passes (the book's PDF: 27 CPU-s -> 15).
-LATEXMK_OPTIONS = "-xelatex"
+#: Environment for Sphinx's LaTeX Makefile, as ``make pdf`` sets it: ``LATEXMKOPTS=-xelatex``
+#: (every xelatex pass writes only an .xdv and xdvipdfmx makes the PDF once, at the end, instead
+#: of embedding every figure on each pass: the book's PDF 27 CPU-s -> 15) and, where the
+#: checkout's ``book/_latex/latexmkrc`` is present, that file as latexmk's system rc file
+#: (xdvipdfmx at compression level 1).
+LATEXMK_ENV = {"LATEXMKOPTS": "-xelatex"}
+_LATEXMKRC = Path(__file__).resolve().parents[2] / "book" / "_latex" / "latexmkrc"
+if _LATEXMKRC.is_file():
+    LATEXMK_ENV["LATEXMKRCSYS"] = str(_LATEXMKRC)
 
 
 def template_path() -> Path:
@@ -318,7 +323,7 @@ def _build_pdf(executed: Path, staging: Path) -> Path:
         text=True,
         timeout=600,
         check=False,
-        env={**os.environ, "LATEXMKOPTS": LATEXMK_OPTIONS},
+        env={**os.environ, **LATEXMK_ENV},
     )
     pdf = book / "_build" / "latex" / "report.pdf"
     if run.returncode != 0 or not pdf.is_file():
