@@ -49,8 +49,8 @@ book/code_map.md: $(CTLIB_SOURCES) $(PAGE_SOURCES) scripts/code_map.py | env
 
 executed: env book/api.md book/code_map.md
 	@# the atlas pages are re-executed only when the library, data, environment or studies/ changed
-	@$(BIN)/python scripts/cache_key.py --atlas-fresh _build || { $(ATLAS) \
-	  && $(BIN)/python scripts/cache_key.py --atlas-done _build; }
+	@$(BIN)/python scripts/cache_key.py --atlas-fresh || { $(ATLAS) \
+	  && $(BIN)/python scripts/cache_key.py --atlas-done; }
 	$(BIN)/python scripts/cache_key.py _build
 	$(BIN)/python scripts/execute_book.py --jobs $(JOBS) _build
 

@@ -61,6 +61,7 @@ from ctlib.uncertainty import (
     MC_SEED,
     SOBOL_CONF_LEVEL,
     SOBOL_SEED,
+    TARGETS,
     UncertainProblem,
     check_conf_level,
     problem,
@@ -117,10 +118,7 @@ class LargeTarget:
 LARGE_TARGETS: dict[str, LargeTarget] = {
     t.key: t
     for t in (
-        LargeTarget("throughput", "Off-grid throughput [dec/day]", "decares_per_day"),
-        LargeTarget("energy", "Energy per decare [Wh/dec]", "energy_wh_per_decare"),
-        LargeTarget("payback", "Simple payback [months]", "simple_payback_months"),
-        LargeTarget("surplus", "Surplus power [W]", "surplus_power_w"),
+        *(LargeTarget(s.key, s.label, s.field) for s in TARGETS.values()),
         LargeTarget("npv", "NPV against the diesel tractor [EUR]", None),
         LargeTarget("lcoe", "Levelised cost of work [EUR/ha]", None),
     )

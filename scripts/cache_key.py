@@ -50,7 +50,7 @@ def atlas_key() -> str:
     return digest.hexdigest()
 
 
-def atlas(build: Path, done: bool) -> int:
+def atlas(done: bool) -> int:
     """``--atlas-fresh`` (exit 0: the atlas pages are current) or ``--atlas-done``."""
     stamp = ATLAS_STAMP
     if done:
@@ -74,7 +74,7 @@ def main(argv: list[str]) -> int:
         print(f"unknown option(s): {sorted(flags)}", file=sys.stderr)
         return 2
     if flags:
-        return atlas(build, "--atlas-done" in flags)
+        return atlas("--atlas-done" in flags)
     stamp = build / ".execution-key"
     new = key()
     old = stamp.read_text().strip() if stamp.exists() else ""

@@ -28,6 +28,7 @@ LAYERS = ("core", "models", "presentation", "audit", "book", "cli")
 #: Module prefix -> layer; the longest matching prefix wins.
 PREFIX_LAYER: dict[str, str] = {
     "ctlib._bundled": "core",
+    "ctlib._jit": "core",
     "ctlib.constants": "core",
     "ctlib.errors": "core",
     "ctlib.validation": "core",

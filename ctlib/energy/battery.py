@@ -10,11 +10,13 @@ broadcasts against them, so a whole PV-area × battery sweep is one pass over th
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ctlib import _jit
 from ctlib.errors import ParameterError
 from ctlib.validation import (
     broadcast_shapes_named,
@@ -273,8 +275,6 @@ def _dispatch_loop_numpy(
 
 # ---------------------------------------------------------------- compiled kernel (numba)
 
-_KERNEL: list = []  # the compiled function, built on first use
-
 
 def _hour_loop(net, s_min, s_max, soc0, limits, record, out_hours, out_grid, out_curtail, out_low,
                out_high, s_soc, s_grid, s_charge, s_discharge, s_curtail):  # fmt: skip
@@ -332,18 +332,11 @@ def _hour_loop(net, s_min, s_max, soc0, limits, record, out_hours, out_grid, out
                 s_curtail[t, c] = curtail
 
 
+@functools.cache
 def _dispatch_compiled():
     """The numba-compiled dispatch, or ``None`` where numba is not installed."""
-    if not _KERNEL:
-        try:
-            import numba
-        except ImportError:  # pragma: no cover - numba is a declared dependency
-            _KERNEL.append(None)
-        else:
-            # cache: compiled once per machine (numba's cache folder), not once per kernel
-            loop = numba.njit(cache=True, nogil=True)(_hour_loop)
-            _KERNEL.append(_make_compiled_dispatch(loop))
-    return _KERNEL[0]
+    loop = _jit.compiled(_hour_loop)
+    return None if loop is None else _make_compiled_dispatch(loop)
 
 
 def _make_compiled_dispatch(loop):

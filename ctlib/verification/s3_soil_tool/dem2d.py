@@ -41,7 +41,7 @@ import pandas as pd
 from numpy.typing import NDArray
 from scipy.spatial import cKDTree
 
-from ctlib import validation
+from ctlib import _jit, validation
 from ctlib.constants import GRAVITY_M_S2
 from ctlib.errors import ParameterError
 from ctlib.rng import check_seed
@@ -543,7 +543,6 @@ class _Sim:
 
 #: ``np.sqrt(2 / 7)``, the tangential over the normal dashpot of a grain pair [-].
 _SQRT_2_7 = float(np.sqrt(2.0 / 7.0))
-_KERNEL: list = []  # the compiled step, built on first use
 
 
 def _step_loop(pos, vel, pos_at_build, r, m, pi, pj, order, gam_pair, gam_grain, k, kt, dt,
@@ -711,15 +710,7 @@ def _step_loop(pos, vel, pos_at_build, r, m, pi, pj, order, gam_pair, gam_grain,
 
 def _step_compiled():
     """The numba-compiled :func:`_step_loop`, or ``None`` where numba is not installed."""
-    if not _KERNEL:
-        try:
-            import numba
-        except ImportError:  # pragma: no cover - numba is a declared dependency
-            _KERNEL.append(None)
-        else:
-            # cache: compiled once per machine (numba's cache folder), not once per run
-            _KERNEL.append(numba.njit(cache=True, nogil=True)(_step_loop))
-    return _KERNEL[0]
+    return _jit.compiled(_step_loop)
 
 
 def collide_pair(
