@@ -22,7 +22,7 @@ export CTLIB_CHECKOUT := $(CURDIR)
 export PYTHONPATH := $(CURDIR)$(if $(PYTHONPATH),:$(PYTHONPATH))
 
 .DEFAULT_GOAL := help
-.PHONY: help env executed pdf-copy book html pdf pdf-check sys-deps test unit lint format nbval book-check nbval-built test-stages studies atlas baseline nb bench clean page lock wheel-check doctor copycheck new-chapter scaffold-check dem assess
+.PHONY: help env executed pdf-copy book html pdf sphinx-html sphinx-pdf pdf-check sys-deps test unit lint format nbval book-check nbval-built test-stages studies atlas baseline nb bench clean page lock wheel-check doctor copycheck new-chapter scaffold-check dem assess
 
 help: ## list the targets
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/' | awk -F'\t' '{printf "  make %-10s %s\n", $$1, $$2}'
@@ -37,17 +37,20 @@ $(STAMP):
 
 env: $(STAMP) ## create the virtual environment in .venv (once)
 
-# The two generated pages are regenerated only when what they are read from is newer.
+# The two generated pages are regenerated only when what they are read from is newer (a stamp
+# in _build records when; the scripts rewrite a page only when its text changes, since Sphinx
+# reads a page again whenever its file is newer).
 CTLIB_SOURCES := $(shell find ctlib -name '*.py' -not -path '*/__pycache__/*')
 PAGE_SOURCES := $(NOTEBOOKS) $(shell find book -name '*.py' -not -path 'book/_ext/*')
-book/api.md: $(CTLIB_SOURCES) scripts/api_page.py | env
+GENERATED_PAGES := _build/.stamps/api _build/.stamps/code_map
+_build/.stamps/api: $(CTLIB_SOURCES) scripts/api_page.py | env
 	$(BIN)/python scripts/api_page.py
-	@touch $@
-book/code_map.md: $(CTLIB_SOURCES) $(PAGE_SOURCES) scripts/code_map.py | env
+	@mkdir -p $(@D) && touch $@
+_build/.stamps/code_map: $(CTLIB_SOURCES) $(PAGE_SOURCES) scripts/code_map.py | env
 	$(BIN)/python scripts/code_map.py
-	@touch $@
+	@mkdir -p $(@D) && touch $@
 
-executed: env book/api.md book/code_map.md
+executed: env $(GENERATED_PAGES)
 	@# the atlas pages are re-executed only when the library, data, environment or studies/ changed
 	@$(BIN)/python scripts/cache_key.py --atlas-fresh || { $(ATLAS) \
 	  && $(BIN)/python scripts/cache_key.py --atlas-done; }
@@ -59,24 +62,44 @@ executed: env book/api.md book/code_map.md
 # ctlib.book.assess.LATEXMK_ENV does
 LATEXMK_ENV = LATEXMKOPTS=-xelatex LATEXMKRCSYS=$(CURDIR)/book/_latex/latexmkrc
 
+# The LaTeX build keeps its own Sphinx environment (scripts/jb_build.py): after an edit the HTML
+# and the LaTeX builds then run side by side, each reading only the changed pages. A build folder
+# without it (clean) builds the HTML first and starts the LaTeX build from a copy of what the
+# HTML build read, instead of reading every page twice.
+LATEX_DOCTREES := _build/.doctrees-latex
+JB_LATEX := $(BIN)/python scripts/jb_build.py --doctrees=$(LATEX_DOCTREES)
+
 html: executed ## execute every notebook (JOBS at a time) and build the HTML report, no PDF (the writing loop)
-	$(JB) build . --builder html -W -n --keep-going
+	$(MAKE) --no-print-directory sphinx-html
 	@echo "HTML report: _build/html/index.html"
 
-# The HTML build reads the pages; the LaTeX build after it reuses what it read. (The other way
-# round the HTML build would read every page again: the LaTeX builder changes a setting,
-# numfig_secnum_depth, that Sphinx's reading depends on.)
-book: html ## execute every notebook, build the HTML report (and the PDF if xelatex is present)
+book: executed ## execute every notebook, build the HTML report (and the PDF if xelatex is present)
 ifeq ($(HAVE_XELATEX),yes)
-	$(MAKE) --no-print-directory pdf
+	@if [ -f $(LATEX_DOCTREES)/environment.pickle ]; then \
+	  $(MAKE) --no-print-directory -j$(JOBS) --output-sync=target sphinx-html sphinx-pdf; \
+	else $(MAKE) --no-print-directory sphinx-html && $(MAKE) --no-print-directory sphinx-pdf; fi
+	@$(MAKE) --no-print-directory pdf-copy
+	@echo "HTML report: _build/html/index.html"
+	@echo "PDF report: _build/latex/cabletract.pdf"
 else
+	$(MAKE) --no-print-directory sphinx-html
 	@echo "xelatex not found: PDF skipped (run 'sudo make sys-deps' then 'make pdf')"
 endif
 
 pdf: env ## build the PDF report (needs the TeX set of 'make sys-deps'); reuses executed notebooks
-	$(LATEXMK_ENV) $(JB) build . --builder pdflatex -W -n --keep-going
+	$(MAKE) --no-print-directory sphinx-pdf
 	@echo "PDF report: _build/latex/cabletract.pdf"
 	$(MAKE) --no-print-directory pdf-copy
+
+sphinx-html:
+	$(JB) build . --builder html -W -n --keep-going
+
+sphinx-pdf:
+	@if [ ! -f $(LATEX_DOCTREES)/environment.pickle ] && [ -f _build/.doctrees/environment.pickle ]; then \
+	  rm -rf $(LATEX_DOCTREES).tmp && cp -a _build/.doctrees $(LATEX_DOCTREES).tmp \
+	  && rm -rf $(LATEX_DOCTREES) && mv $(LATEX_DOCTREES).tmp $(LATEX_DOCTREES) \
+	  && echo "LaTeX build started from the pages the HTML build read"; fi
+	$(LATEXMK_ENV) $(JB_LATEX) build . --builder pdflatex -W -n --keep-going
 
 # the HTML's download menu links to the PDF next to it (book/_static/pdf_download.js); the
 # marker cabletract-pdf.js tells the pages that it is there (readable from file:// too)
@@ -126,7 +149,8 @@ nbval-built: env ## nbval against the notebooks the last make book executed (com
 # A clean Sphinx build (every page read and written again, so -W sees every warning); the
 # keyed results it reads (executed notebooks, study results, the claims audit: scripts/
 # cache_key.py, ctlib.cache) are kept while the library, data and environment are unchanged.
-SPHINX_OUT := _build/html _build/latex _build/.doctrees _build/jupyter_execute
+SPHINX_OUT := _build/html _build/latex _build/.doctrees _build/jupyter_execute \
+  $(LATEX_DOCTREES) _build/latex_execute
 book-check: env ## clean Sphinx build with -W in HTML (and PDF + its LaTeX-log check where xelatex is present)
 	rm -rf $(SPHINX_OUT)
 	$(MAKE) --no-print-directory book

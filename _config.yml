@@ -63,9 +63,15 @@ sphinx:
   local_extensions:
     offline_mathjax: book/_ext
     latex_layout: book/_ext  # PDF: tables sized to the text width; no links into HTML-only pages
+    execution_deps: book/_ext  # a notebook page is read again whenever its notebook is re-executed
     offline_plotly: book/_ext  # HTML: plotly.js from the plotly wheel, on pages with explorable figures
   config:
     mathjax_path: mathjax/tex-chtml.js
+    # sphinx-jupyterbook-latex sets this to 2 for the LaTeX build of a book with parts, after
+    # Sphinx has compared the configuration with the stored environment; stated here for every
+    # builder, the HTML and the LaTeX builds have one configuration and neither makes the other
+    # re-read every page (the HTML's pages are unnumbered, so it changes nothing there)
+    numfig_secnum_depth: 2
     nb_custom_formats:
       .py:
         - jupytext.reads

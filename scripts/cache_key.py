@@ -5,7 +5,8 @@ notebook's code cells: after an edit of the library or the data it would serve s
 This script hashes what the notebooks depend on besides their own code — every file under
 ``ctlib/`` and ``data/``, ``pyproject.toml``, ``constraints.txt`` and the Python version
 (:func:`ctlib.book.cache.source_key`, the key of the build's other on-disk results too) — and
-clears the execution cache (``_build/.jupyter_cache``, ``_build/jupyter_execute``) and the
+clears the execution cache (``_build/.jupyter_cache``, the notebook outputs Sphinx wrote from it,
+``_build/jupyter_execute`` and ``_build/latex_execute``) and the
 study results (``_build/cache``), all made by the build itself, when the hash differs from the
 one stored with the cache.
 
@@ -25,11 +26,10 @@ import shutil
 import sys
 from pathlib import Path
 
-from ctlib.book.cache import source_key
-from ctlib.book.studies import write_atomic
+from ctlib.cache import source_key, write_atomic
 
 ROOT = Path(__file__).resolve().parents[1]
-CACHED = (".jupyter_cache", "jupyter_execute", "cache")
+CACHED = (".jupyter_cache", "jupyter_execute", "latex_execute", "cache")
 ATLAS_PAGES = ROOT / "book" / "atlas" / "generated"
 #: The key the atlas pages were made with; beside the pages (not in _build), so a clean build
 #: folder keeps pages that are still current.

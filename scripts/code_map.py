@@ -120,10 +120,12 @@ def main(argv: list[str]) -> int:
     text = page()
     if "--check" in argv:
         return 0 if OUT.read_text(encoding="utf-8") == text else 1
-    from ctlib.book.studies import write_atomic
+    from ctlib.cache import write_atomic
 
-    write_atomic(OUT, text)
-    print(f"{OUT.relative_to(ROOT)} regenerated")
+    # written only when it changes: Sphinx reads a page again when its file is newer
+    if not OUT.exists() or OUT.read_text(encoding="utf-8") != text:
+        write_atomic(OUT, text)
+        print(f"{OUT.relative_to(ROOT)} regenerated")
     return 0
 
 

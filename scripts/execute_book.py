@@ -34,6 +34,8 @@ import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 TIMES = ".execution-times.json"
+#: notebooks already found in the cache: name -> [mtime_ns, size] (in the cache folder)
+SEEN = "ctlib-seen.json"
 
 
 def toc_notebooks(root: Path = ROOT) -> list[Path]:
@@ -122,7 +124,7 @@ def main(argv: list[str]) -> int:
     from jupyter_cache import get_cache
     from jupyter_cache.base import CacheBundleIn
 
-    from ctlib.book.studies import write_atomic
+    from ctlib.cache import write_atomic
 
     build = Path(args.build)
     config = yaml.safe_load((ROOT / "_config.yml").read_text(encoding="utf-8"))
@@ -133,14 +135,30 @@ def main(argv: list[str]) -> int:
         times = json.loads(times_file.read_text(encoding="utf-8"))
     except (OSError, ValueError):
         times = {}
+    # Notebooks found in the cache by an earlier run, by file date and size: reading and
+    # hashing all of them costs a second per build. The record lives in the cache folder, which
+    # scripts/cache_key.py removes whole; a notebook whose file changed is hashed again.
+    seen_file = build / ".jupyter_cache" / SEEN
+    try:
+        seen = json.loads(seen_file.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        seen = {}
     todo = []
     for path in toc_notebooks():
-        if not fnmatch.fnmatch(path.relative_to(ROOT).as_posix(), args.only):
+        name = path.relative_to(ROOT).as_posix()
+        if not fnmatch.fnmatch(name, args.only):
+            continue
+        stat = path.stat()
+        if seen.get(name) == [stat.st_mtime_ns, stat.st_size]:
             continue
         try:
             cache.match_cache_notebook(read(path))
+            seen[name] = [stat.st_mtime_ns, stat.st_size]
         except KeyError:
+            seen.pop(name, None)
             todo.append(path)
+    if (build / ".jupyter_cache").is_dir():
+        write_atomic(seen_file, json.dumps(seen, indent=1, sort_keys=True) + "\n")
     rel = {str(p): p.relative_to(ROOT).as_posix() for p in todo}
     # slowest first; the pages that read the claims audit last, while a worker computes the
     # audit first (once, for both: ctlib.book.cache.audit_frame), so no worker waits for it

@@ -28,14 +28,33 @@ the HTML only, but the chapters' cross-references to ``ctlib`` objects resolve t
 the book is read; in the PDF those targets are gone and LaTeX would report each link as an
 undefined reference. For the LaTeX builder such a link keeps its text (the object's name, in
 monospace) and drops the link. Links to the page itself (its title) are kept.
+
+**HTML-only content dropped before the book is assembled.** The LaTeX builder inlines every
+page into one tree and runs its reference resolution over all of it before it drops the
+``only`` blocks that do not match (Sphinx's ``OnlyNodeTransform``, a post-transform). The
+library reference alone is more than half of the book's doctrees, so for the LaTeX builder
+each page's ``only`` blocks are settled as the page is loaded for the assembly: the same
+filter with the same tags, applied before the work instead of after it.
+
+**One template renderer.** Sphinx's LaTeX writer makes a new Jinja renderer for every table it
+writes, and so compiles the table template again each time (1.6 s for the book's hundred
+tables); for the LaTeX builder the writer gets one renderer per engine, whose environment keeps
+the compiled templates.
+
+**Its own output folder.** ``make book`` may run the LaTeX build beside the HTML build; myst-nb
+writes a page's notebook outputs (images, the executed notebook) into ``jupyter_execute`` next
+to the builder's output folder, the same for both builders, so the LaTeX build writes its own
+into ``_build/latex_execute``: no file is ever written by one build while the other reads it.
 """
 
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 from docutils import nodes
 from sphinx.application import Sphinx
+from sphinx.util.nodes import process_only_nodes
 
 #: characters of table text (\small, FreeSerif) that fit the A4 text width, column padding
 #: included (the text width is about 470 pt, an average character about 4.3 pt)
@@ -187,6 +206,69 @@ def _set_smaller(table: nodes.table) -> None:
     )
 
 
+def _settle_only_blocks_on_load(app: Sphinx) -> None:
+    """For the LaTeX builder: filter ``only`` blocks as each page is loaded for the assembly."""
+    builder = app.builder
+    if builder.format != "latex":
+        return
+    assemble = builder.assemble_doctree
+    env = builder.env
+
+    def get_doctree(docname: str) -> nodes.document:
+        doctree = type(env).get_doctree(env, docname)
+        process_only_nodes(doctree, builder.tags)
+        return doctree
+
+    def assemble_doctree(*args: object, **kwargs: object) -> nodes.document:
+        # the environment is pickled before writing starts; the filter lives only while the
+        # book is assembled, as an attribute of this environment object
+        env.get_doctree = get_doctree  # type: ignore[method-assign]
+        try:
+            return assemble(*args, **kwargs)
+        finally:
+            del env.get_doctree
+
+    builder.assemble_doctree = assemble_doctree  # type: ignore[method-assign]
+
+
+#: where the LaTeX build writes the notebook outputs it reads (beside ``jupyter_execute``)
+LATEX_OUTPUT_FOLDER = "latex_execute"
+
+
+def _own_output_folder(app: Sphinx) -> None:
+    """For the LaTeX builder: myst-nb's output folder beside, not shared with, the HTML's."""
+    config = getattr(app.env, "mystnb_config", None)
+    if app.builder.format != "latex" or config is None:
+        return
+    folder = Path(app.outdir).parent.joinpath(LATEX_OUTPUT_FOLDER).resolve()
+    app.env.mystnb_config = config.copy(output_folder=str(folder))
+
+
+def _one_template_renderer(app: Sphinx) -> None:
+    """For the LaTeX builder: the writer's ``LaTeXRenderer`` made once per engine."""
+    from sphinx.writers import latex
+
+    if app.builder.format != "latex" or not hasattr(latex, "LaTeXRenderer"):
+        return
+    make = latex.LaTeXRenderer
+    if getattr(make, "ctlib_shared", False):
+        return
+    renderers: dict[object, object] = {}
+
+    def shared(template_path: object = None, latex_engine: object = None) -> object:
+        key = (None if template_path is None else tuple(template_path), latex_engine)
+        if key not in renderers:
+            renderers[key] = make(template_path, latex_engine=latex_engine)
+        return renderers[key]
+
+    shared.ctlib_shared = True  # type: ignore[attr-defined]
+    latex.LaTeXRenderer = shared  # type: ignore[assignment, misc]
+
+
 def setup(app: Sphinx) -> dict[str, object]:
+    app.connect("builder-inited", _settle_only_blocks_on_load)
+    app.connect("builder-inited", _one_template_renderer)
+    # after myst-nb's own builder-inited handler (priority 500), which sets the folder
+    app.connect("builder-inited", _own_output_folder, priority=900)
     app.connect("doctree-resolved", _latex_layout)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
