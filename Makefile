@@ -22,7 +22,7 @@ export CTLIB_CHECKOUT := $(CURDIR)
 export PYTHONPATH := $(CURDIR)$(if $(PYTHONPATH),:$(PYTHONPATH))
 
 .DEFAULT_GOAL := help
-.PHONY: help env executed pdf-copy book html pdf sphinx-html sphinx-pdf pdf-check sys-deps test unit lint format nbval book-check nbval-built test-stages studies atlas baseline nb bench clean page lock wheel-check doctor copycheck new-chapter scaffold-check dem assess
+.PHONY: help env executed pdf-copy book html pdf sphinx-html sphinx-pdf pdf-check sys-deps test unit lint format nbval book-check book-nbval nbval-built test-stages studies atlas baseline nb bench clean page lock wheel-check doctor copycheck new-chapter scaffold-check dem assess
 
 help: ## list the targets
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/' | awk -F'\t' '{printf "  make %-10s %s\n", $$1, $$2}'
@@ -149,7 +149,10 @@ nbval-built: env ## nbval against the notebooks the last make book executed (com
 # A clean Sphinx build (every page read and written again, so -W sees every warning); the
 # keyed results it reads (executed notebooks, study results, the claims audit: scripts/
 # cache_key.py, ctlib.cache) are kept while the library, data and environment are unchanged.
-SPHINX_OUT := _build/html _build/latex _build/.doctrees _build/jupyter_execute \
+# _build/latex is kept too: Sphinx writes the whole .tex again, and latexmk reruns xelatex
+# until the auxiliary files it keeps there agree with the new .tex (as from scratch, in fewer
+# passes); the log checked is that of the run that made the PDF.
+SPHINX_OUT := _build/html _build/.doctrees _build/jupyter_execute \
   $(LATEX_DOCTREES) _build/latex_execute
 book-check: env ## clean Sphinx build with -W in HTML (and PDF + its LaTeX-log check where xelatex is present)
 	rm -rf $(SPHINX_OUT)
@@ -165,9 +168,12 @@ endif
 # it ends.
 test: ## everything CI runs: lint, unit tests, wheel smoke test, scaffold, clean book build (-W), nbval on its outputs
 	$(MAKE) --no-print-directory -j$(JOBS) --output-sync=target test-stages
-	$(MAKE) --no-print-directory nbval-built
 
-test-stages: book-check lint unit wheel-check scaffold-check
+test-stages: book-nbval lint unit wheel-check scaffold-check
+
+# nbval compares as soon as the book is built, while the other stages still run
+book-nbval: book-check
+	$(MAKE) --no-print-directory nbval-built
 
 studies: env ## papermill runs of the study matrices in studies/*.yaml -> _build/studies/
 	$(BIN)/python -m ctlib studies studies/*.yaml --out _build/studies --force

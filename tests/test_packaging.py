@@ -205,14 +205,17 @@ def test_wheel_runs_outside_the_checkout(tmp_path):
 
     # A throwaway environment: the wheel's ctlib, the dependencies borrowed from this
     # environment through a .pth line (a plain path entry: its editable-install hooks do not run).
+    # This environment's pip installs into it (pip --python): a pip of its own (ensurepip)
+    # would cost more than the rest of the test.
     env_dir = tmp_path / "venv"
-    venv.create(env_dir, with_pip=True)
+    venv.create(env_dir, with_pip=False)
     python = env_dir / "bin" / "python"
     work = tmp_path / "elsewhere"
     work.mkdir()
     env = _clean_env()
     subprocess.run(
-        [str(python), "-m", "pip", "install", "-q", "--no-deps", "--no-index", str(wheel)],
+        [sys.executable, "-m", "pip", "--python", str(python), "install", "-q", "--no-deps",
+         "--no-index", str(wheel)],
         check=True, cwd=work, env=env,
     )  # fmt: skip
     site = subprocess.check_output(
