@@ -62,12 +62,15 @@ executed: env $(GENERATED_PAGES)
 # ctlib.book.assess.LATEXMK_ENV does
 LATEXMK_ENV = LATEXMKOPTS=-xelatex LATEXMKRCSYS=$(CURDIR)/book/_latex/latexmkrc
 
-# The LaTeX build keeps its own Sphinx environment (scripts/jb_build.py): after an edit the HTML
-# and the LaTeX builds then run side by side, each reading only the changed pages. A build folder
-# without it (clean) builds the HTML first and starts the LaTeX build from a copy of what the
-# HTML build read, instead of reading every page twice.
+# The LaTeX build keeps its own Sphinx environment (scripts/jb_build.py), so the HTML and the
+# LaTeX builds run side by side, each reading only the pages that changed. Only a folder where
+# the HTML build has read the pages and the LaTeX build has not (after `make html`, or in
+# book-check: LATEX_FROM_HTML=yes) builds the HTML first and starts the LaTeX build from a
+# copy of what it read: in book-check the other stages of `make test` need the second core
+# more than the LaTeX build needs to read every page itself.
 LATEX_DOCTREES := _build/.doctrees-latex
 JB_LATEX := $(BIN)/python scripts/jb_build.py --doctrees=$(LATEX_DOCTREES)
+LATEX_FROM_HTML ?=
 
 html: executed ## execute every notebook (JOBS at a time) and build the HTML report, no PDF (the writing loop)
 	$(MAKE) --no-print-directory sphinx-html
@@ -75,9 +78,10 @@ html: executed ## execute every notebook (JOBS at a time) and build the HTML rep
 
 book: executed ## execute every notebook, build the HTML report (and the PDF if xelatex is present)
 ifeq ($(HAVE_XELATEX),yes)
-	@if [ -f $(LATEX_DOCTREES)/environment.pickle ]; then \
-	  $(MAKE) --no-print-directory -j$(JOBS) --output-sync=target sphinx-html sphinx-pdf; \
-	else $(MAKE) --no-print-directory sphinx-html && $(MAKE) --no-print-directory sphinx-pdf; fi
+	@if [ ! -f $(LATEX_DOCTREES)/environment.pickle ] \
+	  && { [ -f _build/.doctrees/environment.pickle ] || [ -n "$(LATEX_FROM_HTML)" ]; }; then \
+	  $(MAKE) --no-print-directory sphinx-html && $(MAKE) --no-print-directory sphinx-pdf; \
+	else $(MAKE) --no-print-directory -j$(JOBS) --output-sync=target sphinx-html sphinx-pdf; fi
 	@$(MAKE) --no-print-directory pdf-copy
 	@echo "HTML report: _build/html/index.html"
 	@echo "PDF report: _build/latex/cabletract.pdf"
@@ -156,7 +160,7 @@ SPHINX_OUT := _build/html _build/.doctrees _build/jupyter_execute \
   $(LATEX_DOCTREES) _build/latex_execute
 book-check: env ## clean Sphinx build with -W in HTML (and PDF + its LaTeX-log check where xelatex is present)
 	rm -rf $(SPHINX_OUT)
-	$(MAKE) --no-print-directory book
+	$(MAKE) --no-print-directory book LATEX_FROM_HTML=yes
 ifeq ($(HAVE_XELATEX),yes)
 	$(BIN)/python scripts/check_latex_log.py _build/latex/cabletract.log
 endif

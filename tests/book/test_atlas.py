@@ -112,10 +112,6 @@ glue("site_id", site, display=False)
 glue("site_name", site.upper(), display=False)
 """
 
-#: Worker processes of the atlas runs below: which files the atlas writes, keeps or removes does
-#: not depend on how many pages execute at once, and each worker process costs a start.
-ONE_WORKER = 1
-
 
 def _atlas_matrix(tmp_path, sites, failing=()):
     nb = tmp_path / "fake_report.py"
@@ -130,11 +126,13 @@ def _atlas_matrix(tmp_path, sites, failing=()):
 
 
 @pytest.mark.slow
-def test_foreign_file_survives_a_run_and_a_failed_run(tmp_path):
+def test_foreign_file_survives_a_run_and_a_failed_run(tmp_path, one_worker_scheduler):
     out, work = tmp_path / "generated", tmp_path / "work"
     out.mkdir()
     (out / "my_notes.md").write_text("my own page")
-    pages = atlas.build_atlas(_atlas_matrix(tmp_path, ["A", "B"]), out, work, workers=ONE_WORKER)
+    pages = atlas.build_atlas(
+        _atlas_matrix(tmp_path, ["A", "B"]), out, work, scheduler=one_worker_scheduler
+    )
     assert [p.name for p in pages] == ["A.ipynb", "B.ipynb"]
     assert (out / "my_notes.md").read_text() == "my own page"
     manifest = studies.read_manifest(out)
@@ -143,13 +141,16 @@ def test_foreign_file_survives_a_run_and_a_failed_run(tmp_path):
     # a failed run (site B breaks) changes nothing in --out
     with pytest.raises(studies.StudyRunError, match="1 of 2 studies failed"):
         atlas.build_atlas(
-            _atlas_matrix(tmp_path, ["A", "B"], failing=["B"]), out, work, workers=ONE_WORKER
+            _atlas_matrix(tmp_path, ["A", "B"], failing=["B"]),
+            out,
+            work,
+            scheduler=one_worker_scheduler,
         )
     assert {p.name: p.read_bytes() for p in out.iterdir()} == before
     assert not [p for p in tmp_path.iterdir() if ".staging-" in p.name]
     # a rerun into its own output needs no --force (make atlas); a removed site's page goes,
     # the foreign file stays
-    atlas.build_atlas(_atlas_matrix(tmp_path, ["A"]), out, work, workers=ONE_WORKER)
+    atlas.build_atlas(_atlas_matrix(tmp_path, ["A"]), out, work, scheduler=one_worker_scheduler)
     assert sorted(p.name for p in out.iterdir()) == ["A.ipynb", "my_notes.md", "run.json"]
     first = nbformat.read(out / "A.ipynb", as_version=4).cells[0].source
     assert first.startswith("(atlas-a)=\n# A")

@@ -247,13 +247,13 @@ def test_sigterm_and_sigint_mark_the_run_interrupted_and_stop_the_kernel(tmp_pat
     assert sorted(p.name for p in (out / "matrix").iterdir()) == ["quick.ipynb"]
 
 
-def test_failed_study_is_kept_under_a_failed_name(tmp_path):
+def test_failed_study_is_kept_under_a_failed_name(tmp_path, one_worker_scheduler):
     matrix = _matrix(
         tmp_path, "- name: ok\n  parameters: {}\n- name: bad\n  parameters: {fail: true}\n"
     )
     out = tmp_path / "run"
     with pytest.raises(studies.StudyRunError, match=r"1 of 2 studies failed.*ValueError: this"):
-        studies.run_studies([matrix], out, workers=ONE_WORKER)
+        studies.run_studies([matrix], out, scheduler=one_worker_scheduler)
     manifest = studies.read_manifest(out)
     assert manifest["status"] == "failed" and not manifest["complete"]
     assert _final_notebooks(out / "matrix") == ["bad.failed.ipynb", "ok.ipynb"]
@@ -261,10 +261,10 @@ def test_failed_study_is_kept_under_a_failed_name(tmp_path):
     assert not list((out / "matrix").glob(".*"))
 
 
-def test_rerun_refused_unless_force_and_force_keeps_foreign_files(tmp_path):
+def test_rerun_refused_unless_force_and_force_keeps_foreign_files(tmp_path, one_worker_scheduler):
     matrix = _matrix(tmp_path, "- name: a\n  parameters: {}\n- name: b\n  parameters: {}\n")
     out = tmp_path / "run"
-    studies.run_studies([matrix], out, workers=ONE_WORKER)
+    studies.run_studies([matrix], out, scheduler=one_worker_scheduler)
     manifest = studies.read_manifest(out)
     assert manifest["complete"] is True and manifest["status"] == "complete"
     assert manifest["outputs"] == ["matrix/a.ipynb", "matrix/b.ipynb", "headlines.csv"]
@@ -275,7 +275,7 @@ def test_rerun_refused_unless_force_and_force_keeps_foreign_files(tmp_path):
     (out / "mine.txt").write_text("my notes")
     (out / "matrix" / "mine.ipynb").write_text("{}")
     smaller = _matrix(tmp_path, "- name: a\n  parameters: {}\n")
-    studies.run_studies([smaller], out, force=True, workers=ONE_WORKER)
+    studies.run_studies([smaller], out, force=True, scheduler=one_worker_scheduler)
     assert (out / "mine.txt").read_text() == "my notes"
     assert sorted(p.name for p in (out / "matrix").iterdir()) == ["a.ipynb", "mine.ipynb"]
 

@@ -1,0 +1,29 @@
+"""Fixtures of the book-layer tests."""
+
+from __future__ import annotations
+
+import logging
+
+import pytest
+
+
+@pytest.fixture(scope="session")
+def one_worker_scheduler():
+    """Address of a Dask scheduler with one single-thread worker process, for this session.
+
+    The tests of what a run writes, keeps or refuses do not depend on the cluster; sharing one
+    spares each run the start of an embedded cluster and its worker's imports. The embedded
+    path has tests of its own (``test_run_studies_collects_glue...``, the signal tests, and
+    ``test_studies_dask.py``).
+    """
+    import distributed
+
+    with distributed.LocalCluster(
+        n_workers=1,
+        threads_per_worker=1,
+        processes=True,
+        host="127.0.0.1",
+        dashboard_address="127.0.0.1:0",
+        silence_logs=logging.ERROR,
+    ) as cluster:
+        yield cluster.scheduler_address
