@@ -72,6 +72,10 @@ sphinx:
     # builder, the HTML and the LaTeX builds have one configuration and neither makes the other
     # re-read every page (the HTML's pages are unnumbered, so it changes nothing there)
     numfig_secnum_depth: 2
+    # documented objects are not entries of the table of contents: the library reference's
+    # 488 made every page's sidebar copy them (a clean HTML build 48.7 -> 33.1 s); the
+    # reference lists its own modules instead (scripts/api_page.py)
+    toc_object_entries: false
     nb_custom_formats:
       .py:
         - jupytext.reads

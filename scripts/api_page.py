@@ -111,12 +111,17 @@ def page() -> str:
     for name in public_modules():
         grouped.setdefault(section_of(name), []).append(name)
     # one html-only block; section titles are rubrics, since "only" cannot hold real sections
-    blocks = []
-    for title in [t for t, _ in SECTIONS] + [OTHER]:
-        modules = grouped.get(title)
-        if modules:
-            blocks.append(f".. rubric:: {title}")
-            blocks += [_entry(m) for m in modules]
+    titles = [t for t in [t for t, _ in SECTIONS] + [OTHER] if grouped.get(t)]
+    # The page's own contents, one line per section: the book keeps documented objects out of
+    # the table of contents (toc_object_entries: false in _config.yml; listing this page's
+    # objects there made every page's sidebar copy them, a third of a clean HTML build)
+    contents = "\n".join(
+        f"* **{title}**: " + ", ".join(f":py:mod:`{m}`" for m in grouped[title]) for title in titles
+    )
+    blocks = [".. rubric:: Contents", contents]
+    for title in titles:
+        blocks.append(f".. rubric:: {title}")
+        blocks += [_entry(m) for m in grouped[title]]
     body = "\n\n".join(blocks)
     return f"{HEADER}\n````{{only}} html\n```{{eval-rst}}\n{body}\n```\n````\n"
 
