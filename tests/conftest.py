@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import logging
+
 import matplotlib
+import pytest
 from hypothesis import settings
 
 matplotlib.use("Agg")  # tests never open a window
@@ -11,3 +14,25 @@ matplotlib.use("Agg")  # tests never open a window
 # search so every run explores the same examples, and no example database on disk.
 settings.register_profile("ctlib", deadline=None, derandomize=True, database=None)
 settings.load_profile("ctlib")
+
+
+@pytest.fixture(scope="session")
+def one_worker_scheduler():
+    """Address of a Dask scheduler with one single-thread worker process, for this session.
+
+    The tests of what a run writes, keeps or refuses do not depend on the cluster; sharing one
+    spares each run the start of an embedded cluster and its worker's imports. The embedded
+    path has tests of its own (``test_run_studies_collects_glue...``, the signal tests, and
+    ``test_studies_dask.py``).
+    """
+    import distributed
+
+    with distributed.LocalCluster(
+        n_workers=1,
+        threads_per_worker=1,
+        processes=True,
+        host="127.0.0.1",
+        dashboard_address="127.0.0.1:0",
+        silence_logs=logging.ERROR,
+    ) as cluster:
+        yield cluster.scheduler_address
