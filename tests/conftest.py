@@ -16,6 +16,26 @@ settings.register_profile("ctlib", deadline=None, derandomize=True, database=Non
 settings.load_profile("ctlib")
 
 
+def local_cluster(n_workers: int):
+    """A Dask LocalCluster of ``n_workers`` single-thread worker processes, localhost only."""
+    import distributed
+
+    return distributed.LocalCluster(
+        n_workers=n_workers,
+        threads_per_worker=1,
+        processes=True,
+        host="127.0.0.1",
+        dashboard_address="127.0.0.1:0",
+        silence_logs=logging.ERROR,
+    )
+
+
+@pytest.fixture(scope="session")
+def make_cluster():
+    """:func:`local_cluster`, for the test modules (a conftest is not imported by name)."""
+    return local_cluster
+
+
 @pytest.fixture(scope="session")
 def one_worker_scheduler():
     """Address of a Dask scheduler with one single-thread worker process, for this session.
@@ -25,14 +45,5 @@ def one_worker_scheduler():
     path has tests of its own (``test_run_studies_collects_glue...``, the signal tests, and
     ``test_studies_dask.py``).
     """
-    import distributed
-
-    with distributed.LocalCluster(
-        n_workers=1,
-        threads_per_worker=1,
-        processes=True,
-        host="127.0.0.1",
-        dashboard_address="127.0.0.1:0",
-        silence_logs=logging.ERROR,
-    ) as cluster:
+    with local_cluster(1) as cluster:
         yield cluster.scheduler_address

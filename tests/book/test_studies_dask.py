@@ -4,7 +4,6 @@
 from __future__ import annotations
 
 import json
-import logging
 import subprocess
 import sys
 import textwrap
@@ -50,16 +49,9 @@ BARE = textwrap.dedent(
 
 
 @pytest.fixture(scope="module")
-def cluster():
+def cluster(make_cluster):
     """A scheduler and two single-thread worker processes, localhost only."""
-    with distributed.LocalCluster(
-        n_workers=2,
-        threads_per_worker=1,
-        processes=True,
-        host="127.0.0.1",
-        dashboard_address="127.0.0.1:0",
-        silence_logs=logging.ERROR,
-    ) as c:
+    with make_cluster(2) as c:
         yield c
 
 
