@@ -106,7 +106,8 @@ sphinx-pdf:
 	$(LATEXMK_ENV) $(JB_LATEX) build . --builder pdflatex -W -n --keep-going
 
 # the HTML's download menu links to the PDF next to it (book/_static/pdf_download.js); the
-# marker cabletract-pdf.js tells the pages that it is there (readable from file:// too)
+# marker cabletract-pdf.js, written next to it, tells the pages that it is there (a script,
+# so pages opened straight from the disk can read it too)
 pdf-copy:
 	@if [ -d _build/html ]; then cp _build/latex/cabletract.pdf _build/html/cabletract.pdf.tmp \
 	  && mv _build/html/cabletract.pdf.tmp _build/html/cabletract.pdf \

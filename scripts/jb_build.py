@@ -7,7 +7,7 @@ other's), so the LaTeX build keeps its own (``_build/.doctrees-latex``). Jupyter
 option for it: this passes ``doctreedir`` to its ``build_sphinx`` and otherwise runs the
 ``jupyter-book`` command line unchanged.
 
-Usage: ``python scripts/jb_build.py --doctrees _build/.doctrees-latex build . --builder pdflatex``
+Usage: ``python scripts/jb_build.py --doctrees=_build/.doctrees-latex build . --builder pdflatex``
 """
 
 from __future__ import annotations

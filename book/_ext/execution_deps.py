@@ -32,7 +32,9 @@ def executed_notebooks(cache_path: str | Path, source: str | Path) -> list[Path]
     from jupyter_cache import get_cache
     from jupyter_cache.cache.db import NbCacheRecord
 
-    cache = _CACHES.setdefault(str(cache_path), get_cache(str(cache_path)))
+    if str(cache_path) not in _CACHES:
+        _CACHES[str(cache_path)] = get_cache(str(cache_path))
+    cache = _CACHES[str(cache_path)]
     records = NbCacheRecord.records_from_uri(str(Path(source).resolve()), cache.db)
     files = (cache_path / "executed" / r.hashkey / "base.ipynb" for r in records)
     return sorted(f for f in files if f.is_file())

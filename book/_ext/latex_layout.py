@@ -36,11 +36,6 @@ library reference alone is more than half of the book's doctrees, so for the LaT
 each page's ``only`` blocks are settled as the page is loaded for the assembly: the same
 filter with the same tags, applied before the work instead of after it.
 
-**One template renderer.** Sphinx's LaTeX writer makes a new Jinja renderer for every table it
-writes, and so compiles the table template again each time (1.6 s for the book's hundred
-tables); for the LaTeX builder the writer gets one renderer per engine, whose environment keeps
-the compiled templates.
-
 **Its own output folder.** ``make book`` may run the LaTeX build beside the HTML build; myst-nb
 writes a page's notebook outputs (images, the executed notebook) into ``jupyter_execute`` next
 to the builder's output folder, the same for both builders, so the LaTeX build writes its own
@@ -244,30 +239,8 @@ def _own_output_folder(app: Sphinx) -> None:
     app.env.mystnb_config = config.copy(output_folder=str(folder))
 
 
-def _one_template_renderer(app: Sphinx) -> None:
-    """For the LaTeX builder: the writer's ``LaTeXRenderer`` made once per engine."""
-    from sphinx.writers import latex
-
-    if app.builder.format != "latex" or not hasattr(latex, "LaTeXRenderer"):
-        return
-    make = latex.LaTeXRenderer
-    if getattr(make, "ctlib_shared", False):
-        return
-    renderers: dict[object, object] = {}
-
-    def shared(template_path: object = None, latex_engine: object = None) -> object:
-        key = (None if template_path is None else tuple(template_path), latex_engine)
-        if key not in renderers:
-            renderers[key] = make(template_path, latex_engine=latex_engine)
-        return renderers[key]
-
-    shared.ctlib_shared = True  # type: ignore[attr-defined]
-    latex.LaTeXRenderer = shared  # type: ignore[assignment, misc]
-
-
 def setup(app: Sphinx) -> dict[str, object]:
     app.connect("builder-inited", _settle_only_blocks_on_load)
-    app.connect("builder-inited", _one_template_renderer)
     # after myst-nb's own builder-inited handler (priority 500), which sets the folder
     app.connect("builder-inited", _own_output_folder, priority=900)
     app.connect("doctree-resolved", _latex_layout)

@@ -6,7 +6,6 @@ import importlib.util
 import os
 import sys
 from pathlib import Path
-from types import SimpleNamespace
 
 import nbformat
 import pytest
@@ -87,29 +86,20 @@ def test_execute_book_hashes_only_notebooks_whose_file_changed(tmp_path, monkeyp
         module.main([str(build)])  # a newer file is hashed again
 
 
-def test_latex_writer_shares_one_template_renderer(monkeypatch):
-    from sphinx.writers import latex
-
-    layout = _load("latex_layout", ROOT / "book" / "_ext" / "latex_layout.py")
-    original = latex.LaTeXRenderer
-    monkeypatch.setattr(latex, "LaTeXRenderer", original)
-    layout._one_template_renderer(SimpleNamespace(builder=SimpleNamespace(format="html")))
-    assert latex.LaTeXRenderer is original  # other builders are left alone
-    layout._one_template_renderer(SimpleNamespace(builder=SimpleNamespace(format="latex")))
-    one, two = (
-        latex.LaTeXRenderer(latex_engine="xelatex"),
-        latex.LaTeXRenderer(latex_engine="xelatex"),
-    )
-    assert one is two and isinstance(one, original)
-    assert latex.LaTeXRenderer(latex_engine="pdflatex") is not one
-    fresh = original(latex_engine="xelatex")
-    for _ in range(2):  # reused, it renders as a new one does
-        assert one.render_string("<%= x|e %>", {"x": "a_b & c"}) == fresh.render_string(
-            "<%= x|e %>", {"x": "a_b & c"}
-        )
-
-
 def test_jb_build_needs_its_doctree_folder(capsys):
     module = _load("jb_build", ROOT / "scripts" / "jb_build.py")
     assert module.main(["build", "."]) == 2
     assert "--doctrees=DIR" in capsys.readouterr().err
+
+
+def test_make_pdf_and_assess_run_latexmk_alike():
+    """`make pdf` (Makefile LATEXMK_ENV) and `ctlib assess --pdf` give latexmk one setting."""
+    from ctlib.book import assess
+
+    line = next(
+        line for line in (ROOT / "Makefile").read_text().splitlines()
+        if line.startswith("LATEXMK_ENV =")
+    )  # fmt: skip
+    make_env = dict(word.split("=", 1) for word in line.split("=", 1)[1].split())
+    make_env = {k: v.replace("$(CURDIR)", str(ROOT)) for k, v in make_env.items()}
+    assert make_env == assess.LATEXMK_ENV
